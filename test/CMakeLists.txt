@@ -1,0 +1,30 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+roost_test_suite(sexp LIBS roost_sexp)
+roost_test_suite(net LIBS roost_net)
+roost_test_suite(robot LIBS roost_robot)
+roost_test_suite(protocol LIBS roost_protocol)
+roost_test_suite(world LIBS roost_world)
+roost_test_suite(motion LIBS roost_motion)
+roost_test_suite(behavior LIBS roost_behavior)
+roost_test_suite(skills LIBS roost_skills)
+roost_test_suite(strategy LIBS roost_strategy)
+roost_test_suite(agent LIBS roost_agent)
+roost_test_suite(sim LIBS roost_sim)
+roost_test_suite(server LIBS roost_server)
+
+# Integration tests start the real binaries on loopback; they find them through these definitions.
+if(TARGET roost-server AND TARGET roost-agent)
+  roost_test_suite(integration LABELS integration LIBS roost_protocol nlohmann_json::nlohmann_json)
+  if(TARGET test_integration)
+    target_compile_definitions(test_integration PRIVATE ROOST_SERVER_BIN="$<TARGET_FILE:roost-server>"
+                                                        ROOST_AGENT_BIN="$<TARGET_FILE:roost-agent>")
+    add_dependencies(test_integration roost-server roost-agent)
+  endif()
+endif()
+
+if(ROOST_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+add_subdirectory(fuzz)

@@ -1,0 +1,25 @@
+# Each test/fuzz/fuzz_NAME.cpp defines LLVMFuzzerTestOneInput. With clang it is built as a libFuzzer
+# target (run it by hand: build/bin/fuzz_NAME test/fuzz/corpus/NAME). With any compiler it is also built
+# against replay_main.cpp and its seed corpus is replayed as a CTest test, so every seed stays a regression.
+set(all_roost_libs "")
+foreach(lib roost_sexp roost_net roost_robot roost_protocol roost_world roost_motion roost_behavior)
+  if(TARGET ${lib})
+    list(APPEND all_roost_libs ${lib})
+  endif()
+endforeach()
+
+file(GLOB fuzz_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_*.cpp)
+foreach(source IN LISTS fuzz_sources)
+  get_filename_component(name ${source} NAME_WE)
+  string(REGEX REPLACE "^fuzz_" "" corpus ${name})
+  add_executable(${name}_replay ${source} ${CMAKE_CURRENT_SOURCE_DIR}/replay_main.cpp)
+  target_link_libraries(${name}_replay PRIVATE ${all_roost_libs} roost_options)
+  add_test(NAME ${name}_replay COMMAND ${name}_replay ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${corpus})
+  set_tests_properties(${name}_replay PROPERTIES LABELS fuzz)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    add_executable(${name} ${source})
+    target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_libraries(${name} PRIVATE ${all_roost_libs} roost_options)
+  endif()
+endforeach()
