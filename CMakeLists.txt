@@ -47,7 +47,8 @@ roost_module(behavior DEPS LibXml2::LibXml2)
 roost_module(skills DEPS roost_behavior roost_world roost_motion)
 roost_module(strategy DEPS roost_world)
 roost_module(agent DEPS roost_net roost_protocol roost_world roost_motion roost_behavior roost_skills
-                        roost_strategy spdlog::spdlog fmt::fmt nlohmann_json::nlohmann_json)
+                        roost_strategy spdlog::spdlog fmt::fmt nlohmann_json::nlohmann_json
+                        LibXml2::LibXml2)
 
 if(EXISTS ${CMAKE_SOURCE_DIR}/src/agent/main/roost_agent_main.cpp)
   add_executable(roost-agent src/agent/main/roost_agent_main.cpp)

@@ -1,0 +1,36 @@
+#pragma once
+// conf/agent.xml: what each player of a team is (robot type, class, home position for the beam) and the
+// agent-wide settings. Schema: docs/config.md. Every error names the file and the line.
+
+#include <map>
+#include <stdexcept>
+#include <string>
+
+namespace roost::agent {
+
+class ConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct PlayerConfig {
+  int unum = 0;
+  int robotType = 0;                                   // 0-4, nao_hetero.rsg types
+  std::string playerClass;                             // keeper, defender, midfielder, attacker ...
+  double beamX = -1.0, beamY = 0.0, beamRotDeg = 0.0;  // own team frame, own goal at -x
+};
+
+struct AgentConfig {
+  std::string sourceFile;
+  double controllerGain = 8.0;  // gamma of v = gamma * (target - angle), 1/s
+  std::map<int, PlayerConfig> players;
+
+  // The player entry for a uniform number; a default player (type 0, beamed apart on the own half) when the
+  // file has none for it.
+  PlayerConfig player(int unum) const;
+};
+
+// Reads and validates an agent configuration file. Throws ConfigError("FILE:LINE: what") on any problem.
+AgentConfig loadAgentConfig(const std::string& path);
+
+}  // namespace roost::agent

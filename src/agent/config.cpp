@@ -1,0 +1,57 @@
+#include "roost/agent/config.hpp"
+
+#include "roost/agent/xml_reader.hpp"
+
+namespace roost::agent {
+
+PlayerConfig AgentConfig::player(int unum) const {
+  if (auto it = players.find(unum); it != players.end()) return it->second;
+  PlayerConfig p;
+  p.unum = unum;
+  p.playerClass = "field";
+  // Spread unknown players over the own half so that they never beam onto the same spot.
+  p.beamX = -2.0 - 1.2 * ((unum - 1) % 11);
+  p.beamY = ((unum % 2) ? 1.0 : -1.0) * (1.0 + 0.8 * ((unum - 1) % 5));
+  return p;
+}
+
+AgentConfig loadAgentConfig(const std::string& path) {
+  XmlReader xml(path);
+  AgentConfig config;
+  config.sourceFile = path;
+  const xmlNode* root = xml.root();
+  if (!isElement(root, "agent")) xml.fail(root, "the root element must be <agent>");
+
+  for (const xmlNode* node = root->children; node; node = node->next) {
+    if (node->type != XML_ELEMENT_NODE) continue;
+    if (isElement(node, "controller")) {
+      config.controllerGain = xml.doubleAttribute(node, "gain", 0.01, 1000.0).value_or(config.controllerGain);
+    } else if (isElement(node, "players")) {
+      for (const xmlNode* p = node->children; p; p = p->next) {
+        if (p->type != XML_ELEMENT_NODE) continue;
+        if (!isElement(p, "player"))
+          xml.fail(p,
+                   "unexpected <" + std::string(reinterpret_cast<const char*>(p->name)) + "> in <players>");
+        PlayerConfig player;
+        xml.requiredAttribute(p, "unum");
+        player.unum = *xml.intAttribute(p, "unum", 1, 11);
+        player.robotType = xml.intAttribute(p, "type", 0, 4).value_or(0);
+        player.playerClass = xml.attribute(p, "class").value_or("field");
+        xml.requiredAttribute(p, "x");
+        player.beamX = *xml.doubleAttribute(p, "x", -15.0, 0.0);
+        player.beamY = xml.doubleAttribute(p, "y", -10.0, 10.0).value_or(0.0);
+        player.beamRotDeg = xml.doubleAttribute(p, "rot", -180.0, 180.0).value_or(0.0);
+        if (config.players.count(player.unum)) {
+          xml.fail(p, "uniform number " + std::to_string(player.unum) + " appears twice");
+        }
+        config.players[player.unum] = player;
+      }
+    } else {
+      xml.fail(node,
+               "unexpected <" + std::string(reinterpret_cast<const char*>(node->name)) + "> in <agent>");
+    }
+  }
+  return config;
+}
+
+}  // namespace roost::agent

@@ -1,0 +1,123 @@
+#include "roost/agent/config.hpp"
+
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+
+namespace roost::agent {
+namespace {
+
+class TempFile {
+ public:
+  explicit TempFile(const std::string& text) {
+    path_ = std::filesystem::temp_directory_path() /
+            ("roost_config_test_" + std::to_string(::getpid()) + "_" + std::to_string(counter_++) + ".xml");
+    std::ofstream(path_) << text;
+  }
+  ~TempFile() { std::filesystem::remove(path_); }
+  std::string path() const { return path_.string(); }
+
+ private:
+  static inline int counter_ = 0;
+  std::filesystem::path path_;
+};
+
+std::string errorOf(const std::string& text) {
+  TempFile file(text);
+  try {
+    loadAgentConfig(file.path());
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(AgentConfig, ShippedConfigurationHasElevenPlayersWithLegalRobotTypes) {
+  const auto config = loadAgentConfig(std::string(ROOST_SOURCE_DIR) + "/conf/agent.xml");
+  ASSERT_EQ(config.players.size(), 11u);
+  EXPECT_EQ(config.player(1).playerClass, "keeper");
+  EXPECT_DOUBLE_EQ(config.player(1).beamX, -14.0);
+  // rcssserver3d's heterogeneous rules: at least 3 types, at most 7 of one type, at most 9 of two types.
+  std::map<int, int> perType;
+  for (const auto& [unum, p] : config.players)
+    ++perType[p.robotType];
+  EXPECT_GE(perType.size(), 3u);
+  std::vector<int> counts;
+  for (const auto& [type, n] : perType)
+    counts.push_back(n);
+  std::sort(counts.rbegin(), counts.rend());
+  EXPECT_LE(counts[0], 7);
+  EXPECT_LE(counts[0] + counts[1], 9);
+}
+
+TEST(AgentConfig, ReadsPlayersAndGain) {
+  TempFile file(R"(<agent><controller gain="5.5"/><players>
+      <player unum="3" type="2" class="defender" x="-9" y="2.5" rot="45"/></players></agent>)");
+  const auto config = loadAgentConfig(file.path());
+  EXPECT_DOUBLE_EQ(config.controllerGain, 5.5);
+  const auto p = config.player(3);
+  EXPECT_EQ(p.robotType, 2);
+  EXPECT_EQ(p.playerClass, "defender");
+  EXPECT_DOUBLE_EQ(p.beamX, -9);
+  EXPECT_DOUBLE_EQ(p.beamY, 2.5);
+  EXPECT_DOUBLE_EQ(p.beamRotDeg, 45);
+}
+
+TEST(AgentConfig, UnlistedPlayersGetDistinctHomePositionsOnTheOwnHalf) {
+  AgentConfig config;
+  std::set<std::pair<double, double>> spots;
+  for (int unum = 1; unum <= 11; ++unum) {
+    const auto p = config.player(unum);
+    EXPECT_LE(p.beamX, 0.0);
+    EXPECT_GE(p.beamX, -15.0);
+    spots.insert({p.beamX, p.beamY});
+  }
+  EXPECT_EQ(spots.size(), 11u);
+}
+
+TEST(AgentConfig, ErrorsNameFileAndLine) {
+  const std::string text = "<agent>\n<players>\n<player unum=\"12\" x=\"-1\"/>\n</players>\n</agent>\n";
+  TempFile file(text);
+  try {
+    loadAgentConfig(file.path());
+    FAIL() << "expected an error";
+  } catch (const ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(file.path() + ":3:"), std::string::npos) << what;
+    EXPECT_NE(what.find("unum"), std::string::npos) << what;
+  }
+}
+
+TEST(AgentConfig, RejectsBadInput) {
+  EXPECT_NE(errorOf("<agent><players><player unum=\"1\"/></players></agent>").find("'x'"), std::string::npos);
+  EXPECT_NE(errorOf("<agent><controller gain=\"nan\"/></agent>").find("finite"), std::string::npos);
+  EXPECT_NE(errorOf("<agent><controller gain=\"3x\"/></agent>").find("finite"), std::string::npos);
+  EXPECT_NE(
+      errorOf("<agent><players><player unum=\"1\" x=\"-1\"/><player unum=\"1\" x=\"-2\"/></players></agent>")
+          .find("twice"),
+      std::string::npos);
+  EXPECT_NE(errorOf("<agent><players><player unum=\"1\" x=\"3\"/></players></agent>").find("outside"),
+            std::string::npos);
+  EXPECT_NE(errorOf("<agent><bogus/></agent>").find("unexpected <bogus>"), std::string::npos);
+  EXPECT_NE(errorOf("<team/>").find("<agent>"), std::string::npos);
+  const std::string malformed = errorOf("<agent>\n<players>\n</agent>");
+  EXPECT_NE(malformed.find("malformed XML"), std::string::npos) << malformed;
+  EXPECT_NE(malformed.find(":3:"), std::string::npos) << malformed;
+}
+
+TEST(AgentConfig, MissingFileIsReported) {
+  try {
+    loadAgentConfig("/nonexistent/agent.xml");
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/agent.xml"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace roost::agent
