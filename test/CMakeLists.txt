@@ -12,7 +12,7 @@ roost_test_suite(skills LIBS roost_skills)
 roost_test_suite(strategy LIBS roost_strategy)
 roost_test_suite(agent LIBS roost_agent)
 roost_test_suite(sim LIBS roost_sim)
-roost_test_suite(server LIBS roost_server)
+roost_test_suite(server LIBS roost_server nlohmann_json::nlohmann_json)
 
 # Integration tests start the real binaries on loopback; they find them through these definitions.
 if(TARGET roost-server AND TARGET roost-agent)
