@@ -1,0 +1,28 @@
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace roost::motion {
+
+// A bad conf/ file: the message reads "FILE:LINE: what" (or "FILE:LINE:COL: what").
+class MotionFileError : public std::runtime_error {
+ public:
+  MotionFileError(std::string file, int line, const std::string& what, int column = 0)
+      : std::runtime_error(file + ":" + std::to_string(line) +
+                           (column > 0 ? ":" + std::to_string(column) : "") + ": " + what),
+        file_(std::move(file)),
+        line_(line),
+        column_(column) {}
+
+  const std::string& file() const { return file_; }
+  int line() const { return line_; }
+  int column() const { return column_; }
+
+ private:
+  std::string file_;
+  int line_;
+  int column_;
+};
+
+}  // namespace roost::motion

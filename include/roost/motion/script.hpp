@@ -1,0 +1,50 @@
+#pragma once
+// Joint-angle scripts (conf/motions/*.mot): the data, the parser and mirroring. The grammar is in
+// docs/motion.md.
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "roost/motion/motion_error.hpp"
+#include "roost/robot/joints.hpp"
+
+namespace roost::motion {
+
+struct ScriptTarget {
+  robot::JointId joint;
+  double angle;     // rad, inside the joint's stops
+  double maxSpeed;  // rad/s; 0 = only the controller's limit
+};
+
+struct ScriptLine {
+  int sourceLine = 0;  // 1-based line in the file
+  std::vector<ScriptTarget> targets;
+  double wait = 0;       // s: the line ends after this long even if its targets are not reached
+  double minTime = 0;    // s: the line lasts at least this long
+  double tolerance = 0;  // rad: a target counts as reached within this
+};
+
+struct MotionScript {
+  std::string name;      // file stem, e.g. "kick_left"
+  std::string source;    // file path or the name given to parseScript
+  std::string mirrorOf;  // set for a file "mirror OTHER": resolved by ScriptLibrary
+  std::vector<ScriptLine> lines;
+
+  // Left and right swapped (robot::mirrorJoint / mirrorSign); a head yaw flips sign.
+  MotionScript mirrored(std::string newName) const;
+};
+
+inline constexpr double kDefaultScriptWait = 2.0;                        // s
+inline constexpr double kDefaultScriptTolerance = robot::degToRad(3.0);  // rad
+inline constexpr double kMaxScriptWait = 60.0;                           // s
+
+// Throws MotionFileError naming `sourceName`, the line and the column of the first problem.
+MotionScript parseScript(std::string_view text, std::string sourceName, std::string name);
+MotionScript loadScriptFile(const std::filesystem::path& path);
+
+// The script in the file syntax (one line per ScriptLine, angles in degrees).
+std::string formatScript(const MotionScript& script);
+
+}  // namespace roost::motion

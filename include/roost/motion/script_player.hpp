@@ -1,0 +1,46 @@
+#pragma once
+// Runs a MotionScript line by line: a line's targets hold until they are all reached (within the line's
+// tolerance, and the line's min time has passed) or the line's wait is over; then the next line starts.
+
+#include <cstdint>
+
+#include "roost/motion/script.hpp"
+#include "roost/robot/joints.hpp"
+
+namespace roost::motion {
+
+struct ScriptFrame {
+  robot::JointArray targets{};    // rad, for the joints in `owned`
+  robot::JointArray speedCaps{};  // rad/s, 0 = none
+  std::uint32_t owned = 0;        // bit i = the script has set joint i
+};
+
+class ScriptPlayer {
+ public:
+  // Starts `script` (copied) at time `now`. Joints the script sets only in later lines hold `angles`
+  // until then. A mirrored start plays the script with left and right swapped.
+  void start(const MotionScript& script, double now, const robot::JointArray& angles, bool mirrored = false);
+  void stop();
+
+  // Advances by the measured angles at time `now` and returns this cycle's targets.
+  const ScriptFrame& step(double now, const robot::JointArray& angles);
+
+  bool running() const { return running_; }
+  bool finished() const { return finished_; }
+  const std::string& scriptName() const { return script_.name; }
+  std::size_t lineIndex() const { return line_; }
+  const ScriptFrame& frame() const { return frame_; }
+
+ private:
+  void enterLine(std::size_t index, double now);
+  bool lineReached(const robot::JointArray& angles) const;
+
+  MotionScript script_;
+  ScriptFrame frame_;
+  std::size_t line_ = 0;
+  double lineStart_ = 0;
+  bool running_ = false;
+  bool finished_ = false;
+};
+
+}  // namespace roost::motion
