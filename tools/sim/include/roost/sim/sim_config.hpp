@@ -1,0 +1,16 @@
+#pragma once
+
+#include <cstdint>
+
+namespace roost::sim {
+
+struct SimConfig {
+  std::uint64_t seed = 1;
+  double startTime = 0;   // (time (now ...)) of cycle 0
+  bool beamNoise = true;  // uniform +-0.05 m, +-10 deg on every beam, as rcssserver3d
+  bool visionNoise = true;
+  int visionInterval = 3;          // See every this many cycles; 0 turns vision off
+  bool groundTruthVision = false;  // mypos, myorien, ballpos in See (off in competition)
+};
+
+}  // namespace roost::sim

@@ -1,0 +1,114 @@
+#pragma once
+// The in-process soccer simulation: an ODE world with rcssserver3d's physics, the field, the ball and any
+// number of Nao built from the robot model. No sockets: roost-server is a thin TCP front over this class,
+// the trainer and the tests drive it directly.
+//
+// One step() is one 20 ms cycle: the stored joint velocities are applied, then exactly one dWorldStep.
+// Same seed and same calls in the same order give bit-identical states.
+//
+// Not thread-safe: one thread drives one Simulation (several Simulations in several threads are fine).
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "roost/protocol/action.hpp"
+#include "roost/protocol/perception.hpp"
+#include "roost/robot/body.hpp"
+#include "roost/robot/joints.hpp"
+#include "roost/sim/game_status.hpp"
+#include "roost/sim/sim_config.hpp"
+
+namespace roost::sim {
+
+using AgentId = std::uint32_t;
+
+// Where an agent is, in field coordinates (metres; quaternion w, x, y, z of the torso).
+struct AgentTruth {
+  AgentId id = 0;
+  int robotType = 0;
+  int unum = 0;  // 0 until setTeam
+  protocol::Side side = protocol::Side::kUnknown;
+  std::string team;
+  Eigen::Vector3d torsoPosition = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond torsoOrientation = Eigen::Quaterniond::Identity();
+};
+
+class Simulation {
+ public:
+  explicit Simulation(SimConfig config = {});
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  const SimConfig& config() const;
+
+  // --- agents -----------------------------------------------------------------------------------------
+  // A new Nao of type 0-4 (std::invalid_argument otherwise), standing at a spawn point of its own off the
+  // pitch until it beams. Ids are never reused.
+  AgentId addAgent(int robotType = 0);
+  void removeAgent(AgentId id);
+  bool hasAgent(AgentId id) const;
+  std::vector<AgentId> agents() const;  // in the order they were added
+
+  // Team membership, as (init (unum N)(teamname T)) gives it; the side is decided by the caller (the
+  // first team to connect plays left). The next perceive() carries unum and side in GS, once.
+  void setTeam(AgentId id, int unum, protocol::Side side, const std::string& teamName);
+
+  // (beam X Y ROT) in the team's own frame: mirrored for the right team, X clamped to [-15, 0], Y to
+  // [-10, 10], then uniform noise (when SimConfig::beamNoise). The torso goes to z 0.4, upright, facing
+  // ROT degrees (0 = towards the opponent goal); the joint angles are kept and all velocities reset.
+  // Returns false (and does nothing) when the play mode does not allow beaming or the agent has no side.
+  bool beam(AgentId id, double x, double y, double rotDeg);
+
+  // Trainer move in field coordinates: no rules, no clamping, no noise. yawDeg is the direction the robot
+  // faces (0 = +x). The joint angles are kept and all velocities reset.
+  void place(AgentId id, const Eigen::Vector3d& torsoPosition, double yawDeg);
+
+  // Teleport the limbs to the given joint angles (radians, clamped to the limits) around the current
+  // torso pose, with zero velocities. For tests and the trainer; agents cannot do this.
+  void setPosture(AgentId id, const robot::JointArray& angles);
+
+  // Hinge target velocities (rad/s), kept until changed, clamped to each joint's maximum speed; entries
+  // that are empty, not finite, or joints the type lacks are ignored.
+  void setJointVelocities(AgentId id, const protocol::Action& action);
+  void setJointVelocity(AgentId id, robot::JointId joint, double velocity);
+
+  // --- time -------------------------------------------------------------------------------------------
+  // One 20 ms cycle.
+  void step();
+  std::uint64_t cycle() const;
+  double time() const;  // startTime + cycle * 0.02
+
+  // --- perception -------------------------------------------------------------------------------------
+  // What the agent's perceptors report after the last step: time, GS, GYR, ACC, HJ, FRP, and See on every
+  // visionInterval-th cycle. GS carries unum and side the first time after setTeam.
+  protocol::Perception perceive(AgentId id);
+
+  // --- ground truth (for the game log, the referee, tests) --------------------------------------------
+  AgentTruth truth(AgentId id) const;
+  Eigen::Isometry3d partPose(AgentId id, robot::BodyPartId part) const;  // field coordinates
+  robot::JointArray jointAngles(AgentId id) const;                       // radians
+  Eigen::Vector3d torsoLinearVelocity(AgentId id) const;
+  Eigen::Vector3d ballPosition() const;
+  Eigen::Vector3d ballVelocity() const;
+  void setBall(const Eigen::Vector3d& position, const Eigen::Vector3d& velocity = Eigen::Vector3d::Zero());
+
+  // --- game state -------------------------------------------------------------------------------------
+  GameStatus& game();
+  const GameStatus& game() const;
+
+  // --- for benchmarks ---------------------------------------------------------------------------------
+  // Only collision detection and dWorldStep on the same world: no motors, drag, perception or bookkeeping.
+  void stepPhysicsOnly();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace roost::sim

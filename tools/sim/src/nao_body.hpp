@@ -1,0 +1,69 @@
+#pragma once
+// One Nao in the ODE world: a body per part of the robot model, colliders in a space of its own (inner
+// collisions off, as rcssserver3d's agent space), a hinge with motor and stops per joint.
+
+#include <array>
+#include <optional>
+
+#include <ode/ode.h>
+#include <Eigen/Geometry>
+
+#include "geom_tag.hpp"
+#include "roost/robot/body.hpp"
+#include "roost/robot/joints.hpp"
+
+namespace roost::sim {
+
+// Force on one foot summed over its contacts in the last step (world frame) and the force-weighted
+// contact point, as rcssserver3d's ForceResistancePerceptor sums them.
+struct FootLoad {
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();
+  Eigen::Vector3d weightedPoint = Eigen::Vector3d::Zero();
+  double weight = 0;
+};
+
+class NaoBody {
+ public:
+  NaoBody(dWorldID world, dSpaceID parentSpace, const robot::BodyModel& model,
+          const Eigen::Isometry3d& torsoPose);
+  ~NaoBody();
+  NaoBody(const NaoBody&) = delete;
+  NaoBody& operator=(const NaoBody&) = delete;
+
+  const robot::BodyModel& model() const { return *model_; }
+  dBodyID body(robot::BodyPartId id) const { return bodies_[robot::index(id)]; }
+  dSpaceID space() const { return space_; }
+
+  Eigen::Isometry3d pose(robot::BodyPartId id) const;
+  Eigen::Vector3d linearVelocity(robot::BodyPartId id) const;
+  Eigen::Vector3d angularVelocity(robot::BodyPartId id) const;
+  double angle(robot::JointId id) const;  // radians; 0 for a joint the type lacks
+
+  // Moves the robot rigidly so that the torso has the given pose; velocities are reset.
+  void placeTorso(const Eigen::Isometry3d& torsoPose);
+  // Puts every part where forward kinematics puts it for these angles, around the current torso pose.
+  void setPosture(const robot::JointArray& angles);
+
+  // Sets each hinge motor to its target velocity (clamped before), or to 0 where the joint is at or past
+  // the limit it would move further into.
+  void applyMotors(const robot::JointArray& velocities);
+  void applyDrag();
+
+  std::array<FootLoad, 2>& footLoads() { return footLoads_; }
+  const std::array<FootLoad, 2>& footLoads() const { return footLoads_; }
+
+ private:
+  const robot::BodyModel* model_;
+  dSpaceID space_;
+  std::array<dBodyID, robot::kBodyPartCount> bodies_{};
+  std::array<dGeomID, robot::kBodyPartCount> geoms_{};
+  std::array<GeomTag, robot::kBodyPartCount> tags_{};
+  std::array<dJointID, robot::kMaxJointCount> joints_{};
+  std::array<FootLoad, 2> footLoads_{};
+};
+
+// Conversions between ODE and Eigen.
+Eigen::Isometry3d bodyPose(dBodyID body);
+void setBodyPose(dBodyID body, const Eigen::Isometry3d& pose);
+
+}  // namespace roost::sim
