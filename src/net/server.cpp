@@ -74,6 +74,7 @@ const PollEvents& Server::poll(std::chrono::milliseconds timeout) {
           static_cast<int>(std::chrono::ceil<std::chrono::milliseconds>(acceptPausedUntil_ - now).count());
       waitMs = waitMs < 0 ? pauseMs : std::min(waitMs, pauseMs);
     }
+    if (listeners_.empty() && conns_.empty() && waitMs < 0) break;  // nothing to wait for, ever
     pollRound(waitMs);
     for (ClosedConnection& c : pendingClosed_)
       events_.closed.push_back(std::move(c));
@@ -96,6 +97,7 @@ void Server::pollRound(int timeoutMs) {
     fds.push_back({c->socket.fd(), static_cast<short>(POLLIN | (c->pending() > 0 ? POLLOUT : 0)), 0});
     ids.push_back(id);
   }
+  if (fds.empty() && timeoutMs < 0) return;  // nothing could ever wake us
   const int rc = ::poll(fds.data(), fds.size(), timeoutMs);
   if (rc < 0 && errno != EINTR) events_.errors.push_back("poll failed: " + detail::errnoText(errno));
   if (rc > 0) {

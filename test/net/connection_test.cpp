@@ -78,6 +78,27 @@ TEST(Listener, AcceptTimesOutWhenNobodyConnects) {
   EXPECT_EQ(c.status(), Status::kTimeout);
 }
 
+TEST(Listener, Ipv6LoopbackWorksWhereTheHostHasIt) {
+  auto listener = Listener::open("::1", 0);
+  if (!listener) GTEST_SKIP() << "no IPv6 loopback here: " << listener.error();
+  EXPECT_EQ(listener->name(), "[::1]:" + std::to_string(listener->port()));
+  auto client = Connection::connect("::1", listener->port(), kPatience);
+  ASSERT_TRUE(client) << client.error();
+  auto server = listener->accept(kPatience);
+  ASSERT_TRUE(server) << server.error();
+  ASSERT_TRUE(client->sendFrame("(syn)"));
+  Received r = server->receiveFrame(kPatience);
+  ASSERT_TRUE(r) << r.reason;
+  EXPECT_EQ(r.payload, "(syn)");
+}
+
+TEST(Connection, DefaultConstructedIsClosed) {
+  Connection c;
+  EXPECT_FALSE(c.isOpen());
+  EXPECT_EQ(c.receiveFrame(0ms).status, Status::kClosed);
+  EXPECT_EQ(c.sendFrame("(syn)").status, Status::kClosed);
+}
+
 TEST(Connection, FramesRoundTripBothWays) {
   Pair p = connectPair();
   ASSERT_TRUE(p.client.sendFrame("(scene rsg/agent/nao/nao.rsg)"));

@@ -100,6 +100,13 @@ TEST_F(Fixture, PollWithZeroTimeoutReturnsAtOnceWithNothing) {
   EXPECT_TRUE(server.poll(0ms).empty());
 }
 
+TEST(Server, WithNothingToServePollReturnsInsteadOfHanging) {
+  Server server;
+  EXPECT_TRUE(server.poll(kNoTimeout).empty());
+  EXPECT_FALSE(server.send(1, "(x)"));
+  EXPECT_FALSE(server.close(1, "no such connection"));
+}
+
 TEST_F(Fixture, IdsAreStableAndNeverReused) {
   start();
   auto [a, idA] = join();

@@ -43,6 +43,8 @@ class Connection {
   static Result<Connection> connect(const std::string& host, std::uint16_t port,
                                     std::chrono::milliseconds timeout,
                                     std::size_t maxFrameSize = kDefaultMaxFrameSize);
+  // Not connected: every call fails with kClosed (a placeholder until connect() succeeds).
+  Connection() = default;
   // Adopts a connected socket (e.g. from Listener::acceptSocket).
   explicit Connection(Socket socket, std::size_t maxFrameSize = kDefaultMaxFrameSize);
 
