@@ -1,0 +1,42 @@
+#pragma once
+// Compiled predicate expressions: registered predicate names combined with and/or/not and parentheses
+// (also written &&, ||, !), plus the constants true and false.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "roost/behavior/registry.hpp"
+
+namespace roost::behavior::detail {
+
+class Expression {
+ public:
+  bool empty() const { return ops_.empty(); }
+  const std::string& text() const { return text_; }
+  // An empty expression is true.
+  bool eval(const Context& context, const Goal& goal) const {
+    return ops_.empty() || evalAt(static_cast<int>(ops_.size()) - 1, context, goal);
+  }
+
+  // Parses `text`; on error returns nullopt and sets `error` ("unknown predicate 'x' at column 5 ...").
+  static std::optional<Expression> parse(std::string_view text, const Registry& registry, std::string& error);
+
+  inline static constexpr int kMaxNesting = 32;
+
+ private:
+  struct Op {
+    enum class Kind : std::uint8_t { Predicate, Not, And, Or, True, False } kind;
+    const PredicateInfo* predicate = nullptr;
+    int a = -1, b = -1;
+  };
+  bool evalAt(int index, const Context& context, const Goal& goal) const;
+
+  friend class ExpressionParser;
+  std::string text_;
+  std::vector<Op> ops_;  // post-order: the root is the last op
+};
+
+}  // namespace roost::behavior::detail
