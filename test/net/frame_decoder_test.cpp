@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <random>
 #include <string>
 #include <vector>
 
@@ -159,6 +160,52 @@ TEST(FrameDecoder, DescribesWhatAnInterruptedFrameLeftBehind) {
   EXPECT_EQ(d.partialDescription(), "after 2 of 4 header bytes");
   ASSERT_TRUE(d.feed(rawHeader(300).substr(2) + std::string(10, 'x')));
   EXPECT_EQ(d.partialDescription(), "after 10 of 300 payload bytes");
+}
+
+TEST(FrameDecoder, RandomFramesInRandomPieces) {
+  std::mt19937 rng(20261213);
+  for (int round = 0; round < 200; ++round) {
+    std::vector<std::string> sent;
+    std::string stream;
+    const int count = std::uniform_int_distribution<int>(1, 20)(rng);
+    for (int i = 0; i < count; ++i) {
+      std::string payload(std::uniform_int_distribution<std::size_t>(0, 3000)(rng), '\0');
+      for (char& c : payload)
+        c = static_cast<char>(std::uniform_int_distribution<int>(0, 255)(rng));
+      appendFrame(stream, payload);
+      sent.push_back(std::move(payload));
+    }
+    FrameDecoder d;
+    std::vector<std::string> got;
+    for (std::size_t off = 0; off < stream.size();) {
+      const std::size_t n = std::uniform_int_distribution<std::size_t>(1, 700)(rng);
+      ASSERT_TRUE(d.feed(std::string_view(stream).substr(off, n)));
+      for (auto& f : drain(d))
+        got.push_back(std::move(f));
+      off += n;
+    }
+    EXPECT_EQ(got, sent) << "round " << round;
+    EXPECT_TRUE(d.atFrameBoundary());
+  }
+}
+
+TEST(FrameDecoder, RandomBytesNeverOverrunTheLimit) {
+  std::mt19937 rng(7);
+  for (int round = 0; round < 500; ++round) {
+    std::string junk(std::uniform_int_distribution<std::size_t>(0, 200)(rng), '\0');
+    for (char& c : junk)
+      c = static_cast<char>(std::uniform_int_distribution<int>(0, 255)(rng));
+    FrameDecoder d(64);
+    const bool intact = d.feed(junk);
+    EXPECT_EQ(intact, !d.failed());
+    std::size_t total = 0;
+    while (auto f = d.pop()) {
+      EXPECT_LE(f->size(), 64u);
+      total += f->size() + kFrameHeaderSize;
+    }
+    EXPECT_LE(total, junk.size());
+    EXPECT_LE(d.partialCapacity(), 64u << 10);
+  }
 }
 
 TEST(FrameDecoder, ResetClearsEverything) {

@@ -349,6 +349,33 @@ TEST_F(Fixture, TwoListenersAreServedByOnePoll) {
   EXPECT_EQ(server.listenerOf(agentId), 0u);
 }
 
+TEST_F(Fixture, TwentyTwoAgentsInLockStep) {
+  start();
+  std::vector<std::pair<Connection, ConnectionId>> agents;
+  for (int i = 0; i < 22; ++i)
+    agents.push_back(join());
+  for (int cycle = 0; cycle < 100; ++cycle) {
+    for (auto& [c, id] : agents)
+      ASSERT_TRUE(c.sendFrame("(syn)"));
+    std::size_t frames = 0;
+    pollUntil(server, log, [&] {
+      frames = 0;
+      for (auto& [c, id] : agents)
+        frames += log.frames[id].size();
+      return frames == 22u * static_cast<std::size_t>(cycle + 1);
+    });
+    const std::string perception = "(time (now " + std::to_string(cycle) + "))";
+    for (auto& [c, id] : agents)
+      ASSERT_TRUE(server.send(id, perception));
+    for (auto& [c, id] : agents) {
+      Received r = c.receiveFrame(kPatience);
+      ASSERT_TRUE(r) << r.reason;
+      EXPECT_EQ(r.payload, perception);
+    }
+  }
+  EXPECT_TRUE(log.closed.empty());
+}
+
 TEST_F(Fixture, ManyRogueClientsAtOnce) {
   start();
   auto [agent, agentId] = join();
