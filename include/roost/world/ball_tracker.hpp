@@ -1,0 +1,53 @@
+#pragma once
+// Ball tracking: a linear Kalman filter over position and velocity on the field plane (team's own frame) with
+// rolling drag: between observations the velocity decays as exp(-drag t), so a ball rolling at v0 stops
+// after v0 / drag metres. Process noise is white acceleration; a kick shows as an innovation far outside the
+// gate, after which the velocity uncertainty is reopened instead of the measurement being dropped.
+
+#include <Eigen/Core>
+
+namespace roost::world {
+
+class BallTracker {
+ public:
+  struct Params {
+    // ODE linear drag 0.01 on a 0.026 kg ball gives 0.385 /s; rolling resistance in the contacts adds to it.
+    // To be fitted against roost-server / rcssserver3d logs.
+    double drag = 0.385;                // 1/s
+    double accelerationNoise = 0.6;     // m/s^2 (white, continuous)
+    double gate = 13.8;                 // chi-square 2 dof
+    int gateMissesBeforeReset = 2;      // consecutive gated-out sightings that mean the ball was kicked
+    double initialVelocitySigma = 2.0;  // m/s
+    double maxSpeed = 20;               // m/s: estimates are clamped to it
+  };
+
+  BallTracker() : BallTracker(Params{}) {}
+  explicit BallTracker(Params params) : params_(params) {}
+
+  void reset(const Eigen::Vector2d& position, const Eigen::Matrix2d& positionCovariance);
+  void predict(double dt);
+  // A position measurement in the field frame. Returns false if it was gated out.
+  bool update(const Eigen::Vector2d& position, const Eigen::Matrix2d& covariance);
+  // Negative information: the ball should have been in view but was not seen.
+  void inflatePosition(double variance);
+  void forget() { known_ = false; }
+
+  bool known() const { return known_; }
+  Eigen::Vector2d position() const { return x_.head<2>(); }
+  Eigen::Vector2d velocity() const { return x_.tail<2>(); }
+  const Eigen::Vector4d& state() const { return x_; }
+  const Eigen::Matrix4d& covariance() const { return p_; }
+  Eigen::Matrix2d positionCovariance() const { return p_.topLeftCorner<2, 2>(); }
+  // Where the ball will stop if nothing touches it.
+  Eigen::Vector2d restingPosition() const;
+  const Params& params() const { return params_; }
+
+ private:
+  Params params_;
+  Eigen::Vector4d x_ = Eigen::Vector4d::Zero();
+  Eigen::Matrix4d p_ = Eigen::Matrix4d::Identity() * 100;
+  bool known_ = false;
+  int gateMisses_ = 0;
+};
+
+}  // namespace roost::world

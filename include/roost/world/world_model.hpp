@@ -1,0 +1,129 @@
+#pragma once
+// The world model: the only reader of protocol::Perception. Each cycle the agent calls
+//   world.addOdometry(motionOdometry);   // optional, whenever the motion layer has some
+//   auto report = world.update(perception);
+//   ... behaviors read world ...
+//   if (sending a beam) world.notifyBeam(x, y, rotDeg);
+//   if (time to talk) action.say = world.sayMessage();
+// update() never throws: a value that is malformed or physically impossible is skipped and described in
+// report.rejected (perceptor, value, allowed range), and the filters stay untouched by it.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "roost/protocol/perception.hpp"
+#include "roost/world/ball_tracker.hpp"
+#include "roost/world/body_state.hpp"
+#include "roost/world/field.hpp"
+#include "roost/world/naive_localizer.hpp"
+#include "roost/world/odometry.hpp"
+#include "roost/world/perception_check.hpp"
+#include "roost/world/player_tracker.hpp"
+#include "roost/world/self_localizer.hpp"
+#include "roost/world/sightings.hpp"
+#include "roost/world/team_message.hpp"
+
+namespace roost::world {
+
+struct WorldModelConfig {
+  std::string teamName;  // our team; learned from (hear TEAM T self ...) when left empty
+  int unum = 0;          // taken from GS when 0
+  protocol::Side side = protocol::Side::kUnknown;  // taken from GS
+  BodyState::Params body;
+  SelfLocalizer::Params localizer;
+  BallTracker::Params ball;
+  PlayerTracker::Params players;
+  PerceptionLimits limits;
+  double cycle = 0.02;                 // s, assumed when a message has no time
+  double torsoHeight = 0.385;          // m, standing; for heights of seen things above the ground
+  double heardBallWhenOwnOlder = 1.0;  // s: a teammate's ball is fused only when ours is older than this
+  double fallenHeadHeight = 0.25;      // m: a seen head below this belongs to a fallen player
+};
+
+struct UpdateReport {
+  std::vector<std::string> rejected;  // one line per skipped value
+  bool vision = false;                // this message carried a See
+  SelfLocalizer::VisionResult localization;
+};
+
+class WorldModel {
+ public:
+  WorldModel() : WorldModel(WorldModelConfig{}) {}
+  explicit WorldModel(WorldModelConfig config);
+
+  const UpdateReport& update(const protocol::Perception& perception);
+  // The motion layer's odometry since the previous update(); several reports in one cycle add up.
+  void addOdometry(const Odometry& odometry);
+  // The agent sent (beam X Y ROT): own-frame metres and degrees. The server adds +-0.05 m, +-10 deg.
+  void notifyBeam(double x, double y, double rotDeg);
+  // Our position and ball for (say ...).
+  std::string sayMessage() const;
+
+  // Time and game.
+  double time() const { return time_; }  // server time, s
+  std::optional<double> gameTime() const { return gameTime_; }
+  std::optional<protocol::PlayMode> playMode() const { return playMode_; }
+  protocol::Side side() const { return field_.side(); }
+  int unum() const { return unum_; }
+  const std::string& teamName() const { return teamName_; }
+  const Field& field() const { return field_; }
+
+  // Own body.
+  const BodyState& body() const { return body_; }
+  bool fallen() const { return body_.fall().fallen(); }
+
+  // Self.
+  const SelfLocalizer& self() const { return localizer_; }
+  const Pose2& pose() const { return localizer_.pose(); }
+  const NaiveLocalizer& naive() const { return naive_; }
+
+  // Ball: the filter in the field frame, and the latest direct sighting in the egocentric frame.
+  const BallTracker& ball() const { return ball_; }
+  std::optional<double> ballLastSeen() const { return ballLastSeen_; }
+  const std::optional<Eigen::Vector3d>& ballSeenEgo() const { return ballSeenEgo_; }
+  Eigen::Vector2d ballRelative() const { return pose().toLocal(ball_.position()); }
+
+  const PlayerTracker& players() const { return players_; }
+  const UpdateReport& lastReport() const { return report_; }
+  const WorldModelConfig& config() const { return config_; }
+
+ private:
+  void reject(std::string line) { report_.rejected.push_back(std::move(line)); }
+  double advanceTime(const protocol::Perception& p);
+  void readGameState(const protocol::GameState& gs);
+  void readBody(const protocol::Perception& p, double dt);
+  void predict(double dt);
+  void readVision(const protocol::Vision& vision);
+  void readBall(const protocol::Vision& vision);
+  void readPlayers(const protocol::Vision& vision);
+  void readHear(const protocol::HeardMessage& heard);
+  // Field position and covariance of an egocentric ground vector, including the pose's own uncertainty.
+  Eigen::Matrix2d fieldCovariance(const Eigen::Vector2d& local) const;
+
+  WorldModelConfig config_;
+  std::string teamName_;
+  int unum_ = 0;
+  Field field_;
+  BodyState body_;
+  SelfLocalizer localizer_;
+  NaiveLocalizer naive_;
+  BallTracker ball_;
+  PlayerTracker players_;
+
+  double time_ = 0;
+  bool haveTime_ = false;
+  std::optional<double> gameTime_;
+  std::optional<protocol::PlayMode> playMode_;
+  std::optional<double> ballLastSeen_;
+  std::optional<Eigen::Vector3d> ballSeenEgo_;
+  std::optional<Odometry> odometry_;
+
+  UpdateReport report_;
+  std::vector<LandmarkSighting> landmarks_;  // reused every frame
+  std::vector<LineSighting> lines_;
+};
+
+}  // namespace roost::world
