@@ -9,8 +9,7 @@ namespace roost::motion {
 class MotionFileError : public std::runtime_error {
  public:
   MotionFileError(std::string file, int line, const std::string& what, int column = 0)
-      : std::runtime_error(file + ":" + std::to_string(line) +
-                           (column > 0 ? ":" + std::to_string(column) : "") + ": " + what),
+      : std::runtime_error(format(file, line, what, column)),
         file_(std::move(file)),
         line_(line),
         column_(column) {}
@@ -20,6 +19,8 @@ class MotionFileError : public std::runtime_error {
   int column() const { return column_; }
 
  private:
+  static std::string format(const std::string& file, int line, const std::string& what, int column);
+
   std::string file_;
   int line_;
   int column_;
