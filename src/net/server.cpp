@@ -60,9 +60,7 @@ const PollEvents& Server::poll(std::chrono::milliseconds timeout) {
   events_.clear();
   const detail::Deadline deadline(timeout);
   for (;;) {
-    for (ClosedConnection& c : pendingClosed_)
-      events_.closed.push_back(std::move(c));
-    pendingClosed_.clear();
+    takePendingClosed();
     if (!events_.empty()) break;
     int waitMs = deadline.remainingMs();
     if (options_.idleTimeout.count() > 0 && !conns_.empty()) {
@@ -75,13 +73,18 @@ const PollEvents& Server::poll(std::chrono::milliseconds timeout) {
       waitMs = waitMs < 0 ? pauseMs : std::min(waitMs, pauseMs);
     }
     if (listeners_.empty() && conns_.empty() && waitMs < 0) break;  // nothing to wait for, ever
+    interrupted_ = false;
     pollRound(waitMs);
-    for (ClosedConnection& c : pendingClosed_)
-      events_.closed.push_back(std::move(c));
-    pendingClosed_.clear();
-    if (!events_.empty() || deadline.passed()) break;
+    takePendingClosed();
+    if (!events_.empty() || deadline.passed() || interrupted_) break;
   }
   return events_;
+}
+
+void Server::takePendingClosed() {
+  for (ClosedConnection& c : pendingClosed_)
+    events_.closed.push_back(std::move(c));
+  pendingClosed_.clear();
 }
 
 void Server::pollRound(int timeoutMs) {
@@ -99,7 +102,13 @@ void Server::pollRound(int timeoutMs) {
   }
   if (fds.empty() && timeoutMs < 0) return;  // nothing could ever wake us
   const int rc = ::poll(fds.data(), fds.size(), timeoutMs);
-  if (rc < 0 && errno != EINTR) events_.errors.push_back("poll failed: " + detail::errnoText(errno));
+  if (rc < 0) {
+    if (errno == EINTR) {
+      interrupted_ = true;
+    } else {
+      events_.errors.push_back("poll failed: " + detail::errnoText(errno));
+    }
+  }
   if (rc > 0) {
     for (ListenerId l = 0; l < listeners_.size(); ++l) {
       if (fds[l].revents & POLLIN) acceptFrom(l);

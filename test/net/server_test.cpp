@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 #include <netinet/in.h>
+#include <pthread.h>
+#include <signal.h>
 #include <sys/socket.h>
 
 #include <atomic>
@@ -105,6 +107,27 @@ TEST(Server, WithNothingToServePollReturnsInsteadOfHanging) {
   EXPECT_TRUE(server.poll(kNoTimeout).empty());
   EXPECT_FALSE(server.send(1, "(x)"));
   EXPECT_FALSE(server.close(1, "no such connection"));
+}
+
+TEST_F(Fixture, ASignalEndsAnUnboundedPollSoTheLoopCanSeeItsFlag) {
+  start();
+  struct sigaction action {};
+  action.sa_handler = [](int) {};
+  struct sigaction previous {};
+  ASSERT_EQ(::sigaction(SIGUSR1, &action, &previous), 0);
+  std::atomic<bool> returned{false};
+  const pthread_t self = ::pthread_self();
+  std::thread signaller([&] {
+    while (!returned) {
+      ::pthread_kill(self, SIGUSR1);
+      std::this_thread::sleep_for(10ms);
+    }
+  });
+  const bool empty = server.poll(kNoTimeout).empty();
+  returned = true;
+  signaller.join();
+  ::sigaction(SIGUSR1, &previous, nullptr);
+  EXPECT_TRUE(empty);
 }
 
 TEST_F(Fixture, IdsAreStableAndNeverReused) {

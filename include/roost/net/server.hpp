@@ -85,8 +85,10 @@ class Server {
   std::uint16_t port(ListenerId listener = 0) const;
 
   // Accepts, reads, writes and decodes on every socket; returns as soon as there is at least one event, or
-  // after `timeout` with none (0: just what is ready now; kNoTimeout: until something happens). The
-  // returned events stay valid until the next call to poll().
+  // after `timeout` with none (0: just what is ready now; kNoTimeout: until something happens), or early
+  // with none when a signal interrupts the wait (so a SIGTERM flag is seen at once). The returned events
+  // stay valid until the next call to poll(); send() and close() may be called while iterating them. A
+  // connection's frames come before its closure, so handle `frames`, then `closed`.
   const PollEvents& poll(std::chrono::milliseconds timeout);
 
   // Queues one frame for `id`; writes what the socket takes at once, the rest during poll(). Returns
@@ -120,6 +122,7 @@ class Server {
   bool flushConn(Conn& conn);  // false: the connection failed and was closed
   void closeConn(ConnectionId id, std::string reason);
   void pollRound(int timeoutMs);
+  void takePendingClosed();
 
   ServerOptions options_;
   std::vector<Listener> listeners_;
@@ -129,6 +132,7 @@ class Server {
   std::vector<ClosedConnection> pendingClosed_;
   std::chrono::steady_clock::time_point acceptPausedUntil_{};
   std::string readBuffer_;
+  bool interrupted_ = false;
 };
 
 }  // namespace roost::net
