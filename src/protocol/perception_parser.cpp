@@ -330,6 +330,7 @@ class Reader {
         warn(issueAt(c, "See P: unknown body part " + quoted(h) + " skipped"));
       }
     }
+    if (pl.team.empty()) return issueAt(obj, "See P: missing (team NAME)");
     if (!hasId) return issueAt(obj, "See P: missing (id N)");
     v.players.push_back(std::move(pl));
     return {};

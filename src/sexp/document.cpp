@@ -84,21 +84,14 @@ bool Document::parse(std::string_view text) {
   const auto* p = begin;
   const std::size_t maxDepth = limits_.maxDepth;
 
+  // The open list's state lives in registers: its node, its child count, and the slot (its firstChild or
+  // its last child's next) that the next child's index goes into. Outer lists wait on the stack.
   nodes[0] = Node{0, 0, 0, 0, Kind::kList};
   std::uint32_t count = 1;
+  std::uint32_t list = 0;
+  std::uint32_t children = 0;
+  std::uint32_t* slot = &nodes[0].firstChild;
   std::size_t depth = 0;
-  Frame* frame = stack;
-  *frame = Frame{0, 0};
-
-  auto link = [&](std::uint32_t idx) {
-    if (frame->last) {
-      nodes[frame->last].next = idx;
-    } else {
-      nodes[frame->list].firstChild = idx;
-    }
-    frame->last = idx;
-    ++nodes[frame->list].length;
-  };
 
   while (p < end) {
     const unsigned char c = *p;
@@ -107,48 +100,63 @@ bool Document::parse(std::string_view text) {
         ++p;
         break;
       case kOpen: {
-        if (depth == maxDepth) {
-          return fail(p - begin, "lists nested deeper than " + std::to_string(maxDepth));
-        }
+        if (depth == maxDepth) return fail(p - begin, "lists nested deeper than " + std::to_string(maxDepth));
         const std::uint32_t idx = count++;
-        nodes[idx] = Node{static_cast<std::uint32_t>(p - begin), 0, 0, 0, Kind::kList};
-        link(idx);
-        ++depth;
-        ++frame;
-        *frame = Frame{idx, 0};
+        Node& n = nodes[idx];
+        n.offset = static_cast<std::uint32_t>(p - begin);
+        n.kind = Kind::kList;
+        *slot = idx;
+        stack[depth++] = Frame{list, children + 1, &n.next};
+        list = idx;
+        children = 0;
+        slot = &n.firstChild;
         ++p;
         break;
       }
-      case kClose:
+      case kClose: {
         if (depth == 0) return fail(p - begin, "unexpected ')' without a matching '('");
-        --depth;
-        --frame;
+        *slot = 0;
+        nodes[list].length = children;
+        const Frame& f = stack[--depth];
+        list = f.list;
+        children = f.children;
+        slot = f.slot;
         ++p;
         break;
+      }
       case kAtomByte: {
         const auto* start = p++;
         while (p < end && kClasses[*p] >= kQuote)
           ++p;
         const std::uint32_t idx = count++;
-        nodes[idx] = Node{static_cast<std::uint32_t>(start - begin), static_cast<std::uint32_t>(p - start), 0,
-                          0, Kind::kAtom};
-        link(idx);
+        Node& n = nodes[idx];
+        n.offset = static_cast<std::uint32_t>(start - begin);
+        n.length = static_cast<std::uint32_t>(p - start);
+        n.kind = Kind::kAtom;
+        *slot = idx;
+        slot = &n.next;
+        ++children;
         break;
       }
       case kQuote: {
         const auto* start = p++;
         while (p < end && *p != '"') {
-          if (*p == '\\' && p + 1 < end)
+          if (*p == '\\' && p + 1 < end) {
             ++p;
-          else if (*p == 0)
+          } else if (*p == 0) {
             return fail(p - begin, "NUL byte inside a quoted string");
+          }
           ++p;
         }
         if (p >= end) return fail(start - begin, "unterminated quoted string");
         const std::uint32_t idx = count++;
-        nodes[idx] = Node{static_cast<std::uint32_t>(start - begin),
-                          static_cast<std::uint32_t>(p - start - 1), 0, 0, Kind::kString};
-        link(idx);
+        Node& n = nodes[idx];
+        n.offset = static_cast<std::uint32_t>(start - begin);
+        n.length = static_cast<std::uint32_t>(p - start - 1);
+        n.kind = Kind::kString;
+        *slot = idx;
+        slot = &n.next;
+        ++children;
         ++p;
         break;
       }
@@ -158,8 +166,10 @@ bool Document::parse(std::string_view text) {
   }
   if (depth != 0) {
     return fail(text.size(), "end of input inside the list opened at byte " +
-                                 std::to_string(nodes[frame->list].offset) + " (missing ')')");
+                                 std::to_string(nodes[list].offset) + " (missing ')')");
   }
+  *slot = 0;
+  nodes[0].length = children;
   count_ = count;
   if (nodes[0].length == 0 && !limits_.allowEmpty) return fail(text.size(), "empty message (no expression)");
   return true;

@@ -133,9 +133,10 @@ class Document {
     std::uint32_t next;        // 0: none
     Kind kind;
   };
-  struct Frame {
+  struct Frame {  // an enclosing list while a nested one is parsed
     std::uint32_t list;
-    std::uint32_t last;
+    std::uint32_t children;
+    std::uint32_t* slot;
   };
 
   bool fail(std::size_t offset, std::string message);
