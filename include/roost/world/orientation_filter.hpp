@@ -16,7 +16,7 @@ namespace roost::world {
 class OrientationFilter {
  public:
   struct Params {
-    double gain = 2.0;          // accelerometer correction, 1/s (time constant about 0.5 s)
+    double gain = 1.0;          // accelerometer correction, 1/s (time constant about 1 s)
     double initGain = 20.0;     // while converging from a reset
     double trustBand = 0.2;     // use the accelerometer only while | |a| - g | < band * g
     double initDuration = 0.3;  // seconds of initGain after a reset
