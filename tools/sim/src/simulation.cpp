@@ -14,6 +14,7 @@
 #include "roost/sim/field.hpp"
 #include "roost/sim/physics.hpp"
 #include "roost/sim/rng.hpp"
+#include "roost/sim/vision.hpp"
 
 namespace roost::sim {
 
@@ -116,6 +117,41 @@ struct Simulation::Impl {
     goalTag.kind = GeomKind::kGoal;
     for (dGeomID g : goalGeoms)
       dGeomSetData(g, &goalTag);
+  }
+
+  protocol::Vision vision(AgentState& observer) {
+    VisibleWorld world;
+    const dReal* b = dBodyGetPosition(ball);
+    world.ball = Eigen::Vector3d(b[0], b[1], b[2]);
+    for (const auto& other : agents) {
+      if (other->side == protocol::Side::kUnknown) continue;
+      VisibleRobot r;
+      r.team = other->team;
+      r.unum = other->unum;
+      r.self = other.get() == &observer;
+      const std::pair<protocol::PlayerPart, BodyPartId> parts[] = {
+          {protocol::PlayerPart::kHead, BodyPartId::kHead},
+          {protocol::PlayerPart::kRLowerArm, BodyPartId::kRLowerArm},
+          {protocol::PlayerPart::kLLowerArm, BodyPartId::kLLowerArm},
+          {protocol::PlayerPart::kRFoot, BodyPartId::kRFoot},
+          {protocol::PlayerPart::kLFoot, BodyPartId::kLFoot}};
+      for (const auto& [seen, part] : parts)
+        r.parts.emplace_back(seen, other->body->pose(part).translation());
+      world.robots.push_back(std::move(r));
+    }
+    VisionParams params;
+    params.noise = config.visionNoise;
+    const Eigen::Vector3d error = config.visionNoise ? observer.cameraOffset : Eigen::Vector3d::Zero();
+    const Eigen::Isometry3d camera = observer.body->pose(BodyPartId::kHead);
+    protocol::Vision v = see(camera, error, world, params, observer.rng);
+    if (config.groundTruthVision) {
+      const Eigen::Isometry3d torso = observer.body->pose(BodyPartId::kTorso);
+      v.myPos = torso.translation();
+      const Eigen::Vector3d forward = torso.linear() * Eigen::Vector3d::UnitY();
+      v.myOrienDeg = robot::radToDeg(std::atan2(forward.y(), forward.x()));
+      v.ballPos = world.ball;
+    }
+    return v;
   }
 
   AgentState& agent(AgentId id) {
@@ -332,6 +368,9 @@ protocol::Perception Simulation::perceive(AgentId id) {
     p.forces.push_back(frp);
   }
 
+  if (s.config.visionInterval > 0 && s.cycle % static_cast<std::uint64_t>(s.config.visionInterval) == 0) {
+    p.vision = s.vision(a);
+  }
   return p;
 }
 

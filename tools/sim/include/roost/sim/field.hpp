@@ -3,6 +3,7 @@
 // x = -15, z up.
 
 #include <array>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -34,5 +35,13 @@ inline const std::array<LandmarkSpec, 8>& landmarks() {
   }};
   return table;
 }
+
+struct LineSpec {
+  Eigen::Vector3d a, b;  // on the ground, z = 0
+};
+
+// Side lines, goal lines, halfway line, the three lines of each penalty area, and the centre circle as 10
+// chords, as rcssserver3d reports them in See.
+const std::vector<LineSpec>& lines();
 
 }  // namespace roost::sim::field
