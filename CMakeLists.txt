@@ -53,6 +53,7 @@ roost_module(agent DEPS roost_net roost_protocol roost_world roost_motion roost_
 if(EXISTS ${CMAKE_SOURCE_DIR}/src/agent/main/roost_agent_main.cpp)
   add_executable(roost-agent src/agent/main/roost_agent_main.cpp)
   target_link_libraries(roost-agent PRIVATE roost_agent CLI11::CLI11 roost_options)
+  target_compile_definitions(roost-agent PRIVATE ROOST_DEFAULT_CONF="${CMAKE_SOURCE_DIR}/conf/agent.xml")
 endif()
 
 add_subdirectory(tools)

@@ -1,0 +1,26 @@
+#pragma once
+// One roost-agent process: connects to the server and plays, one message in, one reply out, until the
+// server goes away.
+
+#include <chrono>
+#include <cstdint>
+#include <string>
+
+#include "roost/agent/player.hpp"
+
+namespace roost::agent {
+
+struct AgentOptions {
+  std::string host = "127.0.0.1";
+  std::uint16_t port = 3100;
+  PlayerOptions player;
+  std::chrono::milliseconds connectTimeout{5000};
+  // A server that sends nothing for this long is taken to be gone.
+  std::chrono::milliseconds serverTimeout{30000};
+};
+
+// Returns the process exit status: 0 when the server closed the connection, 1 when it could not be
+// reached, fell silent, or the connection failed.
+int runAgent(const AgentOptions& options, const AgentConfig& config);
+
+}  // namespace roost::agent

@@ -1,0 +1,69 @@
+#pragma once
+// One player's thinking for one cycle, without any I/O: a server message in, the reply out. The Agent
+// wraps it with the socket; tests drive it directly with recorded or simulated messages.
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "roost/agent/config.hpp"
+#include "roost/motion/joint_controller.hpp"
+#include "roost/protocol/action.hpp"
+#include "roost/protocol/perception_codec.hpp"
+#include "roost/world/world_model.hpp"
+
+namespace roost::agent {
+
+struct PlayerOptions {
+  std::string team = "Roost";
+  int unum = 0;                  // 0: the server assigns one
+  bool sync = false;             // append (syn) to every message
+  std::optional<int> robotType;  // overrides conf/agent.xml
+};
+
+// Where a log line comes from and how bad it is; the Agent sends these to spdlog.
+enum class LogLevel { kDebug, kInfo, kWarn, kError };
+using LogSink = std::function<void(LogLevel, const std::string&)>;
+
+class Player {
+ public:
+  Player(PlayerOptions options, AgentConfig config, LogSink log = {});
+
+  // The first message to the server: (scene ...), with (syn) in sync mode.
+  std::string greeting() const;
+  // Reads one server message and returns the reply. A message that does not parse is logged with its
+  // byte offset and answered with (syn) alone in sync mode (joint velocities persist on the server), or
+  // with nothing otherwise.
+  std::string onMessage(std::string_view message);
+
+  const world::WorldModel& world() const { return world_; }
+  const PlayerConfig& playerConfig() const { return player_; }
+  const robot::JointArray& postureTarget() const { return posture_; }
+  int robotType() const { return robotType_; }
+  std::uint64_t cyclesSeen() const { return cycles_; }
+  std::uint64_t badMessages() const { return badMessages_; }
+
+ private:
+  bool shouldBeam() const;
+  void log(LogLevel level, const std::string& text) const;
+
+  PlayerOptions options_;
+  AgentConfig config_;
+  PlayerConfig player_;
+  int robotType_ = 0;
+  LogSink log_;
+  protocol::PerceptionParser parser_;
+  protocol::Perception perception_;
+  world::WorldModel world_;
+  motion::JointController controller_;
+  robot::JointArray posture_{};
+  bool initSent_ = false;
+  bool sideKnown_ = false;  // GS named our side (the world model assumes left until then)
+  std::optional<protocol::PlayMode> beamedInMode_;
+  std::uint64_t cycles_ = 0;
+  std::uint64_t badMessages_ = 0;
+};
+
+}  // namespace roost::agent

@@ -1,0 +1,67 @@
+#include "roost/agent/agent.hpp"
+
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include "roost/net/connection.hpp"
+
+namespace roost::agent {
+
+int runAgent(const AgentOptions& options, const AgentConfig& config) {
+  const std::string name = "agent " + options.player.team + " #" + std::to_string(options.player.unum);
+  auto logger = spdlog::get(name);
+  if (!logger) logger = spdlog::stderr_color_mt(name);
+  logger->set_pattern("[%H:%M:%S.%e] [%n] [%l] %v");
+  LogSink sink = [logger](LogLevel level, const std::string& text) {
+    switch (level) {
+      case LogLevel::kDebug:
+        logger->debug("{}", text);
+        break;
+      case LogLevel::kInfo:
+        logger->info("{}", text);
+        break;
+      case LogLevel::kWarn:
+        logger->warn("{}", text);
+        break;
+      case LogLevel::kError:
+        logger->error("{}", text);
+        break;
+    }
+  };
+
+  Player player(options.player, config, sink);
+  auto connection = net::Connection::connect(options.host, options.port, options.connectTimeout);
+  if (!connection) {
+    logger->error("cannot connect to the server: {}", connection.error());
+    return 1;
+  }
+  logger->info("connected to {}:{} as robot type {}", options.host, options.port, player.robotType());
+  if (auto sent = connection->sendFrame(player.greeting()); !sent.ok()) {
+    logger->error("cannot send to the server: {}", sent.reason);
+    return 1;
+  }
+  for (;;) {
+    net::Received message = connection->receiveFrame(options.serverTimeout);
+    if (message.status == net::Status::kClosed) {
+      logger->info("the server closed the connection ({}) after {} cycles; exiting", message.reason,
+                   player.cyclesSeen());
+      return 0;
+    }
+    if (!message.ok()) {
+      logger->error("lost the server: {} ({})", message.reason, net::statusName(message.status));
+      return 1;
+    }
+    const std::string reply = player.onMessage(message.payload);
+    if (reply.empty()) continue;
+    if (auto sent = connection->sendFrame(reply); !sent.ok()) {
+      if (sent.status == net::Status::kClosed) {
+        logger->info("the server closed the connection ({}); exiting", sent.reason);
+        return 0;
+      }
+      logger->error("cannot send to the server: {}", sent.reason);
+      return 1;
+    }
+  }
+}
+
+}  // namespace roost::agent
