@@ -1,23 +1,18 @@
 #include "roost/world/camera_pose.hpp"
 
+#include "roost/robot/body.hpp"
+#include "roost/robot/kinematics.hpp"
+
 namespace roost::world {
 
-namespace {
-// PROTOCOL.md, naoneckhead.rsg: hj1 (z) at the neck centre (0, 0, 0.09); hj2 (x) at the head centre
-// (0, 0, 0.155) + (0, 0, -0.005); the camera at the head centre.
-const Eigen::Vector3d kNeckAnchor{0, 0, 0.09};
-const Eigen::Vector3d kHeadPitchAnchor{0, 0, 0.15};
-const Eigen::Vector3d kCamera{0, 0, 0.155};
-}  // namespace
-
 Eigen::Isometry3d cameraToTorso(double headYaw, double headPitch) {
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.translate(kNeckAnchor);
-  t.rotate(Eigen::AngleAxisd(headYaw, Eigen::Vector3d::UnitZ()));
-  t.translate(kHeadPitchAnchor - kNeckAnchor);
-  t.rotate(Eigen::AngleAxisd(headPitch, Eigen::Vector3d::UnitX()));
-  t.translate(kCamera - kHeadPitchAnchor);
-  return t;
+  // The neck and head are the same on every robot type; the camera sits at the head centre.
+  static const robot::BodyModel& model = robot::BodyModel::forType(0);
+  static const robot::Kinematics kinematics(model);
+  static const Eigen::Isometry3d headAtZero =
+      Eigen::Isometry3d(Eigen::Translation3d(model.part(robot::BodyPartId::kHead).position));
+  return kinematics.hingeMotion(robot::JointId::kHead1, headYaw) *
+         kinematics.hingeMotion(robot::JointId::kHead2, headPitch) * headAtZero;
 }
 
 CameraPose cameraPose(const Eigen::Matrix3d& torsoTilt, double headYaw, double headPitch) {

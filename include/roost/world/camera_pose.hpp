@@ -1,7 +1,6 @@
 #pragma once
-// The camera in the torso frame from the two head joints. This is the one place that knows the neck
-// geometry; when robot/kinematics.hpp provides forward kinematics for the head chain, only
-// cameraToTorso() switches over to it.
+// The camera in the torso frame from the two head joints, by robot::Kinematics (the head chain only: the
+// product of the two hinge motions and the head's zero pose).
 
 #include <Eigen/Geometry>
 
