@@ -39,6 +39,17 @@ void GaitGenerator::setGait(Gait gait, double blendTime) {
   blendRate_ = 1.0 / blendTime;
 }
 
+void GaitGenerator::reset() {
+  state_ = State::kIdle;
+  envelope_ = 0;
+  t_ = 0;
+  s_ = {};
+  previous_.reset();
+  blend_ = 1;
+  frame_.targets = gait_.rest;
+  frame_.owned = gait_.owned;
+}
+
 WalkRequest GaitGenerator::currentRequest() const {
   return {s_[0] * gait_.maxSpeed.vx, s_[1] * gait_.maxSpeed.vy, s_[2] * gait_.maxSpeed.omega};
 }

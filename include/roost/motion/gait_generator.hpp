@@ -27,6 +27,8 @@ class GaitGenerator {
   // `walk` true: start (if idle) and follow `request`; false: slow down to 0, then ramp the amplitude down
   // and become idle. dt is the time since the last step (s, clamped to [0, 0.1]).
   const GaitFrame& step(double dt, const WalkRequest& request, bool walk);
+  // Idle at once, at the rest posture (for a fall, or a script that interrupts the walk).
+  void reset();
 
   State state() const { return state_; }
   bool idle() const { return state_ == State::kIdle; }

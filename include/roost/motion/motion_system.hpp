@@ -1,0 +1,141 @@
+#pragma once
+// The one place that decides, every cycle, which generator owns which joint — a joint-angle script, the
+// gait, the head controller or a posture — blends the hand-overs, and turns the targets into joint
+// velocities through the JointController.
+//
+// Rules:
+// - A script, once started, runs to its end (unless a request sets `interrupt`); its final targets hold
+//   while the request still names it. It starts when a request names another script (or bumps
+//   `scriptRun`). While the gait is walking, the gait is stopped first, unless `interrupt` is set.
+// - The gait owns the joints its patterns drive while it is not idle; asking for something else stops it
+//   (slowing down, then ramping down), and only then does the posture or script take over.
+// - The head controller owns hj1/hj2 whenever a request carries head angles and no script drives the head.
+// - Every other joint follows the requested posture (`stand` by default).
+// - When a joint changes hands (or the posture changes) its target fades from the last one to the new
+//   source over `blendTime` (smoothstep); scripts are not faded, their lines carry their own speeds.
+// - With autoGetUp, lying on the front or back for 0.3 s starts the matching get-up script at once.
+
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "roost/motion/balance.hpp"
+#include "roost/motion/fall_detector.hpp"
+#include "roost/motion/gait.hpp"
+#include "roost/motion/gait_generator.hpp"
+#include "roost/motion/joint_controller.hpp"
+#include "roost/motion/script_library.hpp"
+#include "roost/motion/script_player.hpp"
+
+namespace roost::motion {
+
+struct MotionRequest {
+  enum class Kind : std::uint8_t { kPosture, kScript, kWalk };
+  Kind kind = Kind::kPosture;
+  std::string posture = "stand";  // kPosture; also the posture of joints no generator drives
+  std::string script;             // kScript: a name in the ScriptLibrary
+  bool mirrored = false;          // kScript: play it with left and right swapped
+  std::uint32_t scriptRun = 0;    // kScript: a new value restarts the same script
+  bool interrupt = false;         // start the script / posture now, cutting a running script or the gait
+  WalkRequest walk;               // kWalk: step in place for a zero request
+  std::string gait;               // kWalk: gait name; empty = the configured default
+  std::optional<std::array<double, 2>> head;  // hj1 (yaw), hj2 (pitch) targets in rad
+};
+
+struct MotionInput {
+  double time = 0;                                          // s, the server's clock
+  robot::JointArray angles{};                               // measured, rad
+  Eigen::Vector3d gyroDegPerSec = Eigen::Vector3d::Zero();  // GYR, torso frame
+  Eigen::Vector3d acc{0, 0, 9.81};                          // ACC, m/s^2, torso frame
+};
+
+enum class JointOwner : std::uint8_t { kPosture, kScript, kGait, kHead };
+
+struct MotionOutput {
+  robot::JointArray velocity{};  // rad/s, for the he*/ae*/le* effectors
+  robot::JointArray targets{};   // rad, what the controller aimed at
+  std::array<JointOwner, robot::kMaxJointCount> owner{};
+  std::uint32_t rejected = 0;  // joints the controller rejected (NaN angle or target): velocity 0
+  std::string error;           // empty, or why the last request could not be followed (unknown name)
+};
+
+struct MotionConfig {
+  std::size_t jointCount = robot::kHingeCount;
+  double gain = JointController::kDefaultGain;
+  double blendTime = 0.3;      // s, hand-over fade
+  double gaitBlendTime = 0.5;  // s, fade between two gaits
+  double headMaxSpeed = 4.0;   // rad/s
+  std::string defaultGait = "omni";
+  bool balance = true;  // gyro/accelerometer feedback in the gait (also needs the gait's enabled)
+  bool autoGetUp = true;
+  std::string getUpFront = "getup_front";
+  std::string getUpBack = "getup_back";
+};
+
+class MotionSystem {
+ public:
+  MotionSystem(MotionConfig config, ScriptLibrary scripts, std::map<std::string, Gait> gaits);
+
+  // Loads `confDir`/motions/*.mot and `confDir`/gaits/*.xml; problems are appended to `errors` and the
+  // good files kept. Throws MotionFileError when the default gait is missing.
+  static MotionSystem fromConf(const std::filesystem::path& confDir, MotionConfig config,
+                               std::vector<std::string>& errors);
+
+  const MotionOutput& step(const MotionInput& input, const MotionRequest& request);
+
+  void setBalance(bool on) { config_.balance = on; }
+  bool balance() const { return config_.balance; }
+  void setAutoGetUp(bool on) { config_.autoGetUp = on; }
+
+  JointController& controller() { return controller_; }
+  const ScriptLibrary& scripts() const { return scripts_; }
+  const GaitGenerator& gait() const { return gait_; }
+  const ScriptPlayer& scriptPlayer() const { return player_; }
+  const FallDetector& fallDetector() const { return fall_; }
+  bool scriptActive() const { return scriptActive_; }  // running, or finished and holding
+  bool scriptRunning() const { return player_.running(); }
+  const std::string& activeScript() const { return activeScript_; }
+  const MotionOutput& output() const { return out_; }
+
+ private:
+  void startScript(const std::string& name, bool mirrored, double now, const MotionInput& in);
+  void handleScriptRequest(const MotionRequest& r, const MotionInput& in);
+  const robot::JointArray* posture(const std::string& name);
+
+  MotionConfig config_;
+  ScriptLibrary scripts_;
+  std::map<std::string, Gait> gaits_;
+  JointController controller_;
+  ScriptPlayer player_;
+  GaitGenerator gait_;
+  BalanceFeedback balanceFeedback_;
+  FallDetector fall_;
+  MotionOutput out_;
+
+  std::optional<double> lastTime_;
+  bool scriptActive_ = false;
+  std::string activeScript_;
+  bool activeMirrored_ = false;
+  std::uint32_t activeRun_ = 0;     // counts script starts: each start is a new source
+  std::uint32_t requestedRun_ = 0;  // the request's scriptRun of the running script
+  bool autoGetUpActive_ = false;
+
+  std::string postureName_ = "stand";
+  robot::JointArray postureTargets_{};
+  std::uint32_t postureGeneration_ = 0;
+
+  // Per joint: the source it followed last cycle, and the fade from the old target.
+  std::array<std::uint64_t, robot::kMaxJointCount> source_{};
+  robot::JointArray blendFrom_{};
+  robot::JointArray blendAlpha_{};
+  robot::JointArray speedCaps_{};
+  bool first_ = true;
+};
+
+}  // namespace roost::motion

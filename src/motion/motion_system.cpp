@@ -1,0 +1,217 @@
+#include "roost/motion/motion_system.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "roost/motion/gait_loader.hpp"
+#include "roost/motion/posture.hpp"
+
+namespace roost::motion {
+
+namespace {
+
+constexpr std::uint64_t kSourcePosture = 0;
+constexpr std::uint64_t kSourceScript = 1ull << 32;
+constexpr std::uint64_t kSourceGait = 2ull << 32;
+constexpr std::uint64_t kSourceHead = 3ull << 32;
+
+double smoothstep(double e) {
+  return e * e * (3 - 2 * e);
+}
+
+Gait takeDefaultGait(const std::map<std::string, Gait>& gaits, const std::string& name) {
+  const auto it = gaits.find(name);
+  if (it == gaits.end()) throw std::invalid_argument("MotionSystem: default gait '" + name + "' not loaded");
+  return it->second;
+}
+
+}  // namespace
+
+MotionSystem::MotionSystem(MotionConfig config, ScriptLibrary scripts, std::map<std::string, Gait> gaits)
+    : config_(std::move(config)),
+      scripts_(std::move(scripts)),
+      gaits_(std::move(gaits)),
+      controller_(config_.jointCount, config_.gain),
+      gait_(takeDefaultGait(gaits_, config_.defaultGait)) {
+  postureTargets_ = standPosture();
+  out_.targets = postureTargets_;
+}
+
+MotionSystem MotionSystem::fromConf(const std::filesystem::path& confDir, MotionConfig config,
+                                    std::vector<std::string>& errors) {
+  ScriptLibrary scripts;
+  auto scriptErrors = scripts.loadDirectory(confDir / "motions");
+  errors.insert(errors.end(), scriptErrors.begin(), scriptErrors.end());
+  auto gaits = loadGaitDirectory(confDir / "gaits", errors);
+  if (!gaits.count(config.defaultGait)) {
+    throw MotionFileError((confDir / "gaits").string(), 0,
+                          "default gait '" + config.defaultGait + "' is missing or failed to load");
+  }
+  for (const auto* name : {&config.getUpFront, &config.getUpBack}) {
+    if (config.autoGetUp && !scripts.find(*name)) {
+      errors.push_back((confDir / "motions").string() + ": get-up script '" + *name + "' is missing");
+    }
+  }
+  return MotionSystem(std::move(config), std::move(scripts), std::move(gaits));
+}
+
+const robot::JointArray* MotionSystem::posture(const std::string& name) {
+  if (name != postureName_) {
+    const auto p = postureByName(name);
+    if (!p) return nullptr;
+    postureName_ = name;
+    postureTargets_ = *p;
+    ++postureGeneration_;
+  }
+  return &postureTargets_;
+}
+
+void MotionSystem::startScript(const std::string& name, bool mirrored, double now, const MotionInput&) {
+  const MotionScript* script = scripts_.find(name);
+  if (!script) {
+    out_.error = "unknown script '" + name + "'";
+    return;
+  }
+  player_.start(*script, now, out_.targets, mirrored);
+  scriptActive_ = true;
+  activeScript_ = name;
+  activeMirrored_ = mirrored;
+  ++activeRun_;
+}
+
+void MotionSystem::handleScriptRequest(const MotionRequest& r, const MotionInput& in) {
+  if (r.kind != MotionRequest::Kind::kScript) {
+    // A running script finishes unless interrupted; a finished one lets go.
+    if (scriptActive_ && (!player_.running() || r.interrupt)) {
+      player_.stop();
+      scriptActive_ = false;
+      autoGetUpActive_ = false;
+    }
+    return;
+  }
+  const bool same = scriptActive_ && activeScript_ == r.script && activeMirrored_ == r.mirrored &&
+                    requestedRun_ == r.scriptRun;
+  if (same) return;
+  if (player_.running() && !r.interrupt) return;
+  if (!gait_.idle()) {
+    if (!r.interrupt) return;  // the gait stops first (it is not asked to walk this cycle)
+    gait_.reset();
+  }
+  if (!scripts_.find(r.script)) {
+    out_.error = "unknown script '" + r.script + "'";
+    return;
+  }
+  startScript(r.script, r.mirrored, in.time, in);
+  requestedRun_ = r.scriptRun;
+  autoGetUpActive_ = false;
+}
+
+const MotionOutput& MotionSystem::step(const MotionInput& in, const MotionRequest& r) {
+  double dt = 0.02;
+  if (std::isfinite(in.time)) {
+    if (lastTime_) dt = std::clamp(in.time - *lastTime_, 0.0, 0.1);
+    lastTime_ = in.time;
+  }
+  out_.error.clear();
+
+  fall_.update(in.acc, dt);
+  const bool gettingUp = autoGetUpActive_ && player_.running();
+  if (config_.autoGetUp && fall_.fallen() && !gettingUp) {
+    const auto& name = fall_.state() == BodyState::kLyingFront ? config_.getUpFront : config_.getUpBack;
+    if (scripts_.find(name)) {
+      gait_.reset();
+      startScript(name, false, in.time, in);
+      autoGetUpActive_ = true;
+    } else {
+      out_.error = "fallen, but get-up script '" + name + "' is not loaded";
+    }
+  } else if (!gettingUp) {
+    handleScriptRequest(r, in);
+  }
+
+  // The gait.
+  const std::string& gaitName = r.gait.empty() ? config_.defaultGait : r.gait;
+  if (r.kind == MotionRequest::Kind::kWalk && gaitName != gait_.gait().name) {
+    const auto it = gaits_.find(gaitName);
+    if (it != gaits_.end()) {
+      gait_.setGait(it->second, config_.gaitBlendTime);
+    } else {
+      out_.error = "unknown gait '" + gaitName + "'";
+    }
+  }
+  const bool walkWanted = r.kind == MotionRequest::Kind::kWalk && !scriptActive_;
+  if (walkWanted || !gait_.idle()) gait_.step(dt, r.walk, walkWanted);
+  const bool gaitActive = !gait_.idle();
+  const auto& gains = gait_.gait().balance;
+  const bool balanceOn = gaitActive && config_.balance && gains.enabled;
+  if (balanceOn) {
+    balanceFeedback_.update(gains, in.gyroDegPerSec, in.acc);
+  } else {
+    balanceFeedback_.reset();
+  }
+  robot::JointArray gaitTargets = gait_.frame().targets;
+  if (balanceOn) balanceFeedback_.apply(gaitTargets, gait_.envelope());
+  const std::uint32_t gaitOwned = gait_.frame().owned;
+
+  // The posture for everything else.
+  if (!posture(r.posture)) out_.error = "unknown posture '" + r.posture + "'";
+
+  const ScriptFrame* sf = scriptActive_ ? &player_.step(in.time, in.angles) : nullptr;
+  if (autoGetUpActive_ && !player_.running()) {
+    // The get-up is over: hand back to the request (a finished get-up does not hold its last pose).
+    autoGetUpActive_ = false;
+    scriptActive_ = false;
+  }
+
+  for (std::size_t i = 0; i < robot::kMaxJointCount; ++i) {
+    const std::uint32_t bit = 1u << i;
+    JointOwner owner;
+    double target;
+    double cap = 0;
+    std::uint64_t source;
+    if (sf && (sf->owned & bit)) {
+      owner = JointOwner::kScript;
+      target = sf->targets[i];
+      cap = sf->speedCaps[i];
+      source = kSourceScript | activeRun_;
+    } else if (r.head && i < 2) {
+      owner = JointOwner::kHead;
+      target = (*r.head)[i];
+      cap = config_.headMaxSpeed;
+      source = kSourceHead;
+    } else if (gaitActive && (gaitOwned & bit)) {
+      owner = JointOwner::kGait;
+      target = gaitTargets[i];
+      source = kSourceGait;
+    } else {
+      owner = JointOwner::kPosture;
+      target = postureTargets_[i];
+      source = kSourcePosture | postureGeneration_;
+    }
+    if (first_) {
+      source_[i] = source;
+      blendAlpha_[i] = 1;
+    } else if (source != source_[i]) {
+      source_[i] = source;
+      const bool fade = owner != JointOwner::kScript && std::isfinite(out_.targets[i]);
+      blendFrom_[i] = out_.targets[i];
+      blendAlpha_[i] = fade ? 0 : 1;
+    }
+    if (blendAlpha_[i] < 1) {
+      blendAlpha_[i] = config_.blendTime > 0 ? std::min(1.0, blendAlpha_[i] + dt / config_.blendTime) : 1.0;
+      target = blendFrom_[i] + smoothstep(blendAlpha_[i]) * (target - blendFrom_[i]);
+    }
+    out_.targets[i] = target;
+    out_.owner[i] = owner;
+    speedCaps_[i] = cap;
+  }
+  first_ = false;
+
+  const auto control = controller_.step(in.angles, out_.targets, speedCaps_);
+  out_.velocity = control.velocity;
+  out_.rejected = control.rejected;
+  return out_;
+}
+
+}  // namespace roost::motion

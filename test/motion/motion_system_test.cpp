@@ -1,0 +1,285 @@
+#include "roost/motion/motion_system.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <limits>
+
+#include <gtest/gtest.h>
+
+#include "roost/motion/posture.hpp"
+
+namespace roost::motion {
+namespace {
+
+using robot::degToRad;
+using robot::index;
+using robot::JointId;
+using Kind = MotionRequest::Kind;
+
+constexpr double kDt = 0.02;
+
+MotionSystem makeSystem(MotionConfig config = {}) {
+  std::vector<std::string> errors;
+  auto system = MotionSystem::fromConf(std::filesystem::path(ROOST_SOURCE_DIR) / "conf", config, errors);
+  for (const auto& e : errors)
+    ADD_FAILURE() << e;
+  return system;
+}
+
+// A joint-level plant: each joint integrates the velocity commanded in the previous cycle, as the server
+// applies an agent's command one cycle late; the stops hold.
+struct Plant {
+  MotionInput in;
+  robot::JointArray pending{};
+
+  const MotionOutput& cycle(MotionSystem& m, const MotionRequest& r) {
+    in.time += kDt;
+    for (std::size_t i = 0; i < robot::kHingeCount; ++i) {
+      in.angles[i] = std::clamp(in.angles[i] + pending[i] * kDt, robot::kJoints[i].minAngle(),
+                                robot::kJoints[i].maxAngle());
+    }
+    const auto& out = m.step(in, r);
+    pending = out.velocity;
+    return out;
+  }
+};
+
+double maxJump(const robot::JointArray& a, const robot::JointArray& b) {
+  double m = 0;
+  for (std::size_t i = 0; i < robot::kHingeCount; ++i)
+    m = std::max(m, std::abs(a[i] - b[i]));
+  return m;
+}
+
+TEST(MotionSystem, HoldsThePostureAndRespectsSpeedLimits) {
+  auto m = makeSystem();
+  Plant p;
+  MotionRequest r;  // posture stand
+  for (int i = 0; i < 150; ++i) {
+    const auto& out = p.cycle(m, r);
+    for (std::size_t j = 0; j < robot::kMaxJointCount; ++j) {
+      ASSERT_LE(std::abs(out.velocity[j]), robot::kJoints[j].maxSpeed + 1e-12);
+      ASSERT_EQ(out.owner[j], JointOwner::kPosture);
+    }
+  }
+  for (std::size_t j = 0; j < robot::kHingeCount; ++j) {
+    EXPECT_NEAR(p.in.angles[j], standPosture()[j], degToRad(0.5)) << robot::kJoints[j].perceptor;
+  }
+  EXPECT_TRUE(m.output().error.empty());
+}
+
+TEST(MotionSystem, WalkOwnsTheLegsHeadControllerTheHeadAndHandOversAreSmooth) {
+  auto m = makeSystem();
+  Plant p;
+  MotionRequest r;
+  for (int i = 0; i < 50; ++i)
+    p.cycle(m, r);
+  r.kind = Kind::kWalk;
+  r.walk = {0.2, 0, 0.3};
+  r.head = std::array{degToRad(30), degToRad(-10)};
+  robot::JointArray last = m.output().targets;
+  for (int i = 0; i < 150; ++i) {
+    const auto& out = p.cycle(m, r);
+    ASSERT_LT(maxJump(out.targets, last), degToRad(8)) << "cycle " << i;
+    last = out.targets;
+  }
+  const auto& out = m.output();
+  EXPECT_EQ(out.owner[index(JointId::kLLeg4)], JointOwner::kGait);
+  EXPECT_EQ(out.owner[index(JointId::kRLeg1)], JointOwner::kGait);
+  EXPECT_EQ(out.owner[index(JointId::kLArm1)], JointOwner::kPosture);
+  EXPECT_EQ(out.owner[index(JointId::kHead1)], JointOwner::kHead);
+  EXPECT_NEAR(p.in.angles[index(JointId::kHead1)], degToRad(30), degToRad(1));
+  EXPECT_EQ(m.gait().state(), GaitGenerator::State::kWalking);
+  EXPECT_GT(m.gait().currentRequest().vx, 0.19);
+  // Stop: the gait slows and ramps down, then the posture takes over again, all without jumps.
+  r.kind = Kind::kPosture;
+  r.head.reset();
+  int cycles = 0;
+  while (!m.gait().idle() && cycles < 500) {
+    ASSERT_LT(maxJump(p.cycle(m, r).targets, last), degToRad(8));
+    last = m.output().targets;
+    ++cycles;
+  }
+  EXPECT_TRUE(m.gait().idle());
+  for (int i = 0; i < 100; ++i) {
+    ASSERT_LT(maxJump(p.cycle(m, r).targets, last), degToRad(8));
+    last = m.output().targets;
+  }
+  for (std::size_t j = 0; j < robot::kHingeCount; ++j) {
+    EXPECT_EQ(m.output().owner[j], JointOwner::kPosture);
+    EXPECT_NEAR(m.output().targets[j], standPosture()[j], 1e-9);
+  }
+}
+
+TEST(MotionSystem, ScriptRunsToItsEndHoldsAndRestartsOnANewRun) {
+  auto m = makeSystem();
+  Plant p;
+  MotionRequest r;
+  r.kind = Kind::kScript;
+  r.script = "kick_left";
+  p.cycle(m, r);
+  EXPECT_TRUE(m.scriptRunning());
+  EXPECT_EQ(m.activeScript(), "kick_left");
+  EXPECT_EQ(m.output().owner[index(JointId::kLLeg3)], JointOwner::kScript);
+  // A walk request does not cut the script.
+  MotionRequest walk;
+  walk.kind = Kind::kWalk;
+  int cycles = 0;
+  while (m.scriptRunning() && cycles < 1000) {
+    p.cycle(m, cycles < 20 ? walk : r);
+    ++cycles;
+  }
+  EXPECT_FALSE(m.scriptRunning());
+  EXPECT_TRUE(m.scriptActive());  // holding its last targets while still requested
+  p.cycle(m, r);
+  EXPECT_FALSE(m.scriptRunning());
+  r.scriptRun = 1;
+  p.cycle(m, r);
+  EXPECT_TRUE(m.scriptRunning());
+}
+
+TEST(MotionSystem, ScriptWaitsForTheGaitToStopUnlessInterrupting) {
+  auto m = makeSystem();
+  Plant p;
+  MotionRequest walk;
+  walk.kind = Kind::kWalk;
+  walk.walk = {0.3, 0, 0};
+  for (int i = 0; i < 100; ++i)
+    p.cycle(m, walk);
+  MotionRequest kick;
+  kick.kind = Kind::kScript;
+  kick.script = "kick_right";
+  p.cycle(m, kick);
+  EXPECT_FALSE(m.scriptRunning());
+  int cycles = 0;
+  while (!m.scriptRunning() && cycles < 500) {
+    p.cycle(m, kick);
+    ++cycles;
+  }
+  EXPECT_TRUE(m.scriptRunning());
+  EXPECT_TRUE(m.gait().idle());
+  // With interrupt, a script cuts the walk at once.
+  auto m2 = makeSystem();
+  Plant p2;
+  for (int i = 0; i < 100; ++i)
+    p2.cycle(m2, walk);
+  kick.interrupt = true;
+  p2.cycle(m2, kick);
+  EXPECT_TRUE(m2.scriptRunning());
+  EXPECT_TRUE(m2.gait().idle());
+}
+
+TEST(MotionSystem, MirroredScriptEqualsTheMirrorFile) {
+  auto a = makeSystem();
+  auto b = makeSystem();
+  Plant pa, pb;
+  MotionRequest ra, rb;
+  ra.kind = rb.kind = Kind::kScript;
+  ra.script = "kick_left";
+  ra.mirrored = true;
+  rb.script = "kick_right";
+  for (int i = 0; i < 60; ++i) {
+    const auto& oa = pa.cycle(a, ra);
+    const auto& ob = pb.cycle(b, rb);
+    for (std::size_t j = 0; j < robot::kHingeCount; ++j)
+      ASSERT_NEAR(oa.targets[j], ob.targets[j], 1e-9);
+  }
+}
+
+TEST(MotionSystem, FallStartsTheMatchingGetUp) {
+  for (const auto& [acc, script] : {std::pair{Eigen::Vector3d(0, -9.81, 0), "getup_front"},
+                                    std::pair{Eigen::Vector3d(0, 9.81, 0), "getup_back"}}) {
+    auto m = makeSystem();
+    Plant p;
+    MotionRequest walk;
+    walk.kind = Kind::kWalk;
+    for (int i = 0; i < 50; ++i)
+      p.cycle(m, walk);
+    p.in.acc = acc;
+    for (int i = 0; i < 40 && !m.scriptRunning(); ++i)
+      p.cycle(m, walk);
+    EXPECT_TRUE(m.scriptRunning()) << script;
+    EXPECT_EQ(m.activeScript(), script);
+    EXPECT_TRUE(m.gait().idle());
+    // Standing again: the get-up runs to its end, then the walk request is followed again.
+    p.in.acc = {0, 0, 9.81};
+    for (int i = 0; i < 1000 && m.scriptRunning(); ++i)
+      p.cycle(m, walk);
+    EXPECT_FALSE(m.scriptRunning());
+    p.cycle(m, walk);
+    EXPECT_FALSE(m.gait().idle());
+  }
+  MotionConfig noGetUp;
+  noGetUp.autoGetUp = false;
+  auto m = makeSystem(noGetUp);
+  Plant p;
+  p.in.acc = {0, -9.81, 0};
+  for (int i = 0; i < 100; ++i)
+    p.cycle(m, MotionRequest{});
+  EXPECT_FALSE(m.scriptRunning());
+}
+
+TEST(MotionSystem, UnknownNamesAreReportedAndIgnored) {
+  auto m = makeSystem();
+  Plant p;
+  MotionRequest r;
+  r.kind = Kind::kScript;
+  r.script = "moonwalk";
+  EXPECT_EQ(p.cycle(m, r).error, "unknown script 'moonwalk'");
+  EXPECT_FALSE(m.scriptActive());
+  r = {};
+  r.posture = "handstand";
+  EXPECT_EQ(p.cycle(m, r).error, "unknown posture 'handstand'");
+  r = {};
+  r.kind = Kind::kWalk;
+  r.gait = "skip";
+  EXPECT_EQ(p.cycle(m, r).error, "unknown gait 'skip'");
+  EXPECT_FALSE(m.gait().idle());  // walks on with the current gait
+}
+
+TEST(MotionSystem, NaNInputsGiveZeroVelocityForThatJointOnly) {
+  auto m = makeSystem();
+  MotionInput in;
+  in.angles = zeroPosture();
+  in.angles[index(JointId::kLLeg3)] = std::numeric_limits<double>::quiet_NaN();
+  in.time = std::numeric_limits<double>::quiet_NaN();
+  in.gyroDegPerSec = {std::nan(""), 0, 0};
+  in.acc = {std::nan(""), 0, 0};
+  MotionRequest r;
+  r.head = std::array{std::nan(""), 0.0};
+  const auto& out = m.step(in, r);
+  EXPECT_EQ(out.rejected, (1u << index(JointId::kLLeg3)) | (1u << index(JointId::kHead1)));
+  EXPECT_DOUBLE_EQ(out.velocity[index(JointId::kLLeg3)], 0.0);
+  EXPECT_DOUBLE_EQ(out.velocity[index(JointId::kHead1)], 0.0);
+  EXPECT_NE(out.velocity[index(JointId::kRLeg3)], 0.0);
+  for (double v : out.velocity)
+    EXPECT_TRUE(std::isfinite(v));
+}
+
+TEST(MotionSystem, BalanceFeedbackMovesTheAnklesAndCanBeSwitchedOff) {
+  auto run = [](bool balance, Eigen::Vector3d gyro) {
+    MotionConfig c;
+    c.balance = balance;
+    auto m = makeSystem(c);
+    Plant p;
+    MotionRequest walk;
+    walk.kind = Kind::kWalk;
+    for (int i = 0; i < 60; ++i)
+      p.cycle(m, walk);
+    p.in.gyroDegPerSec = gyro;
+    for (int i = 0; i < 5; ++i)
+      p.cycle(m, walk);
+    return m.output().targets;
+  };
+  const auto off = run(false, {100, 0, 0});
+  const auto calm = run(true, {0, 0, 0});
+  const auto tippingBack = run(true, {100, 0, 0});
+  const auto rollingRight = run(true, {0, 100, 0});
+  const auto a5 = index(JointId::kLLeg5), a6 = index(JointId::kRLeg6);
+  EXPECT_NEAR(off[a5], calm[a5], 1e-9);                 // off: the gyro changes nothing
+  EXPECT_GT(tippingBack[a5], calm[a5] + degToRad(2));   // shank leans forward against a backward tip
+  EXPECT_GT(rollingRight[a6], calm[a6] + degToRad(2));  // legs lean left against a roll to the right
+}
+
+}  // namespace
+}  // namespace roost::motion
