@@ -1,0 +1,301 @@
+#include "roost/world/world_model.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+
+#include <gtest/gtest.h>
+
+#include "roost/protocol/perception_codec.hpp"
+#include "roost/world/angles.hpp"
+#include "synthetic_vision.hpp"
+
+namespace roost::world {
+namespace {
+
+using protocol::Landmark;
+using protocol::Perception;
+
+// One server message for a standing robot: time, gyro, accelerometer, head joints, feet, and every third
+// cycle a See from the synthetic vision.
+Perception standingPerception(double t, const test::TrueCamera& cam, std::optional<protocol::Vision> vision) {
+  Perception p;
+  p.time = t;
+  protocol::GameState gs;
+  gs.gameTime = t;
+  gs.playMode = protocol::PlayMode::kPlayOn;
+  p.gameState = gs;
+  p.gyroDegPerSec = Eigen::Vector3d::Zero();
+  p.acceleration = Eigen::Vector3d(0, 0, 9.81);
+  p.jointAnglesDeg[robot::index(robot::JointId::kHead1)] = radToDeg(cam.headYaw);
+  p.jointAnglesDeg[robot::index(robot::JointId::kHead2)] = radToDeg(cam.headPitch);
+  for (std::size_t i = 2; i < robot::kHingeCount; ++i)
+    p.jointAnglesDeg[i] = 0.0;
+  p.forces.push_back({"lf", {0, 0, 0}, {0, 0, 22}});
+  p.forces.push_back({"rf", {0, 0, 0}, {0, 0, 23}});
+  p.vision = std::move(vision);
+  return p;
+}
+
+Perception firstPerception(int unum, protocol::Side side) {
+  Perception p;
+  p.time = 0;
+  protocol::GameState gs;
+  gs.unum = unum;
+  gs.side = side;
+  gs.playMode = protocol::PlayMode::kBeforeKickOff;
+  p.gameState = gs;
+  return p;
+}
+
+class WorldModelOnASide : public ::testing::TestWithParam<protocol::Side> {};
+
+TEST_P(WorldModelOnASide, LocalizesAndTracksBallAndPlayersFromSynthesisedPerceptions) {
+  const protocol::Side side = GetParam();
+  const Field field(side);
+  test::SyntheticVision vision(field, 21);
+  WorldModelConfig config;
+  config.teamName = "Roost";
+  WorldModel world(config);
+  world.update(firstPerception(4, side));
+  EXPECT_EQ(world.unum(), 4);
+  EXPECT_EQ(world.side(), side);
+
+  test::TrueCamera cam{{{-7, 2}, degToRad(-20)}};
+  const Eigen::Vector3d ball(-5.5, 1.2, 0.042);
+  const std::vector<test::TruePlayer> players{{"Roost", 9, {-4, -1}}, {"Other", 2, {-3, 3}, 0.1}};
+  for (int cycle = 1; cycle <= 250; ++cycle) {
+    const double t = cycle * 0.02;
+    cam.headYaw = degToRad(90) * std::sin(t * 1.5);
+    cam.headPitch = degToRad(-25);
+    std::optional<protocol::Vision> v;
+    if (cycle % 3 == 0) v = vision.see(cam, ball, players);
+    const UpdateReport& report = world.update(standingPerception(t, cam, v));
+    EXPECT_TRUE(report.rejected.empty()) << report.rejected.front();
+  }
+  ASSERT_TRUE(world.self().initialized());
+  EXPECT_LT((world.pose().position - cam.pose.position).norm(), 0.05);
+  EXPECT_LT(std::abs(normalizeAngle(world.pose().heading - cam.pose.heading)), degToRad(1));
+  ASSERT_TRUE(world.ball().known());
+  EXPECT_LT((world.ball().position() - ball.head<2>()).norm(), 0.05);
+  EXPECT_LT(world.ball().velocity().norm(), 0.1);
+  const auto* mate = world.players().find(true, 9);
+  const auto* opponent = world.players().find(false, 2);
+  ASSERT_NE(mate, nullptr);
+  ASSERT_NE(opponent, nullptr);
+  EXPECT_LT((mate->position - Eigen::Vector2d(-4, -1)).norm(), 0.1);
+  EXPECT_FALSE(mate->fallen);
+  EXPECT_LT((opponent->position - Eigen::Vector2d(-3, 3)).norm(), 0.1);
+  EXPECT_TRUE(opponent->fallen);  // its head is 0.1 m above the ground
+  EXPECT_FALSE(world.fallen());
+  EXPECT_TRUE(world.body().leftFoot().touching);
+  ASSERT_TRUE(world.naive().estimate());
+
+  // Without vision the players age out; the ball stays, ever less certain.
+  const double ballSigma = world.ball().positionCovariance().trace();
+  cam.headYaw = 0;
+  for (int cycle = 251; cycle <= 450; ++cycle)
+    world.update(standingPerception(cycle * 0.02, cam, std::nullopt));
+  EXPECT_EQ(world.players().find(true, 9), nullptr);
+  EXPECT_EQ(world.players().find(false, 2), nullptr);
+  EXPECT_GT(world.ball().positionCovariance().trace(), ballSigma);
+}
+
+INSTANTIATE_TEST_SUITE_P(BothSides, WorldModelOnASide,
+                         ::testing::Values(protocol::Side::kLeft, protocol::Side::kRight));
+
+TEST(WorldModel, BeamResetsThePose) {
+  WorldModel world;
+  world.update(firstPerception(1, protocol::Side::kLeft));
+  EXPECT_FALSE(world.self().initialized());
+  world.notifyBeam(-3, 2, 90);
+  EXPECT_TRUE(world.self().initialized());
+  EXPECT_NEAR(world.pose().position.x(), -3, 1e-12);
+  EXPECT_NEAR(world.pose().heading, kPi / 2, 1e-12);
+  EXPECT_LT(world.self().covariance()(0, 0), 0.01);
+  world.notifyBeam(5, -20, 0);  // the server clamps to its beam area
+  EXPECT_NEAR(world.pose().position.x(), 0, 1e-12);
+  EXPECT_NEAR(world.pose().position.y(), -10, 1e-12);
+}
+
+TEST(WorldModel, OdometryMovesTheEstimateBetweenSees) {
+  WorldModel world;
+  world.update(firstPerception(1, protocol::Side::kLeft));
+  world.notifyBeam(-5, 0, 0);
+  test::TrueCamera cam;
+  for (int i = 1; i <= 10; ++i) {
+    Odometry o;
+    o.delta << 0.01, 0, 0;
+    world.addOdometry(o);
+    world.update(standingPerception(i * 0.02, cam, std::nullopt));
+  }
+  EXPECT_NEAR(world.pose().position.x(), -4.9, 1e-9);
+}
+
+// A model given a message with bad values must end up exactly where a model given the same message
+// without them does.
+TEST(WorldModel, RejectsBadValuesWithoutTouchingTheFilters) {
+  const Field field;
+  test::SyntheticVision vision(field, 4, false);
+  WorldModelConfig config;
+  config.teamName = "Roost";
+  WorldModel clean(config), dirty(config);
+  clean.update(firstPerception(2, protocol::Side::kLeft));
+  dirty.update(firstPerception(2, protocol::Side::kLeft));
+  test::TrueCamera cam{{{-2, -3}, degToRad(45)}};
+
+  std::size_t rejections = 0;
+  bool sawLandmark = false, sawJoint = false, sawNan = false;
+  for (int cycle = 1; cycle <= 60; ++cycle) {
+    const double t = cycle * 0.02;
+    cam.headYaw = degToRad(40) * std::sin(t * 2);
+    std::optional<protocol::Vision> v;
+    if (cycle % 3 == 0) v = vision.see(cam, Eigen::Vector3d(0, 0, 0.042));
+    Perception good = standingPerception(t, cam, v);
+    Perception bad = good;
+    // Values the good message lacks, broken in the bad one.
+    good.gyroDegPerSec.reset();
+    bad.gyroDegPerSec = Eigen::Vector3d(std::numeric_limits<double>::quiet_NaN(), 0, 0);
+    good.jointAnglesDeg[robot::index(robot::JointId::kLArm1)].reset();
+    bad.jointAnglesDeg[robot::index(robot::JointId::kLArm1)] = 1e6;
+    bad.acceleration = Eigen::Vector3d(0, 0, 1e9);
+    good.acceleration.reset();
+    bad.forces.push_back({"lf", {std::numeric_limits<double>::infinity(), 0, 0}, {0, 0, 10}});
+    if (bad.vision) {
+      bad.vision->landmarks.push_back({Landmark::kF2L, {-5, 10, 0}});  // a landmark at -5 m
+      bad.vision->lines.push_back({{3, 0, -20}, {std::numeric_limits<double>::quiet_NaN(), 0, 0}});
+      bad.vision->players.push_back({"Roost", 77, {{protocol::PlayerPart::kHead, {2, 0, 0}}}});
+      if (good.vision->ball) {
+        bad.vision->ball->distance = -1;
+        good.vision->ball.reset();
+      }
+    }
+    protocol::HeardMessage noise;
+    noise.team = "Roost";
+    noise.message = "garbage";
+    bad.heard.push_back(noise);
+    clean.update(good);
+    const UpdateReport& report = dirty.update(bad);
+    rejections += report.rejected.size();
+    for (const auto& line : report.rejected) {
+      sawLandmark |= line.find("See F2L") != std::string::npos && line.find("-5") != std::string::npos;
+      sawJoint |= line.find("HJ laj1") != std::string::npos;
+      sawNan |= line.find("GYR torso") != std::string::npos;
+    }
+  }
+  EXPECT_TRUE(sawLandmark);
+  EXPECT_TRUE(sawJoint);
+  EXPECT_TRUE(sawNan);
+  EXPECT_GE(rejections, 60u * 5);
+  EXPECT_TRUE(clean.self().initialized());
+  EXPECT_EQ(clean.pose().position, dirty.pose().position);
+  EXPECT_EQ(clean.pose().heading, dirty.pose().heading);
+  EXPECT_EQ(clean.self().covariance(), dirty.self().covariance());
+  EXPECT_EQ(clean.ball().state(), dirty.ball().state());
+  EXPECT_EQ(clean.body().orientation().orientation().coeffs(),
+            dirty.body().orientation().orientation().coeffs());
+  EXPECT_EQ(clean.body().joint(robot::JointId::kLArm1), dirty.body().joint(robot::JointId::kLArm1));
+  EXPECT_EQ(dirty.players().find(true, 77), nullptr);
+}
+
+TEST(WorldModel, RejectsTimeGoingBackwards) {
+  WorldModel world;
+  Perception p;
+  p.time = 10;
+  world.update(p);
+  p.time = 9;
+  const auto& report = world.update(p);
+  ASSERT_EQ(report.rejected.size(), 1u);
+  EXPECT_NE(report.rejected[0].find("time"), std::string::npos);
+  EXPECT_GT(world.time(), 10);
+  p.time = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(world.update(p).rejected.size(), 1u);
+}
+
+TEST(WorldModel, SayAndHearShareTheBall) {
+  const Field field;
+  test::SyntheticVision vision(field, 13);
+  WorldModelConfig config;
+  config.teamName = "Roost";
+  WorldModel speaker(config), listener(config);
+  speaker.update(firstPerception(3, protocol::Side::kLeft));
+  listener.update(firstPerception(8, protocol::Side::kLeft));
+  test::TrueCamera speakerCam{{{-1, 0}, 0}}, listenerCam{{{-8, -5}, kPi}};
+  const Eigen::Vector3d ball(1.5, 0.5, 0.042);
+  for (int cycle = 1; cycle <= 150; ++cycle) {
+    const double t = cycle * 0.02;
+    speakerCam.headYaw = listenerCam.headYaw = degToRad(80) * std::sin(t * 2);
+    std::optional<protocol::Vision> sv, lv;
+    if (cycle % 3 == 0) {
+      sv = vision.see(speakerCam, ball);
+      lv = vision.see(listenerCam);  // facing away: never sees the ball
+    }
+    speaker.update(standingPerception(t, speakerCam, sv));
+    Perception lp = standingPerception(t, listenerCam, lv);
+    if (cycle % 10 == 0) {
+      protocol::HeardMessage h;
+      h.team = "Roost";
+      h.time = t;
+      h.directionDeg = 12;
+      h.message = speaker.sayMessage();
+      lp.heard.push_back(h);
+    }
+    const auto& report = listener.update(lp);
+    EXPECT_TRUE(report.rejected.empty()) << report.rejected.front();
+  }
+  EXPECT_FALSE(listener.ballLastSeen());
+  ASSERT_TRUE(listener.ball().known());
+  EXPECT_LT((listener.ball().position() - ball.head<2>()).norm(), 0.1);
+  const auto* mate = listener.players().find(true, 3);
+  ASSERT_NE(mate, nullptr);
+  EXPECT_FALSE(mate->fromVision);
+  EXPECT_LT((mate->position - speakerCam.pose.position).norm(), 0.05);
+  // The speaker does not take its own message, nor the other team's.
+  protocol::HeardMessage own;
+  own.team = "Roost";
+  own.self = true;
+  own.message = speaker.sayMessage();
+  Perception p = standingPerception(3.02, speakerCam, std::nullopt);
+  p.heard.push_back(own);
+  EXPECT_TRUE(speaker.update(p).rejected.empty());
+}
+
+TEST(WorldModel, LearnsTheTeamNameFromItsOwnSay) {
+  WorldModel world;
+  Perception p;
+  p.time = 1;
+  protocol::HeardMessage h;
+  h.team = "UTA";
+  h.self = true;
+  h.message = "x";
+  p.heard.push_back(h);
+  world.update(p);
+  EXPECT_EQ(world.teamName(), "UTA");
+}
+
+TEST(WorldModel, ReadsEveryRecordedServerMessage) {
+  std::ifstream in(std::string(ROOST_TEST_DATA_DIR) + "/rcssserver3d/server_to_agent.txt");
+  ASSERT_TRUE(in);
+  std::string line;
+  int n = 0, withVision = 0;
+  protocol::PerceptionParser parser;
+  while (std::getline(in, line)) {
+    ++n;
+    Perception p;
+    ASSERT_TRUE(parser.parse(line, p)) << "line " << n;
+    WorldModelConfig config;
+    config.teamName = "UTA";
+    WorldModel world(config);
+    const auto& report = world.update(p);
+    for (const auto& r : report.rejected) {
+      // The recorded team talks in its own format, which is not ours to decode.
+      EXPECT_EQ(r.rfind("hear UTA", 0), 0u) << "line " << n << ": " << r;
+    }
+    if (report.vision) ++withVision;
+  }
+  EXPECT_EQ(n, 60);
+  EXPECT_GT(withVision, 20);
+}
+
+}  // namespace
+}  // namespace roost::world
