@@ -88,9 +88,23 @@ struct Simulation::Impl {
     addGoal(-1);
     addGoal(1);
     contacts = std::make_unique<ContactStep>(world, space);
+
+    if (config.threads > 1) {
+      threading = dThreadingAllocateMultiThreadedImplementation();
+      pool = dThreadingAllocateThreadPool(config.threads, 0, dAllocateFlagBasicData, nullptr);
+      dThreadingThreadPoolServeMultiThreadedImplementation(pool, threading);
+      dWorldSetStepIslandsProcessingMaxThreadCount(world, config.threads);
+      dWorldSetStepThreadingImplementation(world, dThreadingImplementationGetFunctions(threading), threading);
+    }
   }
 
   ~Impl() {
+    if (threading != nullptr) {
+      dThreadingImplementationShutdownProcessing(threading);
+      dThreadingFreeThreadPool(pool);
+      dWorldSetStepThreadingImplementation(world, nullptr, nullptr);
+      dThreadingFreeImplementation(threading);
+    }
     agents.clear();
     contacts.reset();
     for (dGeomID g : goalGeoms)
@@ -171,6 +185,8 @@ struct Simulation::Impl {
   std::vector<dGeomID> goalGeoms;
   GeomTag groundTag, ballTag, goalTag;
   std::unique_ptr<ContactStep> contacts;
+  dThreadingImplementationID threading = nullptr;
+  dThreadingThreadPoolID pool = nullptr;
   std::vector<std::unique_ptr<AgentState>> agents;
   AgentId nextId = 0;
   std::uint64_t cycle = 0;

@@ -11,6 +11,9 @@ struct SimConfig {
   bool visionNoise = true;
   int visionInterval = 3;          // See every this many cycles; 0 turns vision off
   bool groundTruthVision = false;  // mypos, myorien, ballpos in See (off in competition)
+  // Threads for ODE's island processing in dWorldStep (each robot apart from the others is an island);
+  // 1 steps in the calling thread only. The result does not depend on it.
+  unsigned threads = 1;
 };
 
 }  // namespace roost::sim

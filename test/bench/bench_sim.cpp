@@ -1,0 +1,102 @@
+// Simulation speed: simulated seconds per second (of process CPU time, so that a loaded machine does not
+// distort it; the Time column is wall time) for one Nao in-process holding a posture, beside the
+// bare ODE floor (collision and dWorldStep only, on the same world). Figures: docs/performance.md "## sim".
+
+#include <benchmark/benchmark.h>
+
+#include <vector>
+
+#include "roost/sim/simulation.hpp"
+
+namespace {
+
+using roost::sim::AgentId;
+using roost::sim::Simulation;
+
+// A crouch held with the agent's joint controller v = gamma * (target - angle).
+roost::robot::JointArray crouch() {
+  using roost::robot::JointId;
+  roost::robot::JointArray q{};
+  for (JointId j : {JointId::kLLeg3, JointId::kRLeg3, JointId::kLLeg5, JointId::kRLeg5}) {
+    q[roost::robot::index(j)] = roost::robot::degToRad(20);
+  }
+  for (JointId j : {JointId::kLLeg4, JointId::kRLeg4})
+    q[roost::robot::index(j)] = roost::robot::degToRad(-40);
+  for (JointId j : {JointId::kLArm1, JointId::kRArm1})
+    q[roost::robot::index(j)] = roost::robot::degToRad(-80);
+  return q;
+}
+
+void hold(Simulation& sim, AgentId a, const roost::robot::JointArray& target) {
+  const roost::robot::JointArray q = sim.jointAngles(a);
+  roost::protocol::Action action;
+  for (std::size_t i = 0; i < roost::robot::kHingeCount; ++i)
+    action.jointVelocities[i] = 10 * (target[i] - q[i]);
+  sim.setJointVelocities(a, action);
+}
+
+std::vector<AgentId> standingRobots(Simulation& sim, int count) {
+  std::vector<AgentId> ids;
+  for (int i = 0; i < count; ++i) {
+    const AgentId a = sim.addAgent(0);
+    sim.setTeam(a, i % 11 + 1, i < 11 ? roost::protocol::Side::kLeft : roost::protocol::Side::kRight,
+                i < 11 ? "A" : "B");
+    sim.beam(a, -1.0 - 1.2 * (i % 11), -6 + 1.2 * (i % 11), 0);
+    ids.push_back(a);
+  }
+  const auto target = crouch();
+  for (int c = 0; c < 100; ++c) {  // settle into the posture first
+    for (AgentId a : ids)
+      hold(sim, a, target);
+    sim.step();
+  }
+  return ids;
+}
+
+void setRate(benchmark::State& state) {
+  state.counters["sim_s_per_cpu_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * 0.02, benchmark::Counter::kIsRate);
+}
+
+// Args: robots, ODE island threads.
+// Everything a cycle does in-process: controller, motors, drag, collision, dWorldStep, perception.
+void BM_SimCycle(benchmark::State& state) {
+  Simulation sim(roost::sim::SimConfig{.threads = static_cast<unsigned>(state.range(1))});
+  const auto ids = standingRobots(sim, static_cast<int>(state.range(0)));
+  const auto target = crouch();
+  for (auto _ : state) {
+    for (AgentId a : ids)
+      hold(sim, a, target);
+    sim.step();
+    for (AgentId a : ids)
+      benchmark::DoNotOptimize(sim.perceive(a));
+  }
+  setRate(state);
+}
+BENCHMARK(BM_SimCycle)
+    ->ArgNames({"robots", "threads"})
+    ->Args({1, 1})
+    ->Args({22, 1})
+    ->Args({22, 2})
+    ->MeasureProcessCPUTime()
+    ->Unit(benchmark::kMillisecond);
+
+// The floor: only collision detection and dWorldStep on the same world.
+void BM_OdeFloor(benchmark::State& state) {
+  Simulation sim(roost::sim::SimConfig{.threads = static_cast<unsigned>(state.range(1))});
+  standingRobots(sim, static_cast<int>(state.range(0)));
+  for (auto _ : state)
+    sim.stepPhysicsOnly();
+  setRate(state);
+}
+BENCHMARK(BM_OdeFloor)
+    ->ArgNames({"robots", "threads"})
+    ->Args({1, 1})
+    ->Args({22, 1})
+    ->Args({22, 2})
+    ->MeasureProcessCPUTime()
+    ->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
