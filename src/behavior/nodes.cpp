@@ -49,8 +49,7 @@ std::size_t TickState::push(TraceEntry entry) {
   return trace->entries.size() - 1;
 }
 
-void TickState::note(std::size_t index, std::string text) {
-  if (trace == nullptr || index == kNoTrace) return;
+void TickState::addNote(std::size_t index, std::string text) {
   std::string& note = trace->entries[index].note;
   if (!note.empty()) note += "; ";
   note += text;
@@ -87,7 +86,7 @@ Status Node::run(TickState& state, const Goal& g) {
   ++state.depth;
   if (!goal.empty() && goal.eval(state.context, g)) {
     status = Status::Success;
-    state.note(traceIndex, "goal achieved");
+    state.note(traceIndex, [&] { return std::string("goal achieved"); });
   } else {
     status = step(state, g, traceIndex);
   }
@@ -306,31 +305,40 @@ int BehaviorNode::choose(TickState& state, Slot& slot, std::size_t slotTrace) {
     const Capability& c = slot.scratch[static_cast<std::size_t>(current)];
     if (c.value > 0.0 && node.committedAt(state.tick)) {
       if (tracing && best != current)
-        state.note(slotTrace, "kept committed " + nameOf(current) + " over " + nameOf(best));
+        state.note(slotTrace, [&] {
+          return std::string("kept committed " + nameOf(current) + " over " + nameOf(best));
+        });
       return current;
     }
     if (c.value > 0.0 && best >= 0 &&
         c.value + slot.hysteresis >= slot.scratch[static_cast<std::size_t>(best)].value) {
       if (tracing && best != current)
-        state.note(slotTrace, "kept " + nameOf(current) + " on a tie with " + nameOf(best));
+        state.note(slotTrace,
+                   [&] { return std::string("kept " + nameOf(current) + " on a tie with " + nameOf(best)); });
       return current;
     }
     if (tracing) {
       std::string why = node.committedAt(state.tick) ? "committed " + node.name + " no longer achievable (0)"
                         : c.value <= 0.0             ? node.name + " no longer capable (0)"
                                                      : "switched from " + nameOf(current);
-      state.note(slotTrace, best >= 0 ? why + " to " + nameOf(best) : why + "; no capable candidate");
+      state.note(slotTrace, [&] {
+        return std::string(best >= 0 ? why + " to " + nameOf(best) : why + "; no capable candidate");
+      });
     }
     return best;
   }
-  if (tracing) state.note(slotTrace, best >= 0 ? "chose " + nameOf(best) : "no capable candidate");
+  if (tracing)
+    state.note(slotTrace,
+               [&] { return std::string(best >= 0 ? "chose " + nameOf(best) : "no capable candidate"); });
   return best;
 }
 
 bool BehaviorNode::runStep(TickState& state, bool& failed, std::size_t traceIndex) {
   StepDef& s = steps[stepIndex];
   if (steps.size() > 1)
-    state.note(traceIndex, "step " + std::to_string(stepIndex + 1) + "/" + std::to_string(steps.size()));
+    state.note(traceIndex, [&] {
+      return std::string("step " + std::to_string(stepIndex + 1) + "/" + std::to_string(steps.size()));
+    });
   bool allDone = true;
   for (Slot& slot : s.slots) {
     if (slot.done) continue;
@@ -377,7 +385,9 @@ bool BehaviorNode::runStep(TickState& state, bool& failed, std::size_t traceInde
     } else {
       allDone = false;
       if (status == Status::Failure) {
-        state.note(slotTrace, slot.candidates[static_cast<std::size_t>(chosen)].node->name + " failed");
+        state.note(slotTrace, [&] {
+          return std::string(slot.candidates[static_cast<std::size_t>(chosen)].node->name + " failed");
+        });
         slot.current = -1;
       }
     }
@@ -394,11 +404,12 @@ Status BehaviorNode::step(TickState& state, const Goal&, std::size_t traceIndex)
     if (stepIndex >= steps.size()) {
       stepIndex = 0;
       resetSlots(steps[0]);
-      state.note(traceIndex, "last step achieved");
+      state.note(traceIndex, [&] { return std::string("last step achieved"); });
       return Status::Success;
     }
     resetSlots(steps[stepIndex]);
-    state.note(traceIndex, "step " + std::to_string(stepIndex) + " achieved, advancing");
+    state.note(traceIndex,
+               [&] { return std::string("step " + std::to_string(stepIndex) + " achieved, advancing"); });
   }
 }
 
@@ -468,14 +479,16 @@ Status SequenceNode::step(TickState& state, const Goal& g, std::size_t traceInde
     if (!started) {
       if (!edge.gate(state, g)) {
         if (onFalse == OnFalse::Wait) {
-          state.note(traceIndex, "waiting for the precondition of " + edge.node->name);
+          state.note(traceIndex,
+                     [&] { return std::string("waiting for the precondition of " + edge.node->name); });
           return Status::Running;
         }
         if (onFalse == OnFalse::Fail) {
-          state.note(traceIndex, "precondition of " + edge.node->name + " false");
+          state.note(traceIndex,
+                     [&] { return std::string("precondition of " + edge.node->name + " false"); });
           return Status::Failure;
         }
-        state.note(traceIndex, "skipped " + edge.node->name);
+        state.note(traceIndex, [&] { return std::string("skipped " + edge.node->name); });
         ++index;
         continue;
       }
@@ -529,11 +542,14 @@ void LoopNode::enter(TickState& state) {
 
 Status LoopNode::step(TickState& state, const Goal& g, std::size_t traceIndex) {
   if (!whileExpr.eval(state.context, g) || !child.gate(state, g)) {
-    state.note(traceIndex, "precondition false after " + std::to_string(iterations) + " iterations");
+    state.note(traceIndex, [&] {
+      return std::string("precondition false after " + std::to_string(iterations) + " iterations");
+    });
     return Status::Success;
   }
   if (duration > 0 && state.now - startTime >= duration) {
-    state.note(traceIndex, "time is up after " + std::to_string(iterations) + " iterations");
+    state.note(traceIndex,
+               [&] { return std::string("time is up after " + std::to_string(iterations) + " iterations"); });
     return Status::Success;
   }
   const Status status = child.node->run(state, g);
@@ -541,10 +557,11 @@ Status LoopNode::step(TickState& state, const Goal& g, std::size_t traceIndex) {
   if (status == Status::Success) {
     ++iterations;
     if (count > 0 && iterations >= count) {
-      state.note(traceIndex, "done " + std::to_string(iterations) + " iterations");
+      state.note(traceIndex,
+                 [&] { return std::string("done " + std::to_string(iterations) + " iterations"); });
       return Status::Success;
     }
-    state.note(traceIndex, "iteration " + std::to_string(iterations) + " done");
+    state.note(traceIndex, [&] { return std::string("iteration " + std::to_string(iterations) + " done"); });
   }
   return Status::Running;
 }
@@ -609,21 +626,24 @@ Status PriorityNode::step(TickState& state, const Goal& g, std::size_t traceInde
       const bool higher = first >= 0 && first < current;
       if (running.committedAt(state.tick) && !(higher && preemptCommitted)) {
         chosen = current;
-        state.note(traceIndex, "kept committed " + running.name);
+        state.note(traceIndex, [&] { return std::string("kept committed " + running.name); });
       } else if (higher) {
-        state.note(traceIndex,
-                   children[static_cast<std::size_t>(first)].node->name + " preempted " + running.name);
+        state.note(traceIndex, [&] {
+          return std::string(children[static_cast<std::size_t>(first)].node->name + " preempted " +
+                             running.name);
+        });
       } else {
-        state.note(
-            traceIndex,
-            "precondition of " + running.name + " false" +
-                (first >= 0 ? ", switched to " + children[static_cast<std::size_t>(first)].node->name : ""));
+        state.note(traceIndex, [&] {
+          return std::string(
+              "precondition of " + running.name + " false" +
+              (first >= 0 ? ", switched to " + children[static_cast<std::size_t>(first)].node->name : ""));
+        });
       }
     }
   }
   current = chosen;
   if (chosen < 0) {
-    state.note(traceIndex, "no child's precondition holds");
+    state.note(traceIndex, [&] { return std::string("no child's precondition holds"); });
     return Status::Failure;
   }
   return children[static_cast<std::size_t>(chosen)].node->run(state, g);

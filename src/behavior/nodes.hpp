@@ -29,7 +29,12 @@ struct TickState {
   int depth = 0;
 
   std::size_t push(TraceEntry entry);
-  void note(std::size_t index, std::string text);
+  // Adds a note to a trace entry; `text()` is only called (and allocates) when tracing.
+  template <class F>
+  void note(std::size_t index, F&& text) {
+    if (trace != nullptr && index != kNoTrace) addNote(index, text());
+  }
+  void addNote(std::size_t index, std::string text);
 };
 
 class Node;

@@ -1,0 +1,1 @@
+<behaviors><leaf name="x" type="succ
