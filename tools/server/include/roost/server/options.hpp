@@ -1,0 +1,26 @@
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <optional>
+#include <string>
+
+namespace roost::server {
+
+struct ServerOptions {
+  std::string host = "0.0.0.0";
+  std::uint16_t port = 3100;  // 0: an ephemeral port, printed on standard output
+  bool sync = false;          // step as soon as every agent has sent (syn)
+  // Sync mode: an agent that has not sent (syn) for this long (wall clock) is dropped so the rest go on.
+  std::chrono::milliseconds syncTimeout{5000};
+  std::uint64_t seed = 1;
+  std::optional<double> stopAfter;       // simulated seconds, then exit 0
+  std::string logFile;                   // JSON Lines game log; empty: none
+  bool logJoints = false;                // add every agent's joint angles to the log
+  std::size_t maxFrameSize = 64u << 10;  // incoming frames; rcssserver3d agents send a few hundred bytes
+  bool groundTruth = false;              // mypos, myorien, ballpos in See
+  bool visionNoise = true;
+  int maxPlayersPerTeam = 11;
+};
+
+}  // namespace roost::server

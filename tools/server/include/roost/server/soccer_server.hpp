@@ -1,0 +1,82 @@
+#pragma once
+// roost-server's TCP front: accepts agents, turns their frames into Simulation calls, steps the
+// simulation in real time or in sync mode, sends each agent its perception, and writes the game log.
+// All of it runs in the thread that calls run(); no client can block it.
+
+#include <atomic>
+#include <chrono>
+#include <map>
+#include <optional>
+#include <string>
+
+#include "roost/net/server.hpp"
+#include "roost/protocol/action_codec.hpp"
+#include "roost/protocol/perception_codec.hpp"
+#include "roost/server/game_log.hpp"
+#include "roost/server/options.hpp"
+#include "roost/sim/simulation.hpp"
+
+namespace spdlog {
+class logger;
+}
+
+namespace roost::server {
+
+class SoccerServer {
+ public:
+  // Opens the listening socket and the game log; throws std::runtime_error with the reason when either
+  // fails.
+  explicit SoccerServer(ServerOptions options);
+  ~SoccerServer();
+
+  std::uint16_t port() const;
+  sim::Simulation& simulation() { return sim_; }
+
+  // Serves until stop() is called, or --stop-after is reached. Returns the process exit status.
+  int run();
+  // Safe to call from a signal handler or another thread: run() returns at the next poll.
+  void stop() { stopRequested_.store(true); }
+
+ private:
+  enum class Stage { kAwaitScene, kAwaitInit, kPlaying };
+  struct Session {
+    net::ConnectionId connection = 0;
+    std::string peer;
+    Stage stage = Stage::kAwaitScene;
+    std::optional<sim::AgentId> agent;  // the robot, once (scene) made one
+    int robotType = 0;
+    int unum = 0;
+    protocol::Side side = protocol::Side::kUnknown;
+    std::string team;
+    bool synced = false;
+    std::chrono::steady_clock::time_point lastHeard;
+  };
+
+  void handleNetwork(std::chrono::milliseconds timeout);
+  void handleFrame(Session& session, const std::string& payload);
+  void handleScene(Session& session, const protocol::SceneRequest& scene);
+  void handleInit(Session& session, const protocol::InitRequest& init);
+  void dropSession(net::ConnectionId id, const std::string& reason);
+  void refuse(Session& session, const std::string& reason);
+  bool everyAgentSynced() const;
+  void dropSilentAgents();
+  void stepAndSend();
+  void writeLog();
+  bool stopTimeReached() const;
+  std::string describe(const Session& session) const;
+
+  ServerOptions options_;
+  std::shared_ptr<spdlog::logger> log_;
+  net::Server net_;
+  sim::Simulation sim_;
+  GameLog gameLog_;
+  protocol::ActionParser actionParser_;
+  protocol::Action action_;
+  std::string outgoing_;
+  std::map<net::ConnectionId, Session> sessions_;
+  std::vector<std::string> pendingEvents_;
+  std::chrono::steady_clock::time_point lastStep_;
+  std::atomic<bool> stopRequested_{false};
+};
+
+}  // namespace roost::server

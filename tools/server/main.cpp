@@ -1,0 +1,62 @@
+// roost-server: the ODE stand-in for rcssserver3d.
+#include <CLI/CLI.hpp>
+
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+
+#include "roost/server/soccer_server.hpp"
+
+namespace {
+
+roost::server::SoccerServer* g_server = nullptr;
+
+void onSignal(int) {
+  if (g_server) g_server->stop();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"roost-server: a RoboCup 3D soccer server (rcssserver3d agent protocol) on ODE"};
+  roost::server::ServerOptions options;
+  double syncTimeoutSeconds = 5.0;
+  double stopAfter = 0;
+  app.add_option("--host", options.host, "address to listen on")->capture_default_str();
+  app.add_option("--port", options.port, "agent port (0: pick a free one and print it)")
+      ->capture_default_str();
+  app.add_flag("--sync", options.sync, "step as soon as every agent has sent (syn)");
+  app.add_option("--sync-timeout", syncTimeoutSeconds, "sync mode: drop an agent silent for this long (s)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--seed", options.seed, "seed of every random choice (noise, spawn)")->capture_default_str();
+  auto* stopOption = app.add_option("--stop-after", stopAfter, "exit 0 after this many simulated seconds")
+                         ->check(CLI::PositiveNumber);
+  app.add_option("--log", options.logFile, "write a JSON Lines game log (docs/game-log.md)");
+  app.add_flag("--log-joints", options.logJoints, "include every agent's joint angles in the game log");
+  app.add_flag("--ground-truth", options.groundTruth, "add mypos, myorien and ballpos to See");
+  app.add_flag("!--no-vision-noise", options.visionNoise, "turn off the noise of See");
+  app.add_option("--max-frame", options.maxFrameSize, "largest accepted agent message (bytes)")
+      ->check(CLI::Range(std::size_t{64}, std::size_t{16} << 20))
+      ->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+  options.syncTimeout = std::chrono::milliseconds(static_cast<long>(syncTimeoutSeconds * 1000));
+  if (stopOption->count() > 0) options.stopAfter = stopAfter;
+
+  std::signal(SIGPIPE, SIG_IGN);
+  try {
+    roost::server::SoccerServer server(options);
+    g_server = &server;
+    std::signal(SIGINT, onSignal);
+    std::signal(SIGTERM, onSignal);
+    // Scripts and tests read the port from this line, so it goes to standard output, at once.
+    std::printf("roost-server listening on port %u\n", static_cast<unsigned>(server.port()));
+    std::fflush(stdout);
+    const int status = server.run();
+    g_server = nullptr;
+    return status;
+  } catch (const std::exception& e) {
+    std::cerr << "roost-server: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,324 @@
+#include "roost/server/soccer_server.hpp"
+
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "roost/server/scene.hpp"
+
+namespace roost::server {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr auto kCycle = std::chrono::milliseconds(20);
+
+std::shared_ptr<spdlog::logger> serverLogger() {
+  if (auto existing = spdlog::get("roost-server")) return existing;
+  auto logger = spdlog::stderr_color_mt("roost-server");
+  logger->set_pattern("[%H:%M:%S.%e] [%n] [%l] %v");
+  return logger;
+}
+
+sim::SimConfig simConfig(const ServerOptions& options) {
+  sim::SimConfig config;
+  config.seed = options.seed;
+  config.visionNoise = options.visionNoise;
+  config.groundTruthVision = options.groundTruth;
+  return config;
+}
+
+net::ServerOptions netOptions(const ServerOptions& options) {
+  net::ServerOptions n;
+  n.maxFrameSize = options.maxFrameSize;
+  return n;
+}
+
+}  // namespace
+
+SoccerServer::SoccerServer(ServerOptions options)
+    : options_(std::move(options)),
+      log_(serverLogger()),
+      net_(netOptions(options_)),
+      sim_(simConfig(options_)) {
+  auto listener = net_.listen(options_.host, options_.port);
+  if (!listener) throw std::runtime_error("cannot listen for agents: " + listener.error());
+  if (!options_.logFile.empty()) gameLog_.open(options_.logFile);
+  lastStep_ = Clock::now();
+}
+
+SoccerServer::~SoccerServer() = default;
+
+std::uint16_t SoccerServer::port() const {
+  return net_.port(0);
+}
+
+std::string SoccerServer::describe(const Session& s) const {
+  std::string text = "agent " + std::to_string(s.connection) + " (" + s.peer;
+  if (s.stage == Stage::kPlaying) text += ", " + s.team + " #" + std::to_string(s.unum);
+  return text + ")";
+}
+
+void SoccerServer::refuse(Session& session, const std::string& reason) {
+  log_->warn("{} refused: {}", describe(session), reason);
+  net_.close(session.connection, reason);
+}
+
+void SoccerServer::dropSession(net::ConnectionId id, const std::string& reason) {
+  auto it = sessions_.find(id);
+  if (it == sessions_.end()) return;
+  Session& s = it->second;
+  log_->info("{} left: {}", describe(s), reason);
+  if (s.agent) sim_.removeAgent(*s.agent);
+  if (s.stage == Stage::kPlaying) {
+    pendingEvents_.push_back("leave " + std::string(protocol::sideName(s.side)) + " " +
+                             std::to_string(s.unum));
+  }
+  sessions_.erase(it);
+}
+
+void SoccerServer::handleScene(Session& s, const protocol::SceneRequest& scene) {
+  if (s.stage != Stage::kAwaitScene) {
+    log_->warn("{}: a second (scene) is ignored", describe(s));
+    return;
+  }
+  const auto type = robotTypeForScene(scene);
+  if (const auto* reason = std::get_if<std::string>(&type)) {
+    refuse(s, *reason);
+    return;
+  }
+  s.robotType = std::get<int>(type);
+  s.agent = sim_.addAgent(s.robotType);
+  s.stage = Stage::kAwaitInit;
+  log_->info("{}: robot type {} created", describe(s), s.robotType);
+}
+
+void SoccerServer::handleInit(Session& s, const protocol::InitRequest& init) {
+  if (s.stage == Stage::kAwaitScene) {
+    refuse(s, "(init) before (scene)");
+    return;
+  }
+  if (s.stage == Stage::kPlaying) {
+    log_->warn("{}: a second (init) is ignored", describe(s));
+    return;
+  }
+  if (init.teamName.empty()) {
+    refuse(s, "(init) without a team name");
+    return;
+  }
+  auto& game = sim_.game();
+  protocol::Side side = protocol::Side::kUnknown;
+  if (game.teamLeft.empty() || game.teamLeft == init.teamName) {
+    side = protocol::Side::kLeft;
+    game.teamLeft = init.teamName;
+  } else if (game.teamRight.empty() || game.teamRight == init.teamName) {
+    side = protocol::Side::kRight;
+    game.teamRight = init.teamName;
+  } else {
+    refuse(s, "two teams are playing already (" + game.teamLeft + ", " + game.teamRight + "); '" +
+                  init.teamName + "' is a third");
+    return;
+  }
+  std::vector<int> taken;
+  for (const auto& [id, other] : sessions_) {
+    if (other.stage == Stage::kPlaying && other.side == side) taken.push_back(other.unum);
+  }
+  if (static_cast<int>(taken.size()) >= options_.maxPlayersPerTeam) {
+    refuse(s, "team '" + init.teamName + "' already has " + std::to_string(taken.size()) + " players");
+    return;
+  }
+  int unum = init.unum;
+  if (unum == 0) {
+    unum = 1;
+    while (std::find(taken.begin(), taken.end(), unum) != taken.end())
+      ++unum;
+  } else if (unum < 0 || unum > options_.maxPlayersPerTeam) {
+    refuse(s, "uniform number " + std::to_string(unum) + " is outside 1-" +
+                  std::to_string(options_.maxPlayersPerTeam));
+    return;
+  } else if (std::find(taken.begin(), taken.end(), unum) != taken.end()) {
+    refuse(s, "team '" + init.teamName + "' already has a player #" + std::to_string(unum));
+    return;
+  }
+  s.unum = unum;
+  s.side = side;
+  s.team = init.teamName;
+  s.stage = Stage::kPlaying;
+  sim_.setTeam(*s.agent, unum, side, init.teamName);
+  pendingEvents_.push_back("join " + std::string(protocol::sideName(side)) + " " + std::to_string(unum) +
+                           " " + init.teamName + " type " + std::to_string(s.robotType));
+  log_->info("{} joined the {} team", describe(s), protocol::sideName(side));
+}
+
+void SoccerServer::handleFrame(Session& s, const std::string& payload) {
+  s.lastHeard = Clock::now();
+  if (!actionParser_.parse(payload, action_)) {
+    refuse(s, "malformed message: " + actionParser_.report().error->describe());
+    return;
+  }
+  for (const auto& w : actionParser_.report().warnings)
+    log_->warn("{}: {}", describe(s), w.describe());
+  if (action_.scene) handleScene(s, *action_.scene);
+  if (!net_.isOpen(s.connection)) return;
+  if (action_.init) handleInit(s, *action_.init);
+  if (!net_.isOpen(s.connection)) return;
+  if (s.agent) {
+    sim_.setJointVelocities(*s.agent, action_);
+    if (action_.beam && s.stage == Stage::kPlaying) {
+      const auto& b = *action_.beam;
+      if (!std::isfinite(b.x) || !std::isfinite(b.y) || !std::isfinite(b.rotDeg)) {
+        log_->warn("{}: beam with a non-finite value ignored", describe(s));
+      } else if (!sim_.beam(*s.agent, b.x, b.y, b.rotDeg)) {
+        log_->debug("{}: beam not allowed in {}", describe(s), protocol::playModeName(sim_.game().playMode));
+      }
+    }
+  }
+  if (action_.syn) s.synced = true;
+}
+
+void SoccerServer::handleNetwork(std::chrono::milliseconds timeout) {
+  const net::PollEvents& events = net_.poll(timeout);
+  for (const net::ConnectionId id : events.accepted) {
+    Session s;
+    s.connection = id;
+    s.peer = net_.peer(id);
+    s.lastHeard = Clock::now();
+    sessions_[id] = s;
+    log_->info("{} connected", describe(s));
+  }
+  for (const net::IncomingFrame& frame : events.frames) {
+    auto it = sessions_.find(frame.id);
+    if (it != sessions_.end() && net_.isOpen(frame.id)) handleFrame(it->second, frame.payload);
+  }
+  for (const net::ClosedConnection& closed : events.closed)
+    dropSession(closed.id, closed.reason);
+  for (const std::string& error : events.errors)
+    log_->error("{}", error);
+}
+
+bool SoccerServer::everyAgentSynced() const {
+  bool any = false;
+  for (const auto& [id, s] : sessions_) {
+    if (!s.agent) continue;
+    any = true;
+    if (!s.synced) return false;
+  }
+  return any;
+}
+
+void SoccerServer::dropSilentAgents() {
+  const auto now = Clock::now();
+  std::vector<net::ConnectionId> silent;
+  for (const auto& [id, s] : sessions_) {
+    if (s.agent && !s.synced && now - std::max(lastStep_, s.lastHeard) > options_.syncTimeout)
+      silent.push_back(id);
+  }
+  for (const auto id : silent) {
+    refuse(sessions_.at(id),
+           "no (syn) for " + std::to_string(options_.syncTimeout.count()) + " ms in sync mode");
+  }
+}
+
+void SoccerServer::stepAndSend() {
+  sim_.step();
+  lastStep_ = Clock::now();
+  for (auto& [id, s] : sessions_) {
+    s.synced = false;
+    if (!s.agent || !net_.isOpen(id)) continue;
+    const protocol::Perception perception = sim_.perceive(*s.agent);
+    outgoing_.clear();
+    if (auto error = protocol::writePerception(perception, outgoing_)) {
+      log_->error("{}: cannot write the perception: {}", describe(s), *error);
+      continue;
+    }
+    net_.send(id, outgoing_);
+  }
+  writeLog();
+}
+
+void SoccerServer::writeLog() {
+  if (!gameLog_.isOpen()) {
+    pendingEvents_.clear();
+    return;
+  }
+  const auto& game = sim_.game();
+  LoggedCycle cycle;
+  cycle.time = sim_.time();
+  cycle.gameTime = game.gameTime;
+  cycle.mode = std::string(protocol::playModeName(game.playMode));
+  cycle.score = {game.scoreLeft, game.scoreRight};
+  const auto ball = sim_.ballPosition();
+  cycle.ball = {ball.x(), ball.y(), ball.z()};
+  for (const auto& [id, s] : sessions_) {
+    if (s.stage != Stage::kPlaying) continue;
+    const auto truth = sim_.truth(*s.agent);
+    LoggedAgent a;
+    a.team = std::string(protocol::sideName(s.side));
+    a.teamName = s.team;
+    a.unum = s.unum;
+    a.robotType = s.robotType;
+    a.pos = {truth.torsoPosition.x(), truth.torsoPosition.y(), truth.torsoPosition.z()};
+    const auto& q = truth.torsoOrientation;
+    a.quat = {q.w(), q.x(), q.y(), q.z()};
+    // Fallen: the torso's up axis leans more than 60 degrees from vertical.
+    a.fallen = (q * Eigen::Vector3d::UnitZ()).z() < 0.5;
+    if (options_.logJoints) {
+      const auto angles = sim_.jointAngles(*s.agent);
+      const std::size_t n = robot::jointCountForType(s.robotType);
+      for (std::size_t j = 0; j < n; ++j) {
+        a.jointsDeg.emplace_back(std::string(robot::kJoints[j].perceptor), robot::radToDeg(angles[j]));
+      }
+    }
+    cycle.agents.push_back(std::move(a));
+  }
+  // Same order every run: by side, then uniform number (connection ids depend on accept timing).
+  std::sort(cycle.agents.begin(), cycle.agents.end(), [](const LoggedAgent& x, const LoggedAgent& y) {
+    return std::tie(x.team, x.unum) < std::tie(y.team, y.unum);
+  });
+  cycle.events = std::move(pendingEvents_);
+  pendingEvents_.clear();
+  gameLog_.write(cycle);
+}
+
+bool SoccerServer::stopTimeReached() const {
+  return options_.stopAfter && sim_.time() - sim_.config().startTime >= *options_.stopAfter - 1e-9;
+}
+
+int SoccerServer::run() {
+  log_->info("listening for agents on port {} ({} mode)", port(), options_.sync ? "sync" : "real-time");
+  auto nextCycle = Clock::now() + kCycle;
+  while (!stopRequested_.load() && !stopTimeReached()) {
+    if (options_.sync) {
+      handleNetwork(everyAgentSynced() ? std::chrono::milliseconds(0) : std::chrono::milliseconds(20));
+      if (everyAgentSynced()) {
+        stepAndSend();
+      } else {
+        dropSilentAgents();
+      }
+    } else {
+      const auto now = Clock::now();
+      if (now >= nextCycle) {
+        stepAndSend();
+        nextCycle += kCycle;
+        // A server that lags drops time rather than catching up, as rcssserver3d does.
+        if (Clock::now() > nextCycle) nextCycle = Clock::now() + kCycle;
+        continue;
+      }
+      handleNetwork(std::chrono::duration_cast<std::chrono::milliseconds>(nextCycle - now) +
+                    std::chrono::milliseconds(1));
+    }
+  }
+  log_->info("stopping at simulation time {:.2f} ({})", sim_.time() - sim_.config().startTime,
+             stopRequested_.load() ? "signal" : "--stop-after reached");
+  gameLog_.flush();
+  gameLog_.close();
+  net_.flush(std::chrono::milliseconds(500));
+  net_.closeAll("server shutting down");
+  net_.poll(std::chrono::milliseconds(0));
+  return 0;
+}
+
+}  // namespace roost::server
