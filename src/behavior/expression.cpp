@@ -33,6 +33,10 @@ class ExpressionParser {
     if (token_ == Token::End) return fail("empty expression", error);
     if (!parseOr(0, error)) return false;
     if (token_ != Token::End) return fail("unexpected '" + std::string(word_) + "'", error);
+    if (tooLong_) {
+      error = "expression has more than " + std::to_string(Expression::kMaxOps) + " terms";
+      return false;
+    }
     return true;
   }
 
@@ -83,6 +87,7 @@ class ExpressionParser {
   }
 
   int add(Expression::Op op) {
+    if (out_.ops_.size() >= Expression::kMaxOps) tooLong_ = true;
     out_.ops_.push_back(op);
     return static_cast<int>(out_.ops_.size()) - 1;
   }
@@ -150,6 +155,7 @@ class ExpressionParser {
   std::size_t column_ = 0;
   Token token_ = Token::End;
   std::string_view word_;
+  bool tooLong_ = false;
 };
 
 std::optional<Expression> Expression::parse(std::string_view text, const Registry& registry,

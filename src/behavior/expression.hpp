@@ -25,6 +25,8 @@ class Expression {
   static std::optional<Expression> parse(std::string_view text, const Registry& registry, std::string& error);
 
   inline static constexpr int kMaxNesting = 32;
+  // Evaluation recurses over the terms; a bound keeps a hostile file from exhausting the stack.
+  inline static constexpr std::size_t kMaxOps = 256;
 
  private:
   struct Op {

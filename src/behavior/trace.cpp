@@ -1,5 +1,7 @@
 // GCC 12 reports a false -Wrestrict inside std::string operator+ (GCC bug 105329).
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic ignored "-Wrestrict"
+#endif
 #include "roost/behavior/trace.hpp"
 
 #include <cstdio>

@@ -1,5 +1,6 @@
 #include "xml_errors.hpp"
 
+#include <libxml/globals.h>
 #include <libxml/parser.h>
 
 #include <mutex>

@@ -23,6 +23,8 @@ class XmlErrorCollector {
  private:
   std::string file_;
   std::vector<Diagnostic>* out_;
+  xmlStructuredErrorFunc previous_;
+  void* previousContext_;
 };
 
 // libxml2's parser set-up, done once per process.

@@ -124,6 +124,11 @@ TEST_F(LoaderTest, UnknownPredicateAndBadExpressions) {
   e = onlyError(load("<loop name=\"l\" while=\"" + std::string(40, '(') + "flag_a" + std::string(40, ')') +
                      "\"><leaf type=\"succeed\"/></loop>"));
   EXPECT_NE(e.find("nested too deeply"), std::string::npos) << e;
+  std::string chain = "flag_a";
+  for (int i = 0; i < 300; ++i)
+    chain += " and flag_b";
+  e = onlyError(load("<loop name=\"l\" while=\"" + chain + "\"><leaf type=\"succeed\"/></loop>"));
+  EXPECT_NE(e.find("expression has more than 256 terms"), std::string::npos) << e;
 }
 
 TEST_F(LoaderTest, SchemaViolationsNameTheLine) {

@@ -1,7 +1,9 @@
 // Behavior engine costs: one tick of a 200-node tree (target: median <= 10 us), the same tick traced, and
 // loading / hot-reloading a 200-node file. Figures: docs/performance.md, section "behavior".
 // GCC 12 reports a false -Wrestrict inside std::string operator+ (GCC bug 105329).
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic ignored "-Wrestrict"
+#endif
 
 #include <benchmark/benchmark.h>
 
