@@ -89,6 +89,9 @@ void ContactStep::touch(dGeomID a, dGeomID b) {
   const int n = dCollide(a, b, physics::kMaxContactsPerPair, geoms.data(), sizeof(dContactGeom));
   if (n <= 0) return;
 
+  if (tagA->kind == GeomKind::kBall && tagB->kind == GeomKind::kRobot) ballToucher_ = tagB->robot;
+  if (tagB->kind == GeomKind::kBall && tagA->kind == GeomKind::kRobot) ballToucher_ = tagA->robot;
+
   const dSurfaceParameters surface = mixSurfaces(surfaceOf(tagA->kind), surfaceOf(tagB->kind));
   const auto footIndex = [](const GeomTag* t) {
     if (t->kind != GeomKind::kRobot) return -1;

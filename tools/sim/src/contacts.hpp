@@ -34,6 +34,9 @@ class ContactStep {
 
   // Creates this step's contact joints.
   void collide();
+  // The robot whose part touched the ball in this step's contacts (the last one found), if any.
+  NaoBody* ballToucher() const { return ballToucher_; }
+
   // After dWorldStep: adds the forces on the feet to their robots' FootLoad, then removes the joints.
   void finish();
 
@@ -56,7 +59,8 @@ class ContactStep {
   dWorldID world_;
   dSpaceID space_;
   dJointGroupID group_;
-  std::deque<FootContact> feet_;  // stable addresses: ODE writes into the feedback during the step
+  std::deque<FootContact> feet_;
+  NaoBody* ballToucher_ = nullptr;  // stable addresses: ODE writes into the feedback during the step
 };
 
 }  // namespace roost::sim

@@ -191,6 +191,7 @@ struct Simulation::Impl {
   AgentId nextId = 0;
   std::uint64_t cycle = 0;
   GameStatus game;
+  std::optional<BallTouch> lastTouch;
 };
 
 Simulation::Simulation(SimConfig config) : impl_(std::make_unique<Impl>(config)) {}
@@ -314,13 +315,18 @@ void Simulation::step() {
   s.contacts->collide();
   dWorldStep(s.world, physics::kStep);
   s.contacts->finish();
+  ++s.cycle;
+  if (const NaoBody* toucher = s.contacts->ballToucher()) {
+    for (const auto& a : s.agents) {
+      if (a->body.get() == toucher) s.lastTouch = BallTouch{a->id, a->side, s.cycle};
+    }
+  }
 
   const Eigen::Vector3d gravity(0, 0, physics::kGravity);
   for (auto& a : s.agents) {
     const Eigen::Vector3d vel = a->body->linearVelocity(BodyPartId::kTorso);
     a->acceleration = (vel - a->previousTorsoVelocity) / physics::kStep - gravity;
   }
-  ++s.cycle;
   if (s.game.playMode != protocol::PlayMode::kBeforeKickOff &&
       s.game.playMode != protocol::PlayMode::kGameOver) {
     s.game.gameTime += physics::kStep;
@@ -437,9 +443,14 @@ void Simulation::setBall(const Eigen::Vector3d& position, const Eigen::Vector3d&
   dBodySetAngularVel(impl_->ball, 0, 0, 0);
 }
 
+std::optional<Simulation::BallTouch> Simulation::lastBallTouch() const {
+  return impl_->lastTouch;
+}
+
 GameStatus& Simulation::game() {
   return impl_->game;
 }
+
 const GameStatus& Simulation::game() const {
   return impl_->game;
 }

@@ -12,6 +12,7 @@ struct GameStatus {
   double gameTime = 0;  // stands still in BeforeKickOff
   int scoreLeft = 0, scoreRight = 0;
   std::string teamLeft, teamRight;
+  int half = 1;  // 1 or 2
 
   bool beamAllowed() const {
     return playMode == protocol::PlayMode::kBeforeKickOff || playMode == protocol::PlayMode::kGoalLeft ||

@@ -98,6 +98,14 @@ class Simulation {
   Eigen::Vector3d ballVelocity() const;
   void setBall(const Eigen::Vector3d& position, const Eigen::Vector3d& velocity = Eigen::Vector3d::Zero());
 
+  // The agent that last touched the ball and the cycle (cycle() after that step) when it did.
+  struct BallTouch {
+    AgentId agent = 0;
+    protocol::Side side = protocol::Side::kUnknown;
+    std::uint64_t cycle = 0;
+  };
+  std::optional<BallTouch> lastBallTouch() const;
+
   // --- game state -------------------------------------------------------------------------------------
   GameStatus& game();
   const GameStatus& game() const;

@@ -1,0 +1,130 @@
+#include "roost/sim/referee.hpp"
+
+#include <gtest/gtest.h>
+
+namespace roost::sim {
+namespace {
+
+using protocol::PlayMode;
+using protocol::Side;
+
+class RefereeTest : public ::testing::Test {
+ protected:
+  void run(int cycles) {
+    for (int i = 0; i < cycles; ++i) {
+      sim.step();
+      ref.update();
+    }
+  }
+  PlayMode mode() const { return sim.game().playMode; }
+
+  Simulation sim{SimConfig{.beamNoise = false}};
+  Referee ref{sim};
+};
+
+TEST_F(RefereeTest, BeforeKickOffWaitsAndTimeStandsStill) {
+  run(50);
+  EXPECT_EQ(mode(), PlayMode::kBeforeKickOff);
+  EXPECT_EQ(sim.game().gameTime, 0);
+  EXPECT_TRUE(ref.takeEvents().empty());
+}
+
+TEST_F(RefereeTest, KickOffTurnsIntoPlayOnWhenTheBallMoves) {
+  ref.kickOff(Side::kLeft);
+  EXPECT_EQ(mode(), PlayMode::kKickOffLeft);
+  EXPECT_TRUE(sim.ballPosition().isApprox(Eigen::Vector3d(0, 0, 0.042)));
+  run(10);
+  EXPECT_EQ(mode(), PlayMode::kKickOffLeft);
+  sim.setBall({0, 0, 0.042}, {1, 0, 0});
+  run(10);
+  EXPECT_EQ(mode(), PlayMode::kPlayOn);
+  const auto events = ref.takeEvents();
+  ASSERT_EQ(events.size(), 2u);
+  EXPECT_EQ(events[0].playMode, PlayMode::kKickOffLeft);
+  EXPECT_EQ(events[1].playMode, PlayMode::kPlayOn);
+}
+
+TEST_F(RefereeTest, RestartIsDroppedAfterFifteenSeconds) {
+  ref.kickOff(Side::kRight);
+  run(749);
+  EXPECT_EQ(mode(), PlayMode::kKickOffRight);
+  run(2);
+  EXPECT_EQ(mode(), PlayMode::kPlayOn);
+}
+
+TEST_F(RefereeTest, GoalScoresPausesAndTheOtherTeamKicksOff) {
+  ref.kickOff(Side::kLeft);
+  sim.setBall({14, 0.3, 0.2}, {5, 0, 0});
+  run(40);
+  EXPECT_EQ(mode(), PlayMode::kGoalLeft);
+  EXPECT_EQ(sim.game().scoreLeft, 1);
+  EXPECT_EQ(sim.game().scoreRight, 0);
+  EXPECT_TRUE(sim.game().beamAllowed());
+  run(150);  // 3 s pause
+  EXPECT_EQ(mode(), PlayMode::kKickOffRight);
+  EXPECT_TRUE(sim.ballPosition().head<2>().isZero(1e-9));
+  bool goalEvent = false;
+  for (const auto& e : ref.takeEvents())
+    goalEvent |= e.goal && e.scoringSide == Side::kLeft;
+  EXPECT_TRUE(goalEvent);
+}
+
+TEST_F(RefereeTest, BallOverTheGoalLineBesideTheGoalIsAGoalKick) {
+  ref.setPlayMode(PlayMode::kPlayOn);
+  sim.setBall({14.5, 5, 0.042}, {3, 0, 0});
+  run(30);
+  // Nobody touched it: the defenders (right) get the goal kick.
+  EXPECT_EQ(mode(), PlayMode::kGoalKickRight);
+  EXPECT_NEAR(sim.ballPosition().x(), 15 - 1.8, 1e-9);
+}
+
+TEST_F(RefereeTest, BallOverTheTouchLineIsAKickIn) {
+  ref.setPlayMode(PlayMode::kPlayOn);
+  sim.setBall({3, 9.8, 0.042}, {0, 2, 0});
+  run(30);
+  EXPECT_EQ(mode(), PlayMode::kKickInLeft);
+  EXPECT_NEAR(sim.ballPosition().y(), 10, 1e-9);
+  EXPECT_NEAR(sim.ballPosition().x(), 3, 0.1);
+}
+
+TEST_F(RefereeTest, TouchByARobotDecidesTheRestart) {
+  const AgentId a = sim.addAgent(0);
+  sim.setTeam(a, 1, Side::kRight, "B");
+  ASSERT_TRUE(sim.beam(a, -14.4, -3, 0));  // right team: at (14.4, 3), facing -x
+  ref.setPlayMode(PlayMode::kPlayOn);
+  // Ball rolls into the robot's feet and on over the right goal line off the robot.
+  sim.setBall({14.0, 3.0, 0.042}, {4, 0, 0});
+  for (int i = 0; i < 100 && mode() == PlayMode::kPlayOn; ++i) {
+    sim.step();
+    ref.update();
+  }
+  const auto touch = sim.lastBallTouch();
+  ASSERT_TRUE(touch);
+  EXPECT_EQ(touch->agent, a);
+  EXPECT_EQ(touch->side, Side::kRight);
+  if (mode() != PlayMode::kPlayOn) {
+    EXPECT_TRUE(mode() == PlayMode::kCornerKickLeft || mode() == PlayMode::kKickInLeft) << int(mode());
+  }
+}
+
+TEST_F(RefereeTest, HalvesAndGameOver) {
+  Referee shortGame(sim, RefereeConfig{.halfTime = 1.0});
+  shortGame.kickOff(Side::kLeft);
+  for (int i = 0; i < 51; ++i) {
+    sim.step();
+    shortGame.update();
+  }
+  EXPECT_EQ(sim.game().half, 2);
+  EXPECT_EQ(mode(), PlayMode::kKickOffRight);
+  for (int i = 0; i < 60; ++i) {
+    sim.step();
+    shortGame.update();
+  }
+  EXPECT_EQ(mode(), PlayMode::kGameOver);
+  const double t = sim.game().gameTime;
+  run(10);
+  EXPECT_EQ(sim.game().gameTime, t);
+}
+
+}  // namespace
+}  // namespace roost::sim
