@@ -3,9 +3,15 @@
 // GCC 12 reports a false -Wrestrict inside std::string operator+ (GCC bug 105329).
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic ignored "-Wrestrict"
+// The counting operator new below pairs malloc with free; GCC 12 misreads that as a mismatch.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
 #endif
 
 #include <benchmark/benchmark.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
 
 #include <cmath>
 #include <cstdio>
@@ -15,6 +21,21 @@
 
 #include "roost/behavior/live_tree.hpp"
 #include "roost/behavior/loader.hpp"
+
+// Counts heap allocations so the benchmark can report how many one tick makes.
+std::atomic<std::uint64_t> g_allocations{0};
+
+void* operator new(std::size_t size) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+  std::free(p);
+}
 
 namespace {
 
@@ -110,10 +131,13 @@ void BM_Tick200(benchmark::State& state) {
   BenchWorld world;
   Context context;
   context.bind(world);
+  const std::uint64_t before = g_allocations.load();
   for (auto _ : state) {
     ++world.cycle;
     benchmark::DoNotOptimize(tree->tick(context, world.cycle * 0.02));
   }
+  state.counters["allocs_per_tick"] =
+      static_cast<double>(g_allocations.load() - before) / static_cast<double>(state.iterations());
   benchmark::DoNotOptimize(world.output);
 }
 BENCHMARK(BM_Tick200);
