@@ -27,6 +27,17 @@ constexpr double kBeamHeight = 0.4;      // rcssserver3d puts the torso here on 
 constexpr double kBeamNoiseXY = 0.05;    // m, uniform
 constexpr double kBeamNoiseRotDeg = 10;  // uniform
 constexpr int kSpawnColumns = 15;
+constexpr double kHearRange = 50;
+constexpr std::size_t kMaxSayLength = 20;
+
+struct Utterance {
+  AgentId speaker;
+  protocol::Side side;
+  std::string team;
+  std::string message;
+  double gameTime;
+  Eigen::Vector3d position;
+};
 
 // Torso orientation of a robot facing yawDeg in the field (0 = +x). The robot's forward is its local +y.
 Eigen::Isometry3d uprightPose(const Eigen::Vector3d& position, double yawDeg) {
@@ -133,6 +144,32 @@ struct Simulation::Impl {
       dGeomSetData(g, &goalTag);
   }
 
+  std::vector<protocol::HeardMessage> hear(const AgentState& listener) const {
+    std::vector<protocol::HeardMessage> out;
+    bool team = false, opponent = false;
+    const Eigen::Isometry3d torso = listener.body->pose(BodyPartId::kTorso);
+    for (const Utterance& u : heard) {
+      protocol::HeardMessage m;
+      m.team = u.team;
+      m.time = u.gameTime;
+      m.message = u.message;
+      if (u.speaker == listener.id) {
+        m.self = true;
+        out.push_back(m);
+        continue;
+      }
+      const bool mate = u.side == listener.side;
+      if ((mate && team) || (!mate && opponent)) continue;
+      const Eigen::Vector3d rel = torso.inverse() * u.position;
+      if (rel.norm() > kHearRange) continue;
+      m.directionDeg = robot::radToDeg(std::atan2(rel.y(), rel.x())) - 90;
+      if (m.directionDeg <= -180) m.directionDeg += 360;
+      (mate ? team : opponent) = true;
+      out.push_back(m);
+    }
+    return out;
+  }
+
   protocol::Vision vision(AgentState& observer) {
     VisibleWorld world;
     const dReal* b = dBodyGetPosition(ball);
@@ -192,6 +229,8 @@ struct Simulation::Impl {
   std::uint64_t cycle = 0;
   GameStatus game;
   std::optional<BallTouch> lastTouch;
+  std::vector<Utterance> said;   // this cycle, heard after the next step
+  std::vector<Utterance> heard;  // said in the cycle before the last step
 };
 
 Simulation::Simulation(SimConfig config) : impl_(std::make_unique<Impl>(config)) {}
@@ -296,9 +335,25 @@ void Simulation::setJointVelocities(AgentId id, const protocol::Action& action) 
   }
 }
 
+bool Simulation::validSayMessage(const std::string& message) {
+  if (message.empty() || message.size() > kMaxSayLength) return false;
+  return std::all_of(message.begin(), message.end(),
+                     [](char c) { return c > 0x20 && c <= 0x7E && c != '(' && c != ')'; });
+}
+
+bool Simulation::say(AgentId id, const std::string& message) {
+  AgentState& a = impl_->agent(id);
+  if (a.side == protocol::Side::kUnknown || !validSayMessage(message)) return false;
+  impl_->said.push_back(
+      {id, a.side, a.team, message, impl_->game.gameTime, a.body->pose(BodyPartId::kHead).translation()});
+  return true;
+}
+
 void Simulation::step() {
   Impl& s = *impl_;
   ensureOde();
+  s.heard.swap(s.said);
+  s.said.clear();
   for (auto& a : s.agents) {
     a->body->applyMotors(a->targetVelocity);
     a->body->applyDrag();
@@ -389,6 +444,8 @@ protocol::Perception Simulation::perceive(AgentId id) {
     frp.force = foot.linear().transpose() * load.force;
     p.forces.push_back(frp);
   }
+
+  p.heard = s.hear(a);
 
   if (s.config.visionInterval > 0 && s.cycle % static_cast<std::uint64_t>(s.config.visionInterval) == 0) {
     p.vision = s.vision(a);

@@ -78,6 +78,13 @@ class Simulation {
   void setJointVelocities(AgentId id, const protocol::Action& action);
   void setJointVelocity(AgentId id, robot::JointId joint, double velocity);
 
+  // (say MSG): heard in the perceptions after the next step by every agent within 50 m (the speaker as
+  // "self"); each listener gets at most one teammate's and one opponent's message per cycle (the earliest
+  // said). Returns false and drops it unless it is 1-20 printable ASCII characters without space and
+  // parentheses, or the agent has no team.
+  bool say(AgentId id, const std::string& message);
+  static bool validSayMessage(const std::string& message);
+
   // --- time -------------------------------------------------------------------------------------------
   // One 20 ms cycle.
   void step();
