@@ -8,12 +8,16 @@
 namespace roost::behavior::detail {
 
 XmlErrorCollector::XmlErrorCollector(std::string file, std::vector<Diagnostic>& out)
-    : file_(std::move(file)), out_(&out) {
+    : file_(std::move(file)),
+      out_(&out),
+      previous_(xmlStructuredError),
+      previousContext_(xmlStructuredErrorContext) {
   xmlSetStructuredErrorFunc(this, &XmlErrorCollector::handle);
 }
 
+// Puts back whatever handler another module of the process had set.
 XmlErrorCollector::~XmlErrorCollector() {
-  xmlSetStructuredErrorFunc(nullptr, nullptr);
+  xmlSetStructuredErrorFunc(previousContext_, previous_);
 }
 
 void XmlErrorCollector::handle(void* data, xmlErrorPtr error) {

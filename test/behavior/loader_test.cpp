@@ -1,6 +1,9 @@
 // The loader: every kind of error names the file and the line; parameters get their defaults.
 #include <gtest/gtest.h>
 
+#include <libxml/globals.h>
+#include <libxml/xmlerror.h>
+
 #include <fstream>
 #include <sstream>
 
@@ -261,6 +264,26 @@ TEST_F(LoaderTest, RegistryRejectsDuplicatesAndReservedParameterNames) {
   EXPECT_NE(d.find("speed: number in [0, 10] m/s, default 1"), std::string::npos) << d;
   EXPECT_NE(d.find("label: string, required (name recorded in World::ran)"), std::string::npos) << d;
   EXPECT_NE(d.find("at_target - the robot is within 5 cm of the goal's x"), std::string::npos) << d;
+}
+
+}  // namespace
+}  // namespace roost::behavior::toy
+
+namespace roost::behavior::toy {
+namespace {
+
+void otherHandler(void*, xmlErrorPtr) {}
+
+TEST(LoaderXmlErrorHandler, AnotherModulesHandlerIsRestoredAfterALoad) {
+  Registry registry;
+  registerToy(registry);
+  int marker = 0;
+  xmlSetStructuredErrorFunc(&marker, &otherHandler);
+  LoadResult r = loadTreeString("<behaviors><oops/></behaviors>", "x.xml", registry);
+  EXPECT_FALSE(r.ok());
+  EXPECT_EQ(xmlStructuredErrorContext, &marker);
+  EXPECT_EQ(xmlStructuredError, &otherHandler);
+  xmlSetStructuredErrorFunc(nullptr, nullptr);
 }
 
 }  // namespace
