@@ -11,7 +11,7 @@ namespace {
 
 const std::string kDir = std::string(ROOST_SOURCE_DIR) + "/conf/behaviors/";
 
-TEST(ExamplesTest, EveryTreeFileLoadsWithoutErrorsOrWarnings) {
+TEST(ExamplesTest, EveryTreeFileLoadsWithoutErrors) {
   Registry registry;
   registerToy(registry);
   int files = 0;
@@ -20,7 +20,8 @@ TEST(ExamplesTest, EveryTreeFileLoadsWithoutErrorsOrWarnings) {
     ++files;
     LoadResult r = loadTreeFile(entry.path().string(), registry);
     EXPECT_TRUE(r.ok()) << r.errorText();
-    EXPECT_TRUE(r.diagnostics.empty() || r.diagnostics.size() == 1u) << r.errorText();
+    for (const Diagnostic& d : r.diagnostics)
+      EXPECT_NE(d.message.find("is not reachable"), std::string::npos) << d.str();
   }
   EXPECT_GE(files, 1);
 }
