@@ -59,6 +59,49 @@ TEST(Simulation, PostureMatchesForwardKinematicsAndOdeAngles) {
   }
 }
 
+TEST(Simulation, SelfCollisionsAreDetectedButNeighboursAreNot) {
+  Simulation sim(quiet());
+  const AgentId a = sim.addAgent(0);
+  EXPECT_TRUE(sim.selfCollisions(a).empty());  // zero pose
+  robot::JointArray q{};
+  q[robot::index(JointId::kLLeg2)] = robot::degToRad(-10);  // both legs rolled inwards: the feet overlap
+  q[robot::index(JointId::kRLeg2)] = robot::degToRad(10);
+  sim.setPosture(a, q);
+  const auto pairs = sim.selfCollisions(a);
+  ASSERT_FALSE(pairs.empty());
+  bool feet = false;
+  std::string names;
+  for (const auto& [x, y] : pairs) {
+    feet |= x == BodyPartId::kLFoot && y == BodyPartId::kRFoot;
+    names += std::string(robot::bodyPartName(x)) + "-" + std::string(robot::bodyPartName(y)) + " ";
+  }
+  EXPECT_TRUE(feet) << names;
+  // Bending the knee fully folds the shank against the thigh: neighbours, not a foul.
+  q = {};
+  q[robot::index(JointId::kLLeg4)] = robot::degToRad(-130);
+  sim.setPosture(a, q);
+  for (const auto& [x, y] : sim.selfCollisions(a)) {
+    EXPECT_FALSE(x == BodyPartId::kLThigh && y == BodyPartId::kLShank);
+  }
+}
+
+TEST(Simulation, EveryRobotTypeStands) {
+  for (int type = 0; type < robot::kRobotTypeCount; ++type) {
+    Simulation sim(quiet());
+    const AgentId a = sim.addAgent(type);
+    sim.setTeam(a, 1, protocol::Side::kLeft, "A");
+    sim.beam(a, -3, 0, 0);
+    for (int i = 0; i < 250; ++i) {
+      holdZero(sim, a);
+      sim.step();
+    }
+    const robot::Kinematics fk(robot::BodyModel::forType(type));
+    const double height = -fk.sole(fk.forward({}), robot::Foot::kLeft).translation().z();
+    EXPECT_NEAR(sim.truth(a).torsoPosition.z(), height, 0.01) << "type " << type;
+    EXPECT_GT((sim.truth(a).torsoOrientation * Eigen::Vector3d::UnitZ()).z(), 0.99) << "type " << type;
+  }
+}
+
 TEST(Simulation, StandingRobotPerceivesGravityAndItsWeightOnBothFeet) {
   Simulation sim(quiet());
   const AgentId a = standingAgent(sim);

@@ -169,6 +169,42 @@ void NaoBody::applyMotors(const robot::JointArray& velocities) {
   }
 }
 
+namespace {
+
+struct SelfCollisionQuery {
+  const robot::BodyModel* model;
+  std::vector<std::pair<BodyPartId, BodyPartId>> pairs;
+};
+
+bool neighbours(const robot::BodyModel& model, BodyPartId a, BodyPartId b) {
+  if (model.collisionParent(a) == b || model.collisionParent(b) == a) return true;
+  // The head sits on the torso with only the thin neck between them.
+  const auto headTorso = [](BodyPartId x, BodyPartId y) {
+    return x == BodyPartId::kHead && y == BodyPartId::kTorso;
+  };
+  return headTorso(a, b) || headTorso(b, a);
+}
+
+void selfCollisionCallback(void* data, dGeomID a, dGeomID b) {
+  auto* query = static_cast<SelfCollisionQuery*>(data);
+  const auto* ta = static_cast<const GeomTag*>(dGeomGetData(a));
+  const auto* tb = static_cast<const GeomTag*>(dGeomGetData(b));
+  if (neighbours(*query->model, ta->part, tb->part)) return;
+  dContactGeom contact;
+  if (dCollide(a, b, 1, &contact, sizeof(dContactGeom)) > 0) {
+    query->pairs.emplace_back(std::min(ta->part, tb->part), std::max(ta->part, tb->part));
+  }
+}
+
+}  // namespace
+
+std::vector<std::pair<BodyPartId, BodyPartId>> NaoBody::selfCollisions() const {
+  SelfCollisionQuery query{model_, {}};
+  dSpaceCollide(space_, &query, &selfCollisionCallback);
+  std::sort(query.pairs.begin(), query.pairs.end());
+  return query.pairs;
+}
+
 void NaoBody::applyDrag() {
   for (dBodyID b : bodies_) {
     const dReal* v = dBodyGetLinearVel(b);

@@ -4,6 +4,8 @@
 
 #include <array>
 #include <optional>
+#include <utility>
+#include <vector>
 
 #include <ode/ode.h>
 #include <Eigen/Geometry>
@@ -48,6 +50,10 @@ class NaoBody {
   // the limit it would move further into.
   void applyMotors(const robot::JointArray& velocities);
   void applyDrag();
+
+  // Pairs of this robot's parts that touch although they are not neighbours (rcssserver3d's self-collision
+  // foul). The physics ignores them: a robot's parts pass through each other.
+  std::vector<std::pair<robot::BodyPartId, robot::BodyPartId>> selfCollisions() const;
 
   std::array<FootLoad, 2>& footLoads() { return footLoads_; }
   const std::array<FootLoad, 2>& footLoads() const { return footLoads_; }

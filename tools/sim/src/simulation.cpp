@@ -480,6 +480,10 @@ robot::JointArray Simulation::jointAngles(AgentId id) const {
   return q;
 }
 
+std::vector<std::pair<BodyPartId, BodyPartId>> Simulation::selfCollisions(AgentId id) const {
+  return impl_->agent(id).body->selfCollisions();
+}
+
 Eigen::Vector3d Simulation::torsoLinearVelocity(AgentId id) const {
   return impl_->agent(id).body->linearVelocity(BodyPartId::kTorso);
 }

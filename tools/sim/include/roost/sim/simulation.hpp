@@ -12,6 +12,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -100,6 +101,9 @@ class Simulation {
   AgentTruth truth(AgentId id) const;
   Eigen::Isometry3d partPose(AgentId id, robot::BodyPartId part) const;  // field coordinates
   robot::JointArray jointAngles(AgentId id) const;                       // radians
+  // Pairs of the agent's own parts that touch without being neighbours (the self-collision foul); the
+  // physics lets them pass through each other.
+  std::vector<std::pair<robot::BodyPartId, robot::BodyPartId>> selfCollisions(AgentId id) const;
   Eigen::Vector3d torsoLinearVelocity(AgentId id) const;
   Eigen::Vector3d ballPosition() const;
   Eigen::Vector3d ballVelocity() const;
