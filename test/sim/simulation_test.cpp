@@ -85,6 +85,26 @@ TEST(Simulation, SelfCollisionsAreDetectedButNeighboursAreNot) {
   }
 }
 
+TEST(Simulation, NonFiniteInputIsRefusedWithAReason) {
+  Simulation sim(quiet());
+  const AgentId a = sim.addAgent(0);
+  robot::JointArray q{};
+  q[robot::index(JointId::kRLeg4)] = std::nan("");
+  try {
+    sim.setPosture(a, q);
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("rlj4"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(sim.place(a, {std::nan(""), 0, 0.4}, 0), std::invalid_argument);
+  EXPECT_THROW(sim.setBall({0, 0, 0.042}, {INFINITY, 0, 0}), std::invalid_argument);
+  EXPECT_THROW(sim.perceive(1234), std::out_of_range);
+  // Nothing was changed: the robot still stands at its spawn point.
+  sim.step();
+  EXPECT_TRUE(sim.truth(a).torsoPosition.allFinite());
+  EXPECT_LT((sim.ballPosition() - Eigen::Vector3d(0, 0, 0.042)).norm(), 2e-3);
+}
+
 TEST(Simulation, EveryRobotTypeStands) {
   for (int type = 0; type < robot::kRobotTypeCount; ++type) {
     Simulation sim(quiet());

@@ -314,11 +314,20 @@ bool Simulation::beam(AgentId id, double x, double y, double rotDeg) {
 
 void Simulation::place(AgentId id, const Eigen::Vector3d& torsoPosition, double yawDeg) {
   AgentState& a = impl_->agent(id);
+  if (!torsoPosition.allFinite() || !std::isfinite(yawDeg)) {
+    throw std::invalid_argument("simulation: place of agent " + std::to_string(id) + " to a non-finite pose");
+  }
   a.body->placeTorso(uprightPose(torsoPosition, yawDeg));
   a.previousTorsoVelocity.setZero();
 }
 
 void Simulation::setPosture(AgentId id, const robot::JointArray& angles) {
+  for (std::size_t i = 0; i < angles.size(); ++i) {
+    if (!std::isfinite(angles[i])) {
+      throw std::invalid_argument("simulation: posture of agent " + std::to_string(id) + ": " +
+                                  std::string(robot::kJoints[i].perceptor) + " is not finite");
+    }
+  }
   impl_->agent(id).body->setPosture(angles);
 }
 
@@ -499,6 +508,9 @@ Eigen::Vector3d Simulation::ballVelocity() const {
 }
 
 void Simulation::setBall(const Eigen::Vector3d& position, const Eigen::Vector3d& velocity) {
+  if (!position.allFinite() || !velocity.allFinite()) {
+    throw std::invalid_argument("simulation: ball position or velocity is not finite");
+  }
   dBodySetPosition(impl_->ball, position.x(), position.y(), position.z());
   dBodySetLinearVel(impl_->ball, velocity.x(), velocity.y(), velocity.z());
   dBodySetAngularVel(impl_->ball, 0, 0, 0);

@@ -67,11 +67,13 @@ class Simulation {
   bool beam(AgentId id, double x, double y, double rotDeg);
 
   // Trainer move in field coordinates: no rules, no clamping, no noise. yawDeg is the direction the robot
-  // faces (0 = +x). The joint angles are kept and all velocities reset.
+  // faces (0 = +x). The joint angles are kept and all velocities reset. std::invalid_argument when not
+  // finite.
   void place(AgentId id, const Eigen::Vector3d& torsoPosition, double yawDeg);
 
   // Teleport the limbs to the given joint angles (radians, clamped to the limits) around the current
   // torso pose, with zero velocities. For tests and the trainer; agents cannot do this.
+  // std::invalid_argument (naming the joint) for an angle that is not finite.
   void setPosture(AgentId id, const robot::JointArray& angles);
 
   // Hinge target velocities (rad/s), kept until changed, clamped to each joint's maximum speed; entries
@@ -107,6 +109,7 @@ class Simulation {
   Eigen::Vector3d torsoLinearVelocity(AgentId id) const;
   Eigen::Vector3d ballPosition() const;
   Eigen::Vector3d ballVelocity() const;
+  // std::invalid_argument when not finite.
   void setBall(const Eigen::Vector3d& position, const Eigen::Vector3d& velocity = Eigen::Vector3d::Zero());
 
   // The agent that last touched the ball and the cycle (cycle() after that step) when it did.
