@@ -122,6 +122,7 @@ bool Document::parse(std::string_view text) {
         children = f.children;
         slot = f.slot;
         ++p;
+        if (p < end && *p == ' ') ++p;
         break;
       }
       case kAtomByte: {
@@ -136,16 +137,14 @@ bool Document::parse(std::string_view text) {
         *slot = idx;
         slot = &n.next;
         ++children;
+        if (p < end && *p == ' ') ++p;  // the usual separator, without another dispatch
         break;
       }
       case kQuote: {
         const auto* start = p++;
         while (p < end && *p != '"') {
-          if (*p == '\\' && p + 1 < end) {
-            ++p;
-          } else if (*p == 0) {
-            return fail(p - begin, "NUL byte inside a quoted string");
-          }
+          if (*p == '\\' && p + 1 < end) ++p;  // the escaped byte, whatever it is, but NUL
+          if (*p == 0) return fail(p - begin, "NUL byte inside a quoted string");
           ++p;
         }
         if (p >= end) return fail(start - begin, "unterminated quoted string");

@@ -6,8 +6,11 @@
 namespace roost::sexp {
 
 void Writer::separate(bool isList) {
-  if (depth_ > 0 && needSeparator_ && (!isList || !lastWasList_ || spacing_ == Spacing::kSpaced)) {
-    out_.push_back(' ');
+  if (needSeparator_) {
+    // Two atoms always need a space. Lists need none; inside a list the spacing style decides.
+    const bool space =
+        depth_ == 0 ? !isList && !lastWasList_ : !isList || !lastWasList_ || spacing_ == Spacing::kSpaced;
+    if (space) out_.push_back(' ');
   }
   lastWasList_ = isList;
 }

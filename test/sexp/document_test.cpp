@@ -140,7 +140,8 @@ INSTANTIATE_TEST_SUITE_P(
                       Bad{"(say \"abc)", 5, "unterminated quoted string"},
                       Bad{"(say \"abc\\\")", 5, "unterminated quoted string"},
                       Bad{"(a \"x\\", 3, "unterminated"},
-                      Bad{std::string("(a \"x\0\")", 8), 5, "NUL byte inside a quoted string"}));
+                      Bad{std::string("(a \"x\0\")", 8), 5, "NUL byte inside a quoted string"},
+                      Bad{std::string("(a \"x\\\0\")", 9), 6, "NUL byte inside a quoted string"}));
 
 TEST(Document, NestingBound) {
   Document doc;

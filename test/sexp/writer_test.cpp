@@ -39,6 +39,16 @@ TEST(Writer, AgentStyleSpacing) {
   EXPECT_EQ(out, "(init (unum 1)(teamname UTA))(beam -14 0 0)(lae3 4.93203e-08)(syn)");
 }
 
+TEST(Writer, TopLevelAtomsAreSeparatedListsAreNot) {
+  std::string out;
+  Writer w(out);
+  w.atom("eam").integer(5).open("a").close().open("b").close().atom("x").string("s").atom("y");
+  EXPECT_EQ(out, "eam 5(a)(b)x \"s\" y");
+  Document doc;
+  ASSERT_TRUE(doc.parse(out));
+  EXPECT_EQ(doc.root().size(), 7u);
+}
+
 TEST(Writer, FixedLikePrintf) {
   std::string out;
   appendFixed(out, -0.0, 2);

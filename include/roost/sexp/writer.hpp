@@ -4,7 +4,8 @@
 // Separators are inserted automatically: a space before an atom or number that follows another element
 // of the same list; before a nested list after an atom always, after another list only in
 // Spacing::kSpaced ("(GS (sl 0) (sr 0))", rcssserver3d's style), not in Spacing::kCompact
-// ("(init (unum 1)(teamname UTA))", the agents' style). Top-level expressions are never separated.
+// ("(init (unum 1)(teamname UTA))", the agents' style). Top-level lists are never separated; top-level
+// atoms and strings are, from each other.
 
 #include <cstdint>
 #include <string>
