@@ -106,9 +106,14 @@ bool SelfLocalizer::scalarUpdate(double residual, const Eigen::RowVector3d& h, d
 int SelfLocalizer::updateLine(const LineSighting& line, const Field& field) {
   const Eigen::Vector2d seen = line.end - line.begin;
   if (seen.norm() < params_.minLineLength) return 0;
-  const Eigen::Vector2d w1 = pose_.toField(line.begin), w2 = pose_.toField(line.end);
+  const Eigen::Matrix2d rot = rotation(pose_.heading);
+  const Eigen::Vector2d w1 = pose_.position + rot * line.begin, w2 = pose_.position + rot * line.end;
   const Eigen::Vector2d seenDir = (w2 - w1).normalized();
-  const double angleGate = std::sin(degToRad(params_.lineAngleGateDeg));
+  if (lineAngleGateDeg_ != params_.lineAngleGateDeg) {
+    lineAngleGateDeg_ = params_.lineAngleGateDeg;
+    lineAngleGateSin_ = std::sin(degToRad(lineAngleGateDeg_));
+  }
+  const double angleGate = lineAngleGateSin_;
 
   const FieldLine* best = nullptr;
   double bestScore = std::numeric_limits<double>::infinity(), secondScore = bestScore;

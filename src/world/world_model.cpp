@@ -8,8 +8,9 @@
 namespace roost::world {
 
 namespace {
-constexpr double kMaxStep = 5.0;  // s: longer gaps (a paused server) are predicted as this long
-}
+constexpr double kMaxStep = 5.0;     // s: longer gaps (a paused server) are predicted as this long
+constexpr double kNearPlayer = 2.0;  // m: closer than this, a player's parts are converted one by one
+}  // namespace
 
 WorldModel::WorldModel(WorldModelConfig config)
     : config_(std::move(config)),
@@ -182,14 +183,14 @@ void WorldModel::readVision(const protocol::Vision& vision) {
 
   unsigned seen = 0;
   for (const auto& l : vision.landmarks) {
-    const std::string what = "See " + std::string(protocol::kLandmarkNames[static_cast<int>(l.id)]);
-    if (auto bad = checkPolar(what, l.pos, config_.limits)) {
-      reject(*bad);
+    auto what = [&] { return "See " + std::string(protocol::kLandmarkNames[static_cast<int>(l.id)]); };
+    if (!polarPlausible(l.pos, config_.limits)) {
+      reject(checkPolar(what(), l.pos, config_.limits).value_or("See: implausible (pol ...)"));
       continue;
     }
     const unsigned bit = 1u << static_cast<unsigned>(l.id);
     if (seen & bit) {
-      reject(what + ": seen twice in one message");
+      reject(what() + ": seen twice in one message");
       continue;
     }
     seen |= bit;
@@ -197,20 +198,21 @@ void WorldModel::readVision(const protocol::Vision& vision) {
   }
   for (std::size_t i = 0; i < vision.lines.size(); ++i) {
     const auto& l = vision.lines[i];
-    const std::string what = "See L #" + std::to_string(i);
-    auto bad = checkPolar(what, l.begin, config_.limits);
-    if (!bad) bad = checkPolar(what, l.end, config_.limits);
-    if (bad) {
-      reject(*bad);
+    if (!polarPlausible(l.begin, config_.limits) || !polarPlausible(l.end, config_.limits)) {
+      const std::string what = "See L #" + std::to_string(i);
+      auto bad = checkPolar(what, l.begin, config_.limits);
+      reject(bad ? *bad : checkPolar(what, l.end, config_.limits).value_or("See: implausible (pol ...)"));
       continue;
     }
     lines_.push_back({camera.toEgo(l.begin).head<2>(), camera.toEgo(l.end).head<2>()});
   }
 
-  naive_.update(landmarks_, field_, config_.localizer.noise);
   // While falling or lying the camera pose is too uncertain to correct the pose with.
   if (body_.fall().state() == FallState::kUpright) {
     report_.localization = localizer_.update(landmarks_, lines_, field_);
+    naive_.set(localizer_.lastTriangulation());  // the same triangulation, not computed twice
+  } else {
+    naive_.update(landmarks_, field_, config_.localizer.noise);
   }
   readBall(vision);
   readPlayers(vision);
@@ -218,8 +220,8 @@ void WorldModel::readVision(const protocol::Vision& vision) {
 
 void WorldModel::readBall(const protocol::Vision& vision) {
   if (vision.ball) {
-    if (auto bad = checkPolar("See B", *vision.ball, config_.limits)) {
-      reject(*bad);
+    if (!polarPlausible(*vision.ball, config_.limits)) {
+      reject(checkPolar("See B", *vision.ball, config_.limits).value_or("See: implausible (pol ...)"));
       return;
     }
     const Eigen::Vector3d ego = body_.camera().toEgo(*vision.ball);
@@ -249,23 +251,42 @@ void WorldModel::readPlayers(const protocol::Vision& vision) {
       reject("See P " + player.team + ": id " + std::to_string(player.id) + " outside [0, 11]");
       continue;
     }
-    Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+    // Far away all parts lie within a few degrees: their mean polar reading is as good as the mean of
+    // their vectors and costs one conversion instead of five.
+    protocol::Polar mean;
     int parts = 0;
+    bool near = false;
     std::optional<double> headHeight;
     for (const auto& part : player.parts) {
-      const std::string what = "See P " + player.team + " " + std::to_string(player.id) + " " +
-                               std::string(protocol::kPlayerPartNames[static_cast<int>(part.part)]);
-      if (auto bad = checkPolar(what, part.pos, config_.limits)) {
-        reject(*bad);
+      if (!polarPlausible(part.pos, config_.limits)) {
+        const std::string what = "See P " + player.team + " " + std::to_string(player.id) + " " +
+                                 std::string(protocol::kPlayerPartNames[static_cast<int>(part.part)]);
+        reject(checkPolar(what, part.pos, config_.limits).value_or("See: implausible (pol ...)"));
         continue;
       }
-      const Eigen::Vector3d ego = body_.camera().toEgo(part.pos);
-      sum += ego.head<2>();
+      mean.distance += part.pos.distance;
+      mean.horizontalDeg += part.pos.horizontalDeg;
+      mean.verticalDeg += part.pos.verticalDeg;
+      near |= part.pos.distance < kNearPlayer;
       ++parts;
-      if (part.part == protocol::PlayerPart::kHead) headHeight = ego.z() + config_.torsoHeight;
+      if (part.part == protocol::PlayerPart::kHead) {
+        headHeight = body_.camera().toEgo(part.pos).z() + config_.torsoHeight;
+      }
     }
     if (parts == 0) continue;
-    const Eigen::Vector2d local = sum / parts;
+    Eigen::Vector2d local;
+    if (near) {
+      Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+      for (const auto& part : player.parts) {
+        if (polarPlausible(part.pos, config_.limits)) sum += body_.camera().toEgo(part.pos).head<2>();
+      }
+      local = sum / parts;
+    } else {
+      mean.distance /= parts;
+      mean.horizontalDeg /= parts;
+      mean.verticalDeg /= parts;
+      local = body_.camera().toEgo(mean).head<2>();
+    }
     Eigen::Matrix2d cov = fieldCovariance(local);
     cov.diagonal().array() += 0.1 * 0.1;  // the parts spread around the torso
     const bool fallen = headHeight && *headHeight < config_.fallenHeadHeight;

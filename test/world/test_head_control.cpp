@@ -58,7 +58,8 @@ TEST(HeadControl, UnknownPoseScansUntilLocalizedThenFindsAndTracksTheBall) {
   EXPECT_EQ(loop.last.mode, HeadMode::kTrackBall);
   // Aimed at the ball: yaw along its bearing, pitch down towards it.
   const Eigen::Vector2d rel = loop.world.ballRelative();
-  EXPECT_NEAR(loop.last.yaw, std::clamp(std::atan2(rel.y(), rel.x()), degToRad(-119), degToRad(119)), degToRad(2));
+  EXPECT_NEAR(loop.last.yaw, std::clamp(std::atan2(rel.y(), rel.x()), degToRad(-119), degToRad(119)),
+              degToRad(2));
   EXPECT_LT(loop.last.pitch, degToRad(-10));
   EXPECT_LT((loop.world.ball().position() - loop.ball->head<2>()).norm(), 0.1);
 }
@@ -98,7 +99,8 @@ TEST(HeadControl, GlancesAtLandmarksWhenThePoseDrifts) {
 }
 
 TEST(HeadControl, BestLocalizeYawBringsAtLeastTwoLandmarksIntoView) {
-  for (const Pose2& pose : {Pose2{{-14, 0}, kPi / 2}, Pose2{{0, 0}, 0}, Pose2{{10, -8}, 2.5}, Pose2{{-5, 9}, -1}}) {
+  for (const Pose2& pose :
+       {Pose2{{-14, 0}, kPi / 2}, Pose2{{0, 0}, 0}, Pose2{{10, -8}, 2.5}, Pose2{{-5, 9}, -1}}) {
     WorldModel world;
     world.notifyBeam(pose.position.x(), pose.position.y(), radToDeg(pose.heading));
     const Pose2 believed = world.pose();  // the beam clamps x to the own half
@@ -106,7 +108,8 @@ TEST(HeadControl, BestLocalizeYawBringsAtLeastTwoLandmarksIntoView) {
     EXPECT_LE(std::abs(yaw), degToRad(119));
     int inView = 0;
     for (int i = 0; i < 8; ++i) {
-      const Eigen::Vector2d l = believed.toLocal(world.field().landmark(static_cast<protocol::Landmark>(i)).head<2>());
+      const Eigen::Vector2d l =
+          believed.toLocal(world.field().landmark(static_cast<protocol::Landmark>(i)).head<2>());
       if (std::abs(normalizeAngle(std::atan2(l.y(), l.x()) - yaw)) < degToRad(55)) ++inView;
     }
     EXPECT_GE(inView, 2) << "at " << believed.position.transpose();

@@ -15,6 +15,7 @@ constexpr double radToDeg(double rad) {
 
 // Wraps an angle into (-pi, pi].
 inline double normalizeAngle(double a) {
+  if (a <= kPi && a > -kPi) return a;  // the usual case, without the cost of remainder()
   a = std::remainder(a, 2.0 * kPi);
   return a <= -kPi ? a + 2.0 * kPi : a;
 }

@@ -15,6 +15,11 @@ class NaiveLocalizer {
   // True when this frame produced a new fix.
   bool update(const std::vector<LandmarkSighting>& landmarks, const Field& field,
               const MeasurementNoise& noise = {});
+  // A triangulation computed elsewhere for this frame (nullopt: no fix this frame, the old one stays).
+  bool set(const std::optional<PoseEstimate>& fix) {
+    if (fix) estimate_ = fix;
+    return fix.has_value();
+  }
   void reset() { estimate_.reset(); }
   const std::optional<PoseEstimate>& estimate() const { return estimate_; }
 

@@ -3,6 +3,7 @@
 // is not (naming the perceptor, the value and the allowed range) so the world model can report it and skip
 // just that value. Bounds are generous: they catch corruption and impossible physics, not mere noise.
 
+#include <cmath>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -27,6 +28,12 @@ struct PerceptionLimits {
 
 std::optional<std::string> checkFinite(std::string_view what, double value);
 std::optional<std::string> checkVector(std::string_view what, const Eigen::Vector3d& v, double maxNorm);
+// Hot path (every seen object): a cheap test first, the message only for a bad value.
+inline bool polarPlausible(const protocol::Polar& p, const PerceptionLimits& limits) {
+  return p.distance >= limits.minDistance && p.distance <= limits.maxDistance &&
+         std::abs(p.horizontalDeg) <= limits.maxHorizontalDeg &&
+         std::abs(p.verticalDeg) <= limits.maxVerticalDeg;
+}
 std::optional<std::string> checkPolar(std::string_view what, const protocol::Polar& p,
                                       const PerceptionLimits& limits);
 std::optional<std::string> checkJoint(robot::JointId id, double degrees, const PerceptionLimits& limits);

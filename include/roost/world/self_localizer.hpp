@@ -82,6 +82,7 @@ class SelfLocalizer {
   bool initialized_ = false;
   int disagreement_ = 0;
   std::optional<PoseEstimate> triangulation_;
+  double lineAngleGateDeg_ = -1, lineAngleGateSin_ = 0;  // sin of the gate, cached
 };
 
 }  // namespace roost::world
