@@ -1,8 +1,11 @@
 #include "roost/world/world_model.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <limits>
+#include <random>
 
 #include <gtest/gtest.h>
 
@@ -103,6 +106,52 @@ TEST_P(WorldModelOnASide, LocalizesAndTracksBallAndPlayersFromSynthesisedPercept
 
 INSTANTIATE_TEST_SUITE_P(BothSides, WorldModelOnASide,
                          ::testing::Values(protocol::Side::kLeft, protocol::Side::kRight));
+
+// The torso sways as in walking; the world model must estimate the tilt from the gyro and accelerometer
+// (with noise) and still localize, since the camera pose depends on it.
+TEST(WorldModel, LocalizesWhileTheTorsoSways) {
+  const Field field;
+  test::SyntheticVision vision(field, 31);
+  WorldModel world;
+  world.update(firstPerception(6, protocol::Side::kLeft));
+  std::mt19937 rng(2);
+  std::normal_distribution<double> noise(0, 0.5);
+  test::TrueCamera cam{{{-8, -2}, degToRad(15)}};
+  Eigen::Quaterniond previous = Eigen::Quaterniond::Identity();
+  std::vector<double> errors, headingErrors;
+  for (int cycle = 1; cycle <= 750; ++cycle) {
+    const double t = cycle * 0.02;
+    const double roll = degToRad(5) * std::sin(2 * kPi * 1.8 * t);
+    const double pitch = degToRad(3) + degToRad(3) * std::sin(2 * kPi * 3.6 * t);
+    const Eigen::Quaterniond q = Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitX()) *
+                                 Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitY());
+    const Eigen::AngleAxisd step(previous.conjugate() * q);
+    previous = q;
+    cam.tilt = q.toRotationMatrix();
+    cam.headYaw = degToRad(90) * std::sin(t * 1.2);
+    cam.headPitch = degToRad(-20);
+    std::optional<protocol::Vision> v;
+    if (cycle % 3 == 0) v = vision.see(cam, Eigen::Vector3d(-6, -1, 0.042));
+    Perception p = standingPerception(t, cam, v);
+    p.gyroDegPerSec = radToDeg(1.0) * step.axis() * step.angle() / 0.02;
+    p.acceleration =
+        q.conjugate() * Eigen::Vector3d(0, 0, 9.81) + Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
+    world.update(p);
+    if (cycle > 150 && cycle % 3 == 0) {
+      errors.push_back((world.pose().position - cam.pose.position).norm());
+      headingErrors.push_back(std::abs(normalizeAngle(world.pose().heading - cam.pose.heading)));
+    }
+  }
+  std::sort(errors.begin(), errors.end());
+  std::sort(headingErrors.begin(), headingErrors.end());
+  EXPECT_LT(errors[errors.size() / 2], 0.10);
+  EXPECT_LT(errors[errors.size() * 95 / 100], 0.30);
+  EXPECT_LT(radToDeg(headingErrors[headingErrors.size() / 2]), 3.0);
+  std::printf("swaying torso: position median %.3f m, p95 %.3f m, heading median %.2f deg\n",
+              errors[errors.size() / 2], errors[errors.size() * 95 / 100],
+              radToDeg(headingErrors[headingErrors.size() / 2]));
+  EXPECT_LT((world.ball().position() - Eigen::Vector2d(-6, -1)).norm(), 0.15);
+}
 
 TEST(WorldModel, BeamResetsThePose) {
   WorldModel world;
