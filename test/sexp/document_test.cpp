@@ -104,6 +104,7 @@ TEST(Document, InvalidExprIsSafeToUse) {
   const Expr e;
   EXPECT_FALSE(e);
   EXPECT_FALSE(e.isList());
+  EXPECT_EQ(e.kind(), Kind::kList);
   EXPECT_EQ(e.size(), 0u);
   EXPECT_EQ(e.text(), "");
   EXPECT_FALSE(e.first());

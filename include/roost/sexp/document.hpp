@@ -42,7 +42,7 @@ class ExprIterator;
 
 // A handle to one node of a parsed Document: a list, an atom or a quoted string. Cheap to copy.
 // A default-constructed (or past-the-end) Expr is invalid: operator bool is false and every accessor
-// returns an empty value.
+// returns an empty value (kind() says kList, size() 0).
 class Expr {
  public:
   Expr() = default;
@@ -150,7 +150,7 @@ class Document {
 };
 
 inline Kind Expr::kind() const {
-  return doc_->nodes_[index_].kind;
+  return doc_ ? doc_->nodes_[index_].kind : Kind::kList;
 }
 
 inline std::string_view Expr::text() const {
