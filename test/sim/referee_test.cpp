@@ -107,6 +107,30 @@ TEST_F(RefereeTest, TouchByARobotDecidesTheRestart) {
   }
 }
 
+TEST_F(RefereeTest, PlayersLyingOnTheGroundAreRepositionedBesideTheField) {
+  Referee quick(sim, RefereeConfig{.groundMaxTime = 1.0, .goalieGroundMaxTime = 2.0});
+  const AgentId player = sim.addAgent(0), goalie = sim.addAgent(0);
+  sim.setTeam(player, 5, Side::kLeft, "A");
+  sim.setTeam(goalie, 1, Side::kLeft, "A");
+  quick.setPlayMode(PlayMode::kPlayOn);
+  // Hold both torsos at z 0.06 (sunk into the ground; on the ground either way) until the referee acts.
+  int repositionedPlayerAt = -1, repositionedGoalieAt = -1;
+  for (int c = 0; c < 150; ++c) {
+    sim.step();
+    quick.update();
+    for (const auto& e : quick.takeEvents()) {
+      if (e.repositioned == player) repositionedPlayerAt = c;
+      if (e.repositioned == goalie) repositionedGoalieAt = c;
+    }
+    if (repositionedPlayerAt < 0) sim.place(player, {-5, 2, 0.06}, 0);
+    if (repositionedGoalieAt < 0) sim.place(goalie, {-12, 2, 0.06}, 0);
+  }
+  EXPECT_NEAR(repositionedPlayerAt, 50, 1);
+  EXPECT_NEAR(repositionedGoalieAt, 100, 1);
+  EXPECT_LT(sim.truth(player).torsoPosition.y(), -10);
+  EXPECT_NEAR(sim.truth(player).torsoPosition.x(), -5, 0.1);
+}
+
 TEST_F(RefereeTest, HalvesAndGameOver) {
   Referee shortGame(sim, RefereeConfig{.halfTime = 1.0});
   shortGame.kickOff(Side::kLeft);

@@ -52,7 +52,7 @@ void Referee::changeMode(PlayMode mode, bool goal, Side scorer) {
   g.playMode = mode;
   modeStartCycle_ = sim_.cycle();
   restartBall_ = sim_.ballPosition();
-  events_.push_back({sim_.time(), g.gameTime, mode, goal, scorer});
+  events_.push_back({sim_.time(), g.gameTime, mode, goal, scorer, std::nullopt});
 }
 
 void Referee::kickOff(Side side) {
@@ -114,10 +114,39 @@ void Referee::update() {
     default:
       break;
   }
+  checkFallen();
   if (isRestart(g.playMode) && (restartTaken() || inMode >= config_.dropBallTime - 1e-9)) {
     changeMode(PlayMode::kPlayOn);
   }
   checkBall();
+}
+
+void Referee::checkFallen() {
+  std::map<AgentId, FallTimers> next;
+  for (AgentId id : sim_.agents()) {
+    const AgentTruth t = sim_.truth(id);
+    if (t.side == Side::kUnknown) continue;
+    FallTimers timers = fall_.count(id) ? fall_[id] : FallTimers{};
+    const bool standing = (t.torsoOrientation * Eigen::Vector3d::UnitZ()).z() >= config_.standingUpZ;
+    const bool onGround = t.torsoPosition.z() < config_.groundTorsoZ;
+    timers.notStanding = standing ? 0 : timers.notStanding + physics::kStep;
+    timers.onGround = onGround ? timers.onGround + physics::kStep : 0;
+    const bool goalie = t.unum == 1;
+    const double notStandingMax = goalie ? config_.goalieNotStandingMaxTime : config_.notStandingMaxTime;
+    const double groundMax = goalie ? config_.goalieGroundMaxTime : config_.groundMaxTime;
+    if ((notStandingMax > 0 && timers.notStanding > notStandingMax + 1e-9) ||
+        (groundMax > 0 && timers.onGround > groundMax + 1e-9)) {
+      // Beside the touch line on its own side of the field, facing the field.
+      const double y = t.side == Side::kLeft ? -field::kHalfWidth - 0.5 : field::kHalfWidth + 0.5;
+      const double x = std::clamp(t.torsoPosition.x(), -field::kHalfLength, field::kHalfLength);
+      sim_.place(id, {x, y, 0.4}, t.side == Side::kLeft ? 90 : -90);
+      RefereeEvent e{sim_.time(), sim_.game().gameTime, sim_.game().playMode, false, Side::kUnknown, id};
+      events_.push_back(e);
+      timers = {};
+    }
+    next[id] = timers;
+  }
+  fall_.swap(next);
 }
 
 void Referee::checkBall() {

@@ -8,6 +8,8 @@
 // Drive it with update() after every Simulation::step(); it changes sim.game() and places the ball.
 
 #include <cstdint>
+#include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,6 +26,13 @@ struct RefereeConfig {
   double goalPause = 3;              // s in Goal_Left/Right before the kick-off
   double dropBallTime = 15;          // s a restart may wait before play goes on regardless
   double kickOffMoveDistance = 0.1;  // m the ball must move (or be touched) for a restart to count as taken
+  // Players unable to play (naosoccersim.rb): not standing longer than notStandingMaxTime, or with the torso
+  // on the ground longer than groundMaxTime (the goalie, unum 1, gets the longer times) are repositioned
+  // upright beside the field next to where they lay. Set a time to 0 to switch the rule off.
+  double notStandingMaxTime = 30, goalieNotStandingMaxTime = 60;
+  double groundMaxTime = 15, goalieGroundMaxTime = 30;
+  double standingUpZ = 0.7;   // the torso's z axis at least this far up counts as standing
+  double groundTorsoZ = 0.2;  // m; a torso centre lower than this lies on the ground
 };
 
 struct RefereeEvent {
@@ -32,6 +41,7 @@ struct RefereeEvent {
   protocol::PlayMode playMode = protocol::PlayMode::kBeforeKickOff;  // the new play mode
   bool goal = false;
   protocol::Side scoringSide = protocol::Side::kUnknown;  // for goals
+  std::optional<AgentId> repositioned;                    // a player removed for being unable to play
 };
 
 class Referee {
@@ -56,6 +66,7 @@ class Referee {
   void changeMode(protocol::PlayMode mode, bool goal = false,
                   protocol::Side scorer = protocol::Side::kUnknown);
   void checkBall();
+  void checkFallen();
   bool restartTaken() const;
   static bool isRestart(protocol::PlayMode mode);
 
@@ -66,6 +77,10 @@ class Referee {
   protocol::Side firstKickOff_ = protocol::Side::kUnknown;
   protocol::Side nextKickOff_ = protocol::Side::kLeft;
   std::vector<RefereeEvent> events_;
+  struct FallTimers {
+    double notStanding = 0, onGround = 0;
+  };
+  std::map<AgentId, FallTimers> fall_;
 };
 
 }  // namespace roost::sim
