@@ -153,6 +153,63 @@ TEST(WorldModel, LocalizesWhileTheTorsoSways) {
   EXPECT_LT((world.ball().position() - Eigen::Vector2d(-6, -1)).norm(), 0.15);
 }
 
+// A fall with a pose change nobody reports (the robot slid and turned while down): fall detected by the
+// model, the estimate converges again within a few seconds after getting up.
+TEST(WorldModel, ConvergesAgainAfterAFall) {
+  const Field field;
+  test::SyntheticVision vision(field, 77);
+  WorldModel world;
+  world.update(firstPerception(5, protocol::Side::kLeft));
+  test::TrueCamera cam{{{-4, 3}, degToRad(-30)}};
+  Eigen::Quaterniond previous = Eigen::Quaterniond::Identity();
+  int cycle = 0;
+  auto step = [&](const Eigen::Quaterniond& q) {
+    ++cycle;
+    const double t = cycle * 0.02;
+    const Eigen::AngleAxisd d(previous.conjugate() * q);
+    previous = q;
+    cam.tilt = q.toRotationMatrix();
+    cam.headYaw = degToRad(100) * std::sin(t * 1.4);
+    std::optional<protocol::Vision> v;
+    if (cycle % 3 == 0) v = vision.see(cam);
+    Perception p = standingPerception(t, cam, v);
+    p.gyroDegPerSec = radToDeg(1.0) * d.axis() * d.angle() / 0.02;
+    p.acceleration = q.conjugate() * Eigen::Vector3d(0, 0, 9.81);
+    world.update(p);
+  };
+  for (int i = 0; i < 150; ++i)
+    step(Eigen::Quaterniond::Identity());
+  ASSERT_LT((world.pose().position - cam.pose.position).norm(), 0.05);
+
+  // Falls backwards within 0.5 s, lies for a second, meanwhile slides 0.4 m and turns 50 deg unseen.
+  bool detected = false;
+  for (int i = 1; i <= 25; ++i)
+    step(Eigen::Quaterniond(Eigen::AngleAxisd(kPi / 2 * i / 25, Eigen::Vector3d::UnitX())));
+  for (int i = 0; i < 50; ++i) {
+    step(previous);
+    detected |= world.fallen();
+  }
+  EXPECT_TRUE(detected);
+  EXPECT_EQ(world.body().fall().direction(), FallDirection::kBack);
+  cam.pose.position += Eigen::Vector2d(0.3, -0.25);
+  cam.pose.heading = normalizeAngle(cam.pose.heading + degToRad(50));
+  EXPECT_GT((world.pose().position - cam.pose.position).norm(), 0.3);  // the estimate is wrong now
+  // Standing up takes a second; vision corrects again once the torso is back below 30 deg of tilt.
+  int recovered = -1;
+  for (int i = 0; i < 300 && recovered < 0; ++i) {
+    const double up = std::min(1.0, (i + 1) / 50.0);
+    step(Eigen::Quaterniond(Eigen::AngleAxisd(kPi / 2 * (1 - up), Eigen::Vector3d::UnitX())));
+    if ((world.pose().position - cam.pose.position).norm() < 0.1 &&
+        std::abs(normalizeAngle(world.pose().heading - cam.pose.heading)) < degToRad(3)) {
+      recovered = i;
+    }
+  }
+  EXPECT_FALSE(world.fallen());
+  ASSERT_GE(recovered, 0) << "no convergence within 6 s";
+  EXPECT_LE(recovered, 200);  // 4 s from the start of getting up
+  std::printf("converged %.2f s after the start of getting up\n", recovered * 0.02);
+}
+
 TEST(WorldModel, BeamResetsThePose) {
   WorldModel world;
   world.update(firstPerception(1, protocol::Side::kLeft));
