@@ -2,12 +2,14 @@
 <!--
   omni: the hand-set omnidirectional sinusoidal gait (schema in docs/motion.md). Angles in degrees.
   x = 2*pi*frequency*t. The left foot is in the air for sin(x) > 0, the right one for sin(x) < 0.
-  Set from the Nao's geometry (thigh 0.12 m, shank 0.10 m); NOT yet tuned in a simulator: the speeds in
-  <speed> are estimates (body travel per cycle = 4 * swing angle * leg length), to be measured and refit.
+  Set from the Nao's geometry (thigh 0.12 m, shank 0.10 m), then the request amplitudes were raised and
+  <speed> calibrated in a few 10 s trials in roost-server's in-process simulation (docs/motion.md): forward
+  0.31-0.34 m/s at vx 0.3, sideways 0.12 m/s at vy 0.12, turning 14 deg/s at omega 0.24, no fall, no
+  self-collision. Not systematically tuned (no optimiser run, few seeds); turning is weak.
 -->
 <gait name="omni" frequency="2.0" ramp="0.5" rest="walk_ready">
   <!-- The request that gives full amplitude (m/s, m/s, rad/s), and how fast the request may change. -->
-  <speed vx="0.3" vy="0.15" omega="0.9"/>
+  <speed vx="0.3" vy="0.12" omega="0.24"/>
   <rate vx="0.6" vy="0.4" omega="2.0"/>
   <!-- Gyro/accelerometer feedback on the ankles and hips (balance.hpp); switch with enabled. -->
   <balance enabled="true" ankle_pitch_gyro="0.05" ankle_roll_gyro="0.05" hip_pitch_acc="0.5"
@@ -17,7 +19,8 @@
        clearance) with h = max(sin x, 0) for the left leg and max(-sin x, 0) for the right one, each taken to
        two harmonics: h ~ 1/pi + sin(x)/2 + (2/(3 pi)) sin(2x - 90). Rest posture: hip 35, knee -70, ankle 35.
        Lateral sway: both hips roll +5 sin(x + 30) (torso over the right foot while the left one is up), the
-       ankles roll back to keep the soles flat; the stance is 2 degrees wider per leg than at rest. -->
+       ankles roll back to keep the soles flat; the stance is 4 degrees wider per leg than at rest (so the
+       feet clear each other when stepping sideways). -->
   <pattern input="base">
     <joint name="llj3"><term amp="6" offset="38.82"/><term amp="2.546" harmonic="2" phase="-90"/></joint>
     <joint name="llj4"><term amp="-12" offset="-77.64"/><term amp="-5.093" harmonic="2" phase="-90"/></joint>
@@ -25,45 +28,45 @@
     <joint name="rlj3"><term amp="6" phase="180" offset="38.82"/><term amp="2.546" harmonic="2" phase="-90"/></joint>
     <joint name="rlj4"><term amp="-12" phase="180" offset="-77.64"/><term amp="-5.093" harmonic="2" phase="-90"/></joint>
     <joint name="rlj5"><term amp="6" phase="180" offset="38.82"/><term amp="2.546" harmonic="2" phase="-90"/></joint>
-    <joint name="llj2"><term amp="5" phase="30" offset="2"/></joint>
-    <joint name="rlj2"><term amp="5" phase="30" offset="-2"/></joint>
-    <joint name="llj6"><term amp="-5" phase="30" offset="-2"/></joint>
-    <joint name="rlj6"><term amp="-5" phase="30" offset="2"/></joint>
+    <joint name="llj2"><term amp="5" phase="30" offset="4"/></joint>
+    <joint name="rlj2"><term amp="5" phase="30" offset="-4"/></joint>
+    <joint name="llj6"><term amp="-5" phase="30" offset="-4"/></joint>
+    <joint name="rlj6"><term amp="-5" phase="30" offset="4"/></joint>
   </pattern>
 
   <!-- Forward (vx > 0) / backward: the hip swings the airborne leg forward, -cos(x) for the left leg and
-       +cos(x) for the right, +-12 degrees; the ankle keeps the foot level. The torso leans 3 degrees into the
+       +cos(x) for the right, +-35 degrees; the ankle keeps the foot level. The torso leans 3 degrees into the
        walk. -->
   <pattern input="vx" scale="signed">
-    <joint name="llj3"><term amp="12" phase="-90" offset="3"/></joint>
-    <joint name="llj5"><term amp="-12" phase="-90"/></joint>
-    <joint name="rlj3"><term amp="12" phase="90" offset="3"/></joint>
-    <joint name="rlj5"><term amp="-12" phase="90"/></joint>
+    <joint name="llj3"><term amp="35" phase="-90" offset="3"/></joint>
+    <joint name="llj5"><term amp="-35" phase="-90"/></joint>
+    <joint name="rlj3"><term amp="35" phase="90" offset="3"/></joint>
+    <joint name="rlj5"><term amp="-35" phase="90"/></joint>
   </pattern>
 
   <!-- Sideways (vy > 0 is to the left): the hips roll the airborne leg outwards on the side of travel,
-       -cos(x) on both hips, +-5 degrees; the ankles keep the soles flat. -->
+       -cos(x) on both hips, +-10 degrees; the ankles keep the soles flat. -->
   <pattern input="vy" scale="signed">
-    <joint name="llj2"><term amp="5" phase="-90"/></joint>
-    <joint name="rlj2"><term amp="5" phase="90"/></joint>
-    <joint name="llj6"><term amp="-5" phase="-90"/></joint>
-    <joint name="rlj6"><term amp="-5" phase="90"/></joint>
+    <joint name="llj2"><term amp="10" phase="-90"/></joint>
+    <joint name="rlj2"><term amp="10" phase="90"/></joint>
+    <joint name="llj6"><term amp="-10" phase="-90"/></joint>
+    <joint name="rlj6"><term amp="-10" phase="90"/></joint>
   </pattern>
 
   <!-- Turning (omega > 0 turns left). The hip yaw-pitch joints only open the feet outwards (lj1 <= 0), so
-       both legs follow -T (1 - sign(omega) cos x) / 2 with T = 20: a constant part that grows with |omega|
+       both legs follow -T (1 - sign(omega) cos x) / 2 with T = 35 (more makes the feet collide): a constant part that grows with |omega|
        and a cos(x) part that grows with omega. The hip pitch takes back the pitch that lj1 adds
        (0.707 * lj1). -->
   <pattern input="omega" scale="abs">
-    <joint name="llj1"><term offset="-10"/></joint>
-    <joint name="rlj1"><term offset="-10"/></joint>
-    <joint name="llj3"><term offset="-7.07"/></joint>
-    <joint name="rlj3"><term offset="-7.07"/></joint>
+    <joint name="llj1"><term offset="-17.5"/></joint>
+    <joint name="rlj1"><term offset="-17.5"/></joint>
+    <joint name="llj3"><term offset="-12.374"/></joint>
+    <joint name="rlj3"><term offset="-12.374"/></joint>
   </pattern>
   <pattern input="omega" scale="signed">
-    <joint name="llj1"><term amp="10" phase="90"/></joint>
-    <joint name="rlj1"><term amp="10" phase="90"/></joint>
-    <joint name="llj3"><term amp="7.07" phase="90"/></joint>
-    <joint name="rlj3"><term amp="7.07" phase="90"/></joint>
+    <joint name="llj1"><term amp="17.5" phase="90"/></joint>
+    <joint name="rlj1"><term amp="17.5" phase="90"/></joint>
+    <joint name="llj3"><term amp="12.374" phase="90"/></joint>
+    <joint name="rlj3"><term amp="12.374" phase="90"/></joint>
   </pattern>
 </gait>

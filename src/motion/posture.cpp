@@ -13,14 +13,13 @@ using robot::JointId;
 
 JointArray legsBent(double hipPitchDeg) {
   JointArray a{};
-  // Arms down: aj1 = -90 turns the forward-pointing arm downwards; aj2 abducts it a little (left +,
-  // right -) so the upper arms clear the torso; the elbows bend inwards.
-  a[index(JointId::kLArm1)] = degToRad(-90);
-  a[index(JointId::kRArm1)] = degToRad(-90);
-  a[index(JointId::kLArm2)] = degToRad(8);
-  a[index(JointId::kRArm2)] = degToRad(-8);
-  a[index(JointId::kLArm4)] = degToRad(-30);
-  a[index(JointId::kRArm4)] = degToRad(30);
+  // Arms down and a little forward: aj1 = -90 would point the arm straight down, where the lower arms
+  // touch the thighs (a self-collision foul in rcssserver3d, seen in roost-server's simulation); -80 with
+  // aj2 abducting 15 deg (left +, right -) keeps them clear of the thighs and the torso.
+  a[index(JointId::kLArm1)] = degToRad(-80);
+  a[index(JointId::kRArm1)] = degToRad(-80);
+  a[index(JointId::kLArm2)] = degToRad(15);
+  a[index(JointId::kRArm2)] = degToRad(-15);
   // hip + knee + ankle pitch = 0 keeps the foot parallel to the torso.
   for (auto [hip, knee, ankle] : {std::tuple{JointId::kLLeg3, JointId::kLLeg4, JointId::kLLeg5},
                                   std::tuple{JointId::kRLeg3, JointId::kRLeg4, JointId::kRLeg5}}) {

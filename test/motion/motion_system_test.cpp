@@ -68,6 +68,10 @@ TEST(MotionSystem, HoldsThePostureAndRespectsSpeedLimits) {
   EXPECT_TRUE(m.output().error.empty());
 }
 
+// At full forward amplitude the omni pattern itself moves a hip up to ~9 deg per cycle; hand-overs must
+// add no jump beyond that.
+constexpr double kMaxStep = degToRad(11);
+
 TEST(MotionSystem, WalkOwnsTheLegsHeadControllerTheHeadAndHandOversAreSmooth) {
   auto m = makeSystem();
   Plant p;
@@ -80,7 +84,7 @@ TEST(MotionSystem, WalkOwnsTheLegsHeadControllerTheHeadAndHandOversAreSmooth) {
   robot::JointArray last = m.output().targets;
   for (int i = 0; i < 150; ++i) {
     const auto& out = p.cycle(m, r);
-    ASSERT_LT(maxJump(out.targets, last), degToRad(8)) << "cycle " << i;
+    ASSERT_LT(maxJump(out.targets, last), kMaxStep) << "cycle " << i;
     last = out.targets;
   }
   const auto& out = m.output();
@@ -96,13 +100,13 @@ TEST(MotionSystem, WalkOwnsTheLegsHeadControllerTheHeadAndHandOversAreSmooth) {
   r.head.reset();
   int cycles = 0;
   while (!m.gait().idle() && cycles < 500) {
-    ASSERT_LT(maxJump(p.cycle(m, r).targets, last), degToRad(8));
+    ASSERT_LT(maxJump(p.cycle(m, r).targets, last), kMaxStep);
     last = m.output().targets;
     ++cycles;
   }
   EXPECT_TRUE(m.gait().idle());
   for (int i = 0; i < 100; ++i) {
-    ASSERT_LT(maxJump(p.cycle(m, r).targets, last), degToRad(8));
+    ASSERT_LT(maxJump(p.cycle(m, r).targets, last), kMaxStep);
     last = m.output().targets;
   }
   for (std::size_t j = 0; j < robot::kHingeCount; ++j) {

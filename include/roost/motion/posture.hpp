@@ -10,7 +10,8 @@
 namespace roost::motion {
 
 // Upright stand: knees bent 50 deg (hip and ankle pitch 25 deg each, so the torso and feet stay level and
-// the centre of mass sits over the feet), arms hanging at the sides with the elbows slightly bent.
+// the centre of mass sits over the feet), arms down 10 deg forward of vertical and 15 deg out, clear of
+// the thighs.
 const robot::JointArray& standPosture();
 
 // The lower posture the gaits start from and return to: knees bent 70 deg, so a stepping leg has room
