@@ -43,7 +43,7 @@ class Writer {
   }
   void putLinear(double v, double lo, double hi, int bits) {
     const double max = static_cast<double>((std::uint64_t{1} << bits) - 1);
-    const double t = std::clamp((v - lo) / (hi - lo), 0.0, 1.0);
+    const double t = std::isfinite(v) ? std::clamp((v - lo) / (hi - lo), 0.0, 1.0) : 0.5;
     put(static_cast<std::uint64_t>(std::lround(t * max)), bits);
   }
   Bits bits() const { return bits_; }
@@ -79,6 +79,7 @@ unsigned checksum(Bits payload) {
 }
 
 unsigned sigmaCode(double sigma) {
+  if (!(sigma < 1e6)) return 15;  // also NaN: as unsure as it gets
   const double k = std::log(std::max(sigma, kSigmaBase) / kSigmaBase) / std::log(kSigmaStep);
   return static_cast<unsigned>(std::clamp(std::lround(std::ceil(k - 1e-9)), 0L, 15L));
 }
@@ -94,9 +95,8 @@ std::string encodeTeamMessage(const TeamMessage& m) {
   w.put(static_cast<std::uint64_t>(std::clamp(m.unum, 0, 15)), 4);
   w.putLinear(m.pose.position.x(), -kXRange, kXRange, 12);
   w.putLinear(m.pose.position.y(), -kYRange, kYRange, 12);
-  w.put(static_cast<std::uint64_t>(std::lround((normalizeAngle(m.pose.heading) + kPi) / (2 * kPi) * 256)) &
-            0xFF,
-        8);
+  const double heading = std::isfinite(m.pose.heading) ? normalizeAngle(m.pose.heading) : 0.0;
+  w.put(static_cast<std::uint64_t>(std::lround((heading + kPi) / (2 * kPi) * 256)) & 0xFF, 8);
   w.put(sigmaCode(m.poseSigma), 4);
   w.put(m.fallen ? 1 : 0, 1);
   w.put(m.ball ? 1 : 0, 1);
@@ -106,7 +106,8 @@ std::string encodeTeamMessage(const TeamMessage& m) {
   w.putLinear(ball.velocity.x(), -kSpeedRange, kSpeedRange, 8);
   w.putLinear(ball.velocity.y(), -kSpeedRange, kSpeedRange, 8);
   w.put(sigmaCode(ball.sigma), 4);
-  w.put(static_cast<std::uint64_t>(std::clamp(std::lround(ball.age / kAgeStep), 0L, 31L)), 5);
+  const double age = std::isfinite(ball.age) ? std::clamp(ball.age, 0.0, 10.0) : 10.0;
+  w.put(static_cast<std::uint64_t>(std::clamp(std::lround(age / kAgeStep), 0L, 31L)), 5);
   Bits value = (w.bits() << 8) | checksum(w.bits());
 
   std::string out(kTeamMessageLength, kAlphabet[0]);

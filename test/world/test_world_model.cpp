@@ -405,3 +405,81 @@ TEST(WorldModel, ReadsEveryRecordedServerMessage) {
 
 }  // namespace
 }  // namespace roost::world
+
+namespace roost::world {
+namespace {
+
+// Random messages mixing plausible values with NaN, infinities, huge and negative numbers: the model never
+// crashes and its filters stay finite.
+TEST(WorldModel, SurvivesRandomGarbage) {
+  std::mt19937 rng(99);
+  const double nasty[] = {std::numeric_limits<double>::quiet_NaN(),
+                          std::numeric_limits<double>::infinity(),
+                          -std::numeric_limits<double>::infinity(),
+                          1e308,
+                          -1e308,
+                          -5,
+                          0,
+                          1e6,
+                          -0.0};
+  std::uniform_real_distribution<double> u(-30, 30);
+  std::uniform_int_distribution<int> pick(0, 12), coin(0, 1);
+  auto value = [&] { return pick(rng) < 9 && coin(rng) ? nasty[pick(rng) % 9] : u(rng); };
+  auto polar = [&] { return protocol::Polar{std::abs(value()), value() * 2, value()}; };
+  WorldModelConfig config;
+  config.teamName = "Roost";
+  WorldModel world(config);
+  world.update(firstPerception(1, protocol::Side::kLeft));
+  world.notifyBeam(-3, 0, 0);
+  double t = 0;
+  for (int i = 0; i < 3000; ++i) {
+    Perception p;
+    t += coin(rng) ? 0.02 : value();
+    p.time = t;
+    if (coin(rng)) p.gyroDegPerSec = Eigen::Vector3d(value(), value(), value());
+    if (coin(rng)) p.acceleration = Eigen::Vector3d(value(), value(), value() + 9.81);
+    for (std::size_t j = 0; j < robot::kHingeCount; ++j) {
+      if (coin(rng)) p.jointAnglesDeg[j] = value();
+    }
+    if (coin(rng))
+      p.forces.push_back({coin(rng) ? "lf" : "rf", {value(), value(), value()}, {value(), value(), value()}});
+    if (coin(rng)) {
+      protocol::Vision v;
+      for (int k = 0; k < pick(rng) % 5; ++k)
+        v.landmarks.push_back({static_cast<Landmark>(pick(rng) % 8), polar()});
+      if (coin(rng)) v.ball = polar();
+      for (int k = 0; k < pick(rng) % 4; ++k)
+        v.lines.push_back({polar(), polar()});
+      for (int k = 0; k < pick(rng) % 3; ++k) {
+        v.players.push_back(
+            {coin(rng) ? "Roost" : "Other", pick(rng) - 1, {{protocol::PlayerPart::kHead, polar()}}});
+      }
+      p.vision = v;
+    }
+    if (coin(rng)) {
+      TeamMessage m;
+      m.unum = 1 + pick(rng) % 11;
+      m.pose = {{value(), value()}, value()};
+      m.poseSigma = value();
+      m.ball = TeamMessage::Ball{{value(), value()}, {value(), value()}, value(), value()};
+      protocol::HeardMessage h;
+      h.team = "Roost";
+      h.time = t;
+      h.message = coin(rng) ? encodeTeamMessage(m) : "x(y)z";
+      p.heard.push_back(h);
+    }
+    world.update(p);
+    ASSERT_TRUE(world.pose().position.allFinite()) << "message " << i;
+    ASSERT_TRUE(std::isfinite(world.pose().heading)) << "message " << i;
+    ASSERT_TRUE(world.self().covariance().allFinite()) << "message " << i;
+    ASSERT_TRUE(world.ball().state().allFinite()) << "message " << i;
+    ASSERT_TRUE(world.ball().covariance().allFinite()) << "message " << i;
+    ASSERT_TRUE(world.body().orientation().orientation().coeffs().allFinite()) << "message " << i;
+    for (const auto& pl : world.players().players())
+      ASSERT_TRUE(pl.position.allFinite());
+    ASSERT_EQ(world.sayMessage().size(), kTeamMessageLength);
+  }
+}
+
+}  // namespace
+}  // namespace roost::world
