@@ -483,3 +483,29 @@ TEST(WorldModel, SurvivesRandomGarbage) {
 
 }  // namespace
 }  // namespace roost::world
+
+namespace roost::world {
+namespace {
+
+// The first recorded message (rcssserver3d, before the beam): F1L at (18.68 m, 53.85 deg) and F1R at
+// (18.68 m, -53.73 deg). Equal distances put the robot on x = 0 at y = 10 - sqrt(18.68^2 - 15^2) = -1.13 (the
+// head is 0.54 m up and the flags 5 deg below it, which changes the ground distance by < 0.1 m); F1R
+// then lies at atan2(11.13, 15) = 36.6 deg, seen 53.7 deg to the right: heading about 90 deg.
+TEST(WorldModel, RecordedFlagsGiveTheImpliedPose) {
+  std::ifstream in(std::string(ROOST_TEST_DATA_DIR) + "/rcssserver3d/server_to_agent.txt");
+  std::string line;
+  ASSERT_TRUE(std::getline(in, line));
+  Perception p;
+  ASSERT_TRUE(protocol::parsePerception(line, p).ok());
+  WorldModel world;
+  world.update(p);
+  ASSERT_TRUE(world.self().initialized());
+  EXPECT_NEAR(world.pose().position.x(), 0, 0.15);
+  EXPECT_NEAR(world.pose().position.y(), -1.13, 0.2);
+  EXPECT_NEAR(radToDeg(world.pose().heading), 90, 3);
+  ASSERT_TRUE(world.ball().known());  // B at 1.89 m, 58 deg below the horizon
+  EXPECT_LT(world.ballRelative().norm(), 1.9);
+}
+
+}  // namespace
+}  // namespace roost::world
