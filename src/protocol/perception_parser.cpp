@@ -41,7 +41,8 @@ std::optional<PlayerPart> partByName(std::string_view name) {
 
 class Reader {
  public:
-  Reader(Perception& out, ParseReport& report) : out_(out), report_(report) {}
+  Reader(Perception& out, ParseReport& report, Vision& spareVision, std::vector<SeenPlayer>& playerPool)
+      : out_(out), report_(report), spareVision_(spareVision), playerPool_(playerPool) {}
 
   void perceptor(Expr e) {
     if (!e.isList() || e.head().empty()) {
@@ -256,7 +257,21 @@ class Reader {
   }
 
   Problem see(Expr e) {
-    Vision& v = out_.vision ? *out_.vision : out_.vision.emplace();
+    if (!out_.vision) {
+      // Reuse the previous message's vectors (see PerceptionParser::parse).
+      out_.vision.emplace(std::move(spareVision_));
+      Vision& v = *out_.vision;
+      v.landmarks.clear();
+      v.ball.reset();
+      v.lines.clear();
+      for (auto& pl : v.players)
+        playerPool_.push_back(std::move(pl));
+      v.players.clear();
+      v.myPos.reset();
+      v.myOrienDeg.reset();
+      v.ballPos.reset();
+    }
+    Vision& v = *out_.vision;
     for (Expr obj = e.first().next(); obj; obj = obj.next()) {
       Problem p = seenObject(obj, v);
       if (p) {
@@ -309,6 +324,23 @@ class Reader {
 
   Problem player(Expr obj, Vision& v) {
     SeenPlayer pl;
+    if (!playerPool_.empty()) {
+      pl = std::move(playerPool_.back());
+      playerPool_.pop_back();
+      pl.team.clear();
+      pl.parts.clear();
+      pl.id = 0;
+    }
+    Problem p = fillPlayer(obj, pl);
+    if (p) {
+      playerPool_.push_back(std::move(pl));
+      return p;
+    }
+    v.players.push_back(std::move(pl));
+    return {};
+  }
+
+  Problem fillPlayer(Expr obj, SeenPlayer& pl) {
     bool hasId = false;
     for (Expr c = obj.first().next(); c; c = c.next()) {
       if (auto p = expectTagged(c, "See P")) return p;
@@ -332,21 +364,23 @@ class Reader {
     }
     if (pl.team.empty()) return issueAt(obj, "See P: missing (team NAME)");
     if (!hasId) return issueAt(obj, "See P: missing (id N)");
-    v.players.push_back(std::move(pl));
     return {};
   }
 
   Perception& out_;
   ParseReport& report_;
+  Vision& spareVision_;
+  std::vector<SeenPlayer>& playerPool_;
 };
 
-void reset(Perception& p) {
+void reset(Perception& p, Vision& spareVision) {
   p.time.reset();
   p.gameState.reset();
   p.gyroDegPerSec.reset();
   p.acceleration.reset();
   p.jointAnglesDeg.fill(std::nullopt);
   p.forces.clear();
+  if (p.vision) spareVision = std::move(*p.vision);
   p.vision.reset();
   p.heard.clear();
 }
@@ -355,12 +389,12 @@ void reset(Perception& p) {
 
 bool PerceptionParser::parse(std::string_view message, Perception& out) {
   report_.clear();
-  reset(out);
+  reset(out, spareVision_);
   if (!doc_.parse(message)) {
     report_.error = Issue{doc_.error().offset, doc_.error().message};
     return false;
   }
-  Reader reader(out, report_);
+  Reader reader(out, report_, spareVision_, playerPool_);
   for (const Expr e : doc_.root())
     reader.perceptor(e);
   return true;

@@ -12,6 +12,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "roost/protocol/diagnostics.hpp"
 #include "roost/protocol/perception.hpp"
@@ -19,7 +20,9 @@
 
 namespace roost::protocol {
 
-// Keeps a sexp::Document so that parsing a stream of messages reuses its node arena.
+// Keeps a sexp::Document so that parsing a stream of messages reuses its node arena. Parsing into the same
+// Perception every cycle allocates nothing once warmed up (hear messages and warnings longer than the
+// small-string buffer excepted).
 class PerceptionParser {
  public:
   PerceptionParser() = default;
@@ -33,6 +36,10 @@ class PerceptionParser {
  private:
   sexp::Document doc_;
   ParseReport report_;
+  // The vectors of the previous message's vision (moved out of the Perception passed in) and seen players
+  // with their part vectors, reused so that a warmed parser fed the same Perception allocates nothing.
+  Vision spareVision_;
+  std::vector<SeenPlayer> playerPool_;
 };
 
 // One-shot form of PerceptionParser::parse.
