@@ -99,4 +99,30 @@ BENCHMARK(BM_OdeFloor)
 
 }  // namespace
 
+// The parts of a cycle beyond the floor, one robot: perception (See on every third call) and the controller.
+void BM_Perceive(benchmark::State& state) {
+  Simulation sim;
+  const auto ids = standingRobots(sim, 1);
+  for (auto _ : state)
+    benchmark::DoNotOptimize(sim.perceive(ids[0]));
+}
+BENCHMARK(BM_Perceive)->Unit(benchmark::kMicrosecond);
+
+void BM_See(benchmark::State& state) {
+  Simulation sim(roost::sim::SimConfig{.visionInterval = 1});
+  const auto ids = standingRobots(sim, 1);
+  for (auto _ : state)
+    benchmark::DoNotOptimize(sim.perceive(ids[0]));
+}
+BENCHMARK(BM_See)->Unit(benchmark::kMicrosecond);
+
+void BM_Controller(benchmark::State& state) {
+  Simulation sim;
+  const auto ids = standingRobots(sim, 1);
+  const auto target = crouch();
+  for (auto _ : state)
+    hold(sim, ids[0], target);
+}
+BENCHMARK(BM_Controller)->Unit(benchmark::kMicrosecond);
+
 BENCHMARK_MAIN();
