@@ -5,9 +5,12 @@
 // too deep, an empty message) rejects the whole message. Anything else is local: an unknown perceptor, or
 // an unknown object inside See, is skipped with a warning; a malformed perceptor (wrong arity, a number
 // that does not parse, NaN/inf, out of range, an unknown joint or foot name) is dropped with a warning and
-// the rest of the message is kept. Inside See the unit dropped is one seen object (or one player part),
-// not the whole See. Perceptors may come in any order; a repeated perceptor overwrites the earlier one
-// (hear and FRP accumulate).
+// the rest of the message is kept. Inside See the unit dropped is one seen object (a player with a
+// malformed part is dropped whole; a part with an unknown name is skipped with a warning), not the whole
+// See. Perceptors may come in any order; a repeated perceptor overwrites the earlier one (hear messages
+// accumulate; FRP is kept once per foot name).
+// A message cut short is rejected (unbalanced parentheses) unless it ends exactly between perceptors; then it
+// decodes to the perceptors it holds, as any message that carries only some perceptors does.
 
 #include <optional>
 #include <string>
