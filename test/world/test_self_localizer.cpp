@@ -106,6 +106,20 @@ TEST(SelfLocalizer, StationaryLandmarksConvergeWithTheAnalyticCovariance) {
   EXPECT_NEAR(nees / kRuns, 3.0, 0.45);
 }
 
+TEST(Odometry, ComposesInTheFrameReachedSoFar) {
+  Odometry a, b;
+  a.delta << 1, 0, kPi / 2;  // forward 1 m, then turn left
+  b.delta << 1, 0, 0;        // forward 1 m in the new heading: to the left of the start
+  a.covariance.diagonal() << 0.01, 0.02, 0.001;
+  b.covariance.diagonal() << 0.04, 0.0, 0.0;
+  const Odometry c = compose(a, b);
+  EXPECT_NEAR(c.delta.x(), 1, 1e-12);
+  EXPECT_NEAR(c.delta.y(), 1, 1e-12);
+  EXPECT_NEAR(c.delta.z(), kPi / 2, 1e-12);
+  EXPECT_NEAR(c.covariance(0, 0), 0.01, 1e-12);  // b's forward doubt is sideways in a's frame
+  EXPECT_NEAR(c.covariance(1, 1), 0.06, 1e-12);
+}
+
 TEST(SelfLocalizer, OdometryMovesThePoseAndGrowsTheCovariance) {
   SelfLocalizer loc;
   loc.reset({{0, 0}, degToRad(90)}, Eigen::Matrix3d::Identity() * 1e-4);
