@@ -301,8 +301,8 @@ TEST(Simulation, BallBouncesOffTheGoalPost) {
 }
 
 TEST(Simulation, SameSeedSameInputsGiveBitIdenticalStates) {
-  auto run = [](std::uint64_t seed, unsigned threads = 1) {
-    Simulation sim(SimConfig{.seed = seed, .threads = threads});
+  auto run = [](std::uint64_t seed) {
+    Simulation sim(SimConfig{.seed = seed});
     const AgentId a = standingAgent(sim);
     const AgentId b = standingAgent(sim, protocol::Side::kRight, -0.5, 0.1);
     sim.setBall({0.3, 0, 0.2}, {0.5, 0.1, 0});
@@ -324,11 +324,9 @@ TEST(Simulation, SameSeedSameInputsGiveBitIdenticalStates) {
     state.insert(state.end(), ball.data(), ball.data() + 3);
     return state;
   };
-  const std::vector<double> first = run(5), second = run(5), other = run(6), threaded = run(5, 2);
+  const std::vector<double> first = run(5), second = run(5), other = run(6);
   ASSERT_EQ(first.size(), second.size());
   EXPECT_EQ(std::memcmp(first.data(), second.data(), first.size() * sizeof(double)), 0);
-  ASSERT_EQ(first.size(), threaded.size());
-  EXPECT_EQ(std::memcmp(first.data(), threaded.data(), first.size() * sizeof(double)), 0);
   EXPECT_NE(std::memcmp(first.data(), other.data(), first.size() * sizeof(double)), 0);
 }
 

@@ -12,7 +12,8 @@ struct SimConfig {
   int visionInterval = 3;          // See every this many cycles; 0 turns vision off
   bool groundTruthVision = false;  // mypos, myorien, ballpos in See (off in competition)
   // Threads for ODE's island processing in dWorldStep (each robot apart from the others is an island);
-  // 1 steps in the calling thread only. The result does not depend on it.
+  // 1 steps in the calling thread only. More than 1 gives up bit-identical replays: ODE's threaded stepper
+  // sums in an order that depends on thread timing, so runs differ in the last bits (and then diverge).
   unsigned threads = 1;
 };
 
