@@ -26,7 +26,7 @@ void MatchFixture::TearDown() {
 }
 
 void MatchFixture::startServer(std::vector<std::string> extraArgs) {
-  std::vector<std::string> argv{ROOST_SERVER_BIN, "--port", "0", "--sync", "--log", logPath_.string()};
+  std::vector<std::string> argv{ROOST_SERVER_BIN, "--port", "0", "--log", logPath_.string()};
   argv.insert(argv.end(), extraArgs.begin(), extraArgs.end());
   server_ = std::make_unique<ChildProcess>(argv);
   const auto line = server_->waitForLine("listening on port", std::chrono::seconds(20));

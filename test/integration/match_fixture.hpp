@@ -20,7 +20,7 @@ class MatchFixture : public ::testing::Test {
   void SetUp() override;
   void TearDown() override;
 
-  // Starts the server with these extra arguments and reads its port.
+  // Starts the server (real-time unless extraArgs has --sync) and reads its port.
   void startServer(std::vector<std::string> extraArgs);
   ChildProcess& startAgent(const std::string& team, int unum, std::vector<std::string> extraArgs = {});
   // Waits for the server to exit by itself (e.g. --stop-after) and returns its exit status.

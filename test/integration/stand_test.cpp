@@ -14,7 +14,7 @@ namespace {
 using StandTest = MatchFixture;
 
 TEST_F(StandTest, AgentBeamsAndHoldsItsPostureForTenSeconds) {
-  startServer({"--stop-after", "10", "--log-joints", "--seed", "7"});
+  startServer({"--sync", "--stop-after", "10", "--log-joints", "--seed", "7"});
   auto& agent = startAgent("Roost", 1);
   ASSERT_EQ(waitForServer(), 0);
   const auto agentStatus = agent.wait(std::chrono::seconds(30));
@@ -56,7 +56,7 @@ TEST_F(StandTest, AgentBeamsAndHoldsItsPostureForTenSeconds) {
 TEST_F(StandTest, SameSeedSameAgentGivesTheSameLog) {
   std::vector<std::string> logs;
   for (int run = 0; run < 2; ++run) {
-    startServer({"--stop-after", "3", "--seed", "11"});
+    startServer({"--sync", "--stop-after", "3", "--seed", "11"});
     auto& agent = startAgent("Roost", 4);
     ASSERT_EQ(waitForServer(), 0);
     ASSERT_TRUE(agent.wait(std::chrono::seconds(30)));

@@ -161,6 +161,14 @@ void SoccerServer::handleFrame(Session& s, const std::string& payload) {
   }
   for (const auto& w : actionParser_.report().warnings)
     log_->warn("{}: {}", describe(s), w.describe());
+  if (s.stage == Stage::kAwaitScene && !action_.scene) {
+    std::string reason =
+        "the first message must be (scene rsg/agent/nao/nao.rsg) or (scene ...nao_hetero.rsg N)";
+    if (!actionParser_.report().warnings.empty())
+      reason += "; " + actionParser_.report().warnings.front().describe();
+    refuse(s, reason);
+    return;
+  }
   if (action_.scene) handleScene(s, *action_.scene);
   if (!net_.isOpen(s.connection)) return;
   if (action_.init) handleInit(s, *action_.init);
