@@ -1,0 +1,93 @@
+#pragma once
+// The state behind Simulation, shared by its source files (simulation.cpp: agents, actions, stepping;
+// simulation_world.cpp: the ODE world; simulation_perception.cpp: the perceptors).
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <ode/ode.h>
+#include <Eigen/Geometry>
+
+#include "contacts.hpp"
+#include "geom_tag.hpp"
+#include "nao_body.hpp"
+#include "roost/sim/physics.hpp"
+#include "roost/sim/rng.hpp"
+#include "roost/sim/simulation.hpp"
+
+namespace roost::sim {
+
+inline constexpr double kBeamHeight = 0.4;      // rcssserver3d puts the torso here on a beam
+inline constexpr double kBeamNoiseXY = 0.05;    // m, uniform
+inline constexpr double kBeamNoiseRotDeg = 10;  // uniform
+inline constexpr double kHearRange = 50;
+inline constexpr std::size_t kMaxSayLength = 20;
+
+struct Utterance {
+  AgentId speaker;
+  protocol::Side side;
+  std::string team;
+  std::string message;
+  double gameTime;
+  Eigen::Vector3d position;
+};
+
+struct AgentState {
+  AgentState(AgentId agentId, int type, std::unique_ptr<NaoBody> naoBody, std::uint64_t seed)
+      : id(agentId), robotType(type), body(std::move(naoBody)), rng(Rng::derive(seed, agentId)) {}
+
+  AgentId id;
+  int robotType;
+  std::unique_ptr<NaoBody> body;
+  robot::JointArray targetVelocity{};
+  int unum = 0;
+  protocol::Side side = protocol::Side::kUnknown;
+  std::string team;
+  bool identityPending = false;
+  Eigen::Vector3d previousTorsoVelocity = Eigen::Vector3d::Zero();
+  Eigen::Vector3d acceleration = Eigen::Vector3d(0, 0, -physics::kGravity);  // world frame, minus gravity
+  Rng rng;
+  Eigen::Vector3d cameraOffset = Eigen::Vector3d::Zero();  // fixed calibration error, uniform +-0.005 m
+};
+
+// Torso pose of a robot standing upright at position, facing yawDeg in the field (0 = +x).
+Eigen::Isometry3d uprightPose(const Eigen::Vector3d& position, double yawDeg);
+// A spawn point off the pitch of its own for every agent.
+Eigen::Vector3d spawnPoint(AgentId id);
+
+struct Simulation::Impl {
+  explicit Impl(const SimConfig& c);
+  ~Impl();
+  Impl(const Impl&) = delete;
+  Impl& operator=(const Impl&) = delete;
+
+  void addGoal(double sign);
+  AgentState& agent(AgentId id);
+  const AgentState& agent(AgentId id) const { return const_cast<Impl*>(this)->agent(id); }
+
+  std::vector<protocol::HeardMessage> hear(const AgentState& listener) const;
+  protocol::Vision vision(AgentState& observer);
+
+  SimConfig config;
+  dWorldID world;
+  dSpaceID space;
+  dGeomID ground;
+  dBodyID ball;
+  dGeomID ballGeom;
+  std::vector<dGeomID> goalGeoms;
+  GeomTag groundTag, ballTag, goalTag;
+  std::unique_ptr<ContactStep> contacts;
+  dThreadingImplementationID threading = nullptr;
+  dThreadingThreadPoolID pool = nullptr;
+  std::vector<std::unique_ptr<AgentState>> agents;
+  AgentId nextId = 0;
+  std::uint64_t cycle = 0;
+  GameStatus game;
+  std::optional<BallTouch> lastTouch;
+  std::vector<Utterance> said;   // this cycle, heard after the next step
+  std::vector<Utterance> heard;  // said in the cycle before the last step
+};
+
+}  // namespace roost::sim

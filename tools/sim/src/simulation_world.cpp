@@ -1,0 +1,110 @@
+#include <stdexcept>
+#include <string>
+
+#include "ode_runtime.hpp"
+#include "roost/sim/field.hpp"
+#include "simulation_impl.hpp"
+
+namespace roost::sim {
+
+namespace {
+
+constexpr int kSpawnColumns = 15;
+
+}  // namespace
+
+// Torso orientation of a robot facing yawDeg in the field (0 = +x). The robot's forward is its local +y.
+Eigen::Isometry3d uprightPose(const Eigen::Vector3d& position, double yawDeg) {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear() =
+      Eigen::AngleAxisd(robot::degToRad(yawDeg - 90), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  pose.translation() = position;
+  return pose;
+}
+
+// Spawn points off the pitch behind the -y touch line, 2 m apart, so that robots never pile up.
+Eigen::Vector3d spawnPoint(AgentId id) {
+  const auto slot = static_cast<int>(id % (kSpawnColumns * 4));
+  return {-14.0 + 2.0 * (slot % kSpawnColumns), -11.5 - 1.5 * (slot / kSpawnColumns), kBeamHeight};
+}
+
+Simulation::Impl::Impl(const SimConfig& c) : config(c) {
+  ensureOde();
+  world = dWorldCreate();
+  dWorldSetGravity(world, 0, 0, physics::kGravity);
+  dWorldSetCFM(world, physics::kWorldCfm);
+  dWorldSetERP(world, physics::kWorldErp);
+  dWorldSetContactSurfaceLayer(world, physics::kContactSurfaceLayer);
+  space = dSimpleSpaceCreate(nullptr);
+  dSpaceSetCleanup(space, 0);  // geoms and sub-spaces are destroyed by their owners
+
+  ground = dCreatePlane(space, 0, 0, 1, 0);
+  groundTag.kind = GeomKind::kGround;
+  dGeomSetData(ground, &groundTag);
+
+  ball = dBodyCreate(world);
+  dMass m;
+  dMassSetSphereTotal(&m, physics::kBallMass, physics::kBallRadius);
+  dBodySetMass(ball, &m);
+  dBodySetPosition(ball, 0, 0, physics::kBallRadius);
+  ballGeom = dCreateSphere(space, physics::kBallRadius);
+  dGeomSetBody(ballGeom, ball);
+  ballTag.kind = GeomKind::kBall;
+  dGeomSetData(ballGeom, &ballTag);
+
+  addGoal(-1);
+  addGoal(1);
+  contacts = std::make_unique<ContactStep>(world, space);
+
+  if (config.threads > 1) {
+    threading = dThreadingAllocateMultiThreadedImplementation();
+    pool = dThreadingAllocateThreadPool(config.threads, 0, dAllocateFlagBasicData, nullptr);
+    dThreadingThreadPoolServeMultiThreadedImplementation(pool, threading);
+    dWorldSetStepIslandsProcessingMaxThreadCount(world, config.threads);
+    dWorldSetStepThreadingImplementation(world, dThreadingImplementationGetFunctions(threading), threading);
+  }
+}
+
+Simulation::Impl::~Impl() {
+  if (threading != nullptr) {
+    dThreadingImplementationShutdownProcessing(threading);
+    dThreadingFreeThreadPool(pool);
+    dWorldSetStepThreadingImplementation(world, nullptr, nullptr);
+    dThreadingFreeImplementation(threading);
+  }
+  agents.clear();
+  contacts.reset();
+  for (dGeomID g : goalGeoms)
+    dGeomDestroy(g);
+  dGeomDestroy(ballGeom);
+  dGeomDestroy(ground);
+  dBodyDestroy(ball);
+  dSpaceDestroy(space);
+  dWorldDestroy(world);
+}
+
+// Posts and crossbar of the goal on side sign (-1 left, +1 right), static boxes the ball bounces off.
+void Simulation::Impl::addGoal(double sign) {
+  const double t = field::kGoalPostThickness;
+  const double x = sign * (field::kHalfLength + t / 2);
+  for (double y : {-field::kGoalWidth / 2 - t / 2, field::kGoalWidth / 2 + t / 2}) {
+    dGeomID post = dCreateBox(space, t, t, field::kGoalHeight + t);
+    dGeomSetPosition(post, x, y, (field::kGoalHeight + t) / 2);
+    goalGeoms.push_back(post);
+  }
+  dGeomID bar = dCreateBox(space, t, field::kGoalWidth + 2 * t, t);
+  dGeomSetPosition(bar, x, 0, field::kGoalHeight + t / 2);
+  goalGeoms.push_back(bar);
+  goalTag.kind = GeomKind::kGoal;
+  for (dGeomID g : goalGeoms)
+    dGeomSetData(g, &goalTag);
+}
+
+AgentState& Simulation::Impl::agent(AgentId id) {
+  for (auto& a : agents) {
+    if (a->id == id) return *a;
+  }
+  throw std::out_of_range("simulation: no agent with id " + std::to_string(id));
+}
+
+}  // namespace roost::sim
