@@ -34,6 +34,12 @@ int main(int argc, char** argv) {
                          ->check(CLI::PositiveNumber);
   app.add_option("--log", options.logFile, "write a JSON Lines game log (docs/game-log.md)");
   app.add_flag("--log-joints", options.logJoints, "include every agent's joint angles in the game log");
+  double kickOffAfter = 0;
+  auto* kickOffOption = app.add_option("--kickoff-after", kickOffAfter,
+                                       "kick off by itself after this many simulated seconds before kick-off")
+                            ->check(CLI::NonNegativeNumber);
+  app.add_flag("--summary", options.printSummary,
+               "print a summary of the match on standard output at the end");
   app.add_flag("--ground-truth", options.groundTruth, "add mypos, myorien and ballpos to See");
   app.add_flag("!--no-vision-noise", options.visionNoise, "turn off the noise of See");
   app.add_option("--max-frame", options.maxFrameSize, "largest accepted agent message (bytes)")
@@ -42,6 +48,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   options.syncTimeout = std::chrono::milliseconds(static_cast<long>(syncTimeoutSeconds * 1000));
   if (stopOption->count() > 0) options.stopAfter = stopAfter;
+  if (kickOffOption->count() > 0) options.kickOffAfter = kickOffAfter;
 
   std::signal(SIGPIPE, SIG_IGN);
   try {

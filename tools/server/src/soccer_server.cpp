@@ -1,10 +1,12 @@
 #include "roost/server/soccer_server.hpp"
 
+#include <fmt/format.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "roost/server/scene.hpp"
@@ -43,7 +45,8 @@ SoccerServer::SoccerServer(ServerOptions options)
     : options_(std::move(options)),
       log_(serverLogger()),
       net_(netOptions(options_)),
-      sim_(simConfig(options_)) {
+      sim_(simConfig(options_)),
+      referee_(sim_) {
   auto listener = net_.listen(options_.host, options_.port);
   if (!listener) throw std::runtime_error("cannot listen for agents: " + listener.error());
   if (!options_.logFile.empty()) gameLog_.open(options_.logFile);
@@ -232,6 +235,20 @@ void SoccerServer::dropSilentAgents() {
 
 void SoccerServer::stepAndSend() {
   sim_.step();
+  referee_.update();
+  if (options_.kickOffAfter && sim_.game().playMode == protocol::PlayMode::kBeforeKickOff &&
+      sim_.time() - sim_.config().startTime >= *options_.kickOffAfter - 1e-9) {
+    referee_.kickOff(protocol::Side::kUnknown);
+  }
+  for (const auto& e : referee_.takeEvents()) {
+    std::string text = "mode " + std::string(protocol::playModeName(e.playMode));
+    if (e.goal)
+      text = "goal " + std::string(protocol::sideName(e.scoringSide)) + " at " +
+             fmt::format("{:.2f}", e.gameTime);
+    if (e.repositioned) text = "repositioned agent " + std::to_string(*e.repositioned) + " (unable to play)";
+    log_->info("{}", text);
+    pendingEvents_.push_back(std::move(text));
+  }
   lastStep_ = Clock::now();
   for (auto& [id, s] : sessions_) {
     s.synced = false;
@@ -244,14 +261,10 @@ void SoccerServer::stepAndSend() {
     }
     net_.send(id, outgoing_);
   }
-  writeLog();
+  recordCycle();
 }
 
-void SoccerServer::writeLog() {
-  if (!gameLog_.isOpen()) {
-    pendingEvents_.clear();
-    return;
-  }
+void SoccerServer::recordCycle() {
   const auto& game = sim_.game();
   LoggedCycle cycle;
   cycle.time = sim_.time();
@@ -273,7 +286,8 @@ void SoccerServer::writeLog() {
     a.quat = {q.w(), q.x(), q.y(), q.z()};
     // Fallen: the torso's up axis leans more than 60 degrees from vertical.
     a.fallen = (q * Eigen::Vector3d::UnitZ()).z() < 0.5;
-    if (options_.logJoints) {
+    summary_.recordPlayer(a);
+    if (gameLog_.isOpen() && options_.logJoints) {
       const auto angles = sim_.jointAngles(*s.agent);
       const std::size_t n = robot::jointCountForType(s.robotType);
       for (std::size_t j = 0; j < n; ++j) {
@@ -288,7 +302,8 @@ void SoccerServer::writeLog() {
   });
   cycle.events = std::move(pendingEvents_);
   pendingEvents_.clear();
-  gameLog_.write(cycle);
+  summary_.recordCycle(cycle);
+  if (gameLog_.isOpen()) gameLog_.write(cycle);
 }
 
 bool SoccerServer::stopTimeReached() const {
@@ -323,6 +338,10 @@ int SoccerServer::run() {
              stopRequested_.load() ? "signal" : "--stop-after reached");
   gameLog_.flush();
   gameLog_.close();
+  if (options_.printSummary) {
+    std::fputs(summary_.format().c_str(), stdout);
+    std::fflush(stdout);
+  }
   net_.flush(std::chrono::milliseconds(500));
   net_.closeAll("server shutting down");
   net_.poll(std::chrono::milliseconds(0));

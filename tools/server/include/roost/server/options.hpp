@@ -21,6 +21,10 @@ struct ServerOptions {
   bool groundTruth = false;              // mypos, myorien, ballpos in See
   bool visionNoise = true;
   int maxPlayersPerTeam = 11;
+  bool printSummary = false;
+  // Kick off by itself after this many simulated seconds in BeforeKickOff (rcssserver3d waits for a
+  // monitor's (kickOff ...) unless its automatic kick-off is on). Unset: never.
+  std::optional<double> kickOffAfter;  // the match summary on standard output at the end
 };
 
 }  // namespace roost::server

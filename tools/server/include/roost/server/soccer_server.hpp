@@ -13,7 +13,9 @@
 #include "roost/protocol/action_codec.hpp"
 #include "roost/protocol/perception_codec.hpp"
 #include "roost/server/game_log.hpp"
+#include "roost/server/match_summary.hpp"
 #include "roost/server/options.hpp"
+#include "roost/sim/referee.hpp"
 #include "roost/sim/simulation.hpp"
 
 namespace spdlog {
@@ -61,7 +63,7 @@ class SoccerServer {
   bool everyAgentSynced() const;
   void dropSilentAgents();
   void stepAndSend();
-  void writeLog();
+  void recordCycle();  // the game log line and the match summary of the cycle just stepped
   bool stopTimeReached() const;
   std::string describe(const Session& session) const;
 
@@ -69,7 +71,9 @@ class SoccerServer {
   std::shared_ptr<spdlog::logger> log_;
   net::Server net_;
   sim::Simulation sim_;
+  sim::Referee referee_;
   GameLog gameLog_;
+  MatchSummary summary_;
   protocol::ActionParser actionParser_;
   protocol::Action action_;
   std::string outgoing_;
