@@ -1,0 +1,58 @@
+#pragma once
+// kick: the kick_left / kick_right script, by which foot the ball lies in front of.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "roost/behavior/leaf.hpp"
+#include "roost/behavior/registry.hpp"
+#include "roost/world/world_model.hpp"
+
+namespace roost::skills {
+
+struct KickGeometry {
+  double spotX = 0.17;          // m ahead of the torso centre: the ball's ideal place before the kick
+  double footY = 0.055;         // m left/right of the torso centre: the foot's centre line (hip half width)
+  double sigmaX = 0.06;         // m: capability falls to 0.61 this far from the spot (a Gaussian)
+  double sigmaY = 0.035;        // m
+  double aimToleranceDeg = 25;  // the torso must face within this of the opponent goal's centre
+};
+
+// Which foot and how well a kick towards the opponent goal can be made now, from the ball's egocentric
+// position (x forward, y left) and the robot's pose. value 0 when the ball is behind the feet or the aim
+// is off by more than the tolerance.
+struct KickChoice {
+  bool left = true;
+  double value = 0;
+};
+KickChoice chooseKick(const Eigen::Vector2d& ballLocal, const world::Pose2& pose, const Eigen::Vector2d& goal,
+                      const KickGeometry& geometry);
+
+class Kick : public behavior::Leaf {
+ public:
+  std::string foot = "auto";  // auto, left, right
+  double duration = 2.9;      // s: the script's length (conf/motions/kick_left.mot)
+  double maxAge = 1.0;        // s: the ball must have been seen this recently
+  // KickGeometry's fields but footY, which comes from PlayerInfo::robotType's hip width.
+  double spotX = 0.17, sigmaX = 0.06, sigmaY = 0.035, aimToleranceDeg = 25;
+
+  void onEnter(behavior::Context& c) override;
+  behavior::Capability capability(const behavior::Context& c, const behavior::Goal& g) const override;
+  behavior::Status tick(behavior::Context& c, const behavior::Goal& g) override;
+
+  const std::string& script() const { return script_; }
+
+ private:
+  std::optional<KickChoice> choice(const behavior::Context& c) const;
+
+  std::string script_;
+  double start_ = 0;
+  std::uint32_t run_ = 0;
+};
+
+void registerKick(behavior::Registry& registry);
+
+}  // namespace roost::skills

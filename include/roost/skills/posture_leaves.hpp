@@ -1,0 +1,51 @@
+#pragma once
+// Leaves that hold a posture or run the get-up scripts.
+
+#include <cstdint>
+#include <string>
+
+#include "roost/behavior/leaf.hpp"
+#include "roost/behavior/registry.hpp"
+
+namespace roost::skills {
+
+// stand: the named posture for every joint; Running, or Success after `duration` s when that is above 0.
+class Stand : public behavior::Leaf {
+ public:
+  std::string posture = "stand";
+  double duration = 0;  // s; 0: forever
+  bool interrupt = false;
+
+  void onEnter(behavior::Context& c) override;
+  behavior::Capability capability(const behavior::Context& c, const behavior::Goal& g) const override;
+  behavior::Status tick(behavior::Context& c, const behavior::Goal& g) override;
+
+ private:
+  double start_ = 0;
+};
+
+// get_up: plays the get-up script for the side the robot lies on (getup_front when on the front,
+// getup_back otherwise: a side fall is taken by the sign of the chest's tilt), chosen when the leaf starts.
+// Success once the world model reports the robot upright again; Failure when it is still lying after
+// `timeout` s (the script then restarts on the next run).
+class GetUp : public behavior::Leaf {
+ public:
+  std::string frontScript = "getup_front";
+  std::string backScript = "getup_back";
+  double timeout = 6;  // s
+
+  void onEnter(behavior::Context& c) override;
+  behavior::Capability capability(const behavior::Context& c, const behavior::Goal& g) const override;
+  behavior::Status tick(behavior::Context& c, const behavior::Goal& g) override;
+
+  const std::string& script() const { return script_; }
+
+ private:
+  std::string script_;
+  double start_ = 0;
+  std::uint32_t run_ = 0;
+};
+
+void registerPostureLeaves(behavior::Registry& registry);
+
+}  // namespace roost::skills

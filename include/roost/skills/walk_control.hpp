@@ -1,0 +1,49 @@
+#pragma once
+// The proportional controller every walking skill shares: from the pose estimate to a target point (and an
+// optional final heading) to a walk request, saturated at the gait's full speed.
+//  - far from the target: turn towards it (rate ~ bearing) and walk forward, slower the larger the bearing
+//    (forward speed ~ distance * cos^2(bearing), none once the target is beside or behind);
+//  - near it (within nearDistance): step straight to it, forward and sideways, while turning to the final
+//    heading (or on to the target when there is none).
+
+#include <optional>
+
+#include <Eigen/Core>
+
+#include "roost/motion/gait.hpp"
+#include "roost/world/pose2.hpp"
+
+namespace roost::skills {
+
+struct WalkGains {
+  double distanceGain = 1.0;      // (m/s) per m of distance
+  double turnGain = 1.5;          // (rad/s) per rad of bearing or heading error
+  double nearDistance = 0.6;      // m
+  double backwardFraction = 0.5;  // of the forward maximum, when stepping back near the target
+};
+
+struct WalkTarget {
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();  // own field frame, m
+  std::optional<double> heading;                       // own field frame, rad; none: any
+  double tolerance = 0.1;                              // m
+  double headingTolerance = 0.1;                       // rad
+};
+
+struct WalkCommand {
+  motion::WalkRequest walk;  // m/s, m/s, rad/s; zero once arrived
+  double distance = 0;       // m to the target
+  double bearing = 0;        // rad, target direction relative to the torso heading (left positive)
+  double headingError = 0;   // rad, final heading minus current (0 without a final heading)
+  bool arrived = false;      // within tolerance (and heading tolerance when a heading is given)
+};
+
+WalkCommand walkToward(const world::Pose2& pose, const WalkTarget& target, const motion::WalkRequest& max,
+                       const WalkGains& gains = {});
+
+// Rough time (s) to get there at full speed: distance over forward speed plus the turns over the turn rate.
+double walkTime(const WalkCommand& command, const motion::WalkRequest& max);
+
+// The capability of reaching a target that takes `seconds`: 1 now, 0.5 after `halfTime`, towards 0 beyond.
+double capabilityFromTime(double seconds, double halfTime);
+
+}  // namespace roost::skills

@@ -1,0 +1,99 @@
+#pragma once
+// Leaves that walk: a fixed walk request, or the P controller of walk_control.hpp towards a field point,
+// the ball, the player's home.
+
+#include <optional>
+
+#include <Eigen/Core>
+
+#include "roost/behavior/leaf.hpp"
+#include "roost/behavior/registry.hpp"
+#include "roost/skills/walk_control.hpp"
+#include "roost/world/world_model.hpp"
+
+namespace roost::skills {
+
+// walk: vx, vy, omega as fractions of the gait's full speed (PlayerInfo::maxWalk); Running, or Success
+// after `duration` s when that is above 0. Capability: `capability` (a fixed value: a fallback such as a
+// search turn should lose against every purposeful skill), 0 while fallen.
+class Walk : public behavior::Leaf {
+ public:
+  double vx = 0, vy = 0, omega = 0;
+  double duration = 0;
+  double fixedCapability = 0.1;
+
+  void onEnter(behavior::Context& c) override;
+  behavior::Capability capability(const behavior::Context& c, const behavior::Goal& g) const override;
+  behavior::Status tick(behavior::Context& c, const behavior::Goal& g) override;
+
+ private:
+  double start_ = 0;
+};
+
+// Common part of the leaves that walk to a point: the target for this tick from the parameters, the goal
+// and the world; nullopt when there is none (e.g. the ball is unknown).
+class WalkToBase : public behavior::Leaf {
+ public:
+  double tolerance = 0.1;          // m
+  double headingToleranceDeg = 8;  // deg
+  double halfTime = 10;            // s: capability 0.5 for a target that far away in walking time
+
+  behavior::Capability capability(const behavior::Context& c, const behavior::Goal& g) const override;
+  behavior::Status tick(behavior::Context& c, const behavior::Goal& g) override;
+
+ protected:
+  virtual std::optional<WalkTarget> target(const behavior::Context& c, const behavior::Goal& g) const = 0;
+  // Confidence in the target itself (1 for a fixed point).
+  virtual double targetConfidence(const world::WorldModel&) const { return 1.0; }
+  WalkTarget makeTarget(const Eigen::Vector2d& p, std::optional<double> heading) const;
+};
+
+// walk_to: to (x, y) in the own field frame, facing `heading` (deg) at the end when use_heading is set.
+// Goal arguments x, y and heading (deg) override the parameters (heading given means use it).
+class WalkTo : public WalkToBase {
+ public:
+  double x = 0, y = 0, headingDeg = 0;
+  bool useHeading = false;
+
+ protected:
+  std::optional<WalkTarget> target(const behavior::Context& c, const behavior::Goal& g) const override;
+};
+
+// go_home: to PlayerInfo::home, facing the opponent goal (heading 0).
+class GoHome : public WalkToBase {
+ protected:
+  std::optional<WalkTarget> target(const behavior::Context& c, const behavior::Goal& g) const override;
+};
+
+// go_to_ball: to the point `distance` m behind the ball on the line from the opponent goal's centre
+// through the ball, facing the goal: where a kick towards the goal starts. No target while the ball is
+// unknown or was last seen more than `max_age` s ago.
+class GoToBall : public WalkToBase {
+ public:
+  double distance = 0.2;
+  double maxAge = 5;
+
+ protected:
+  std::optional<WalkTarget> target(const behavior::Context& c, const behavior::Goal& g) const override;
+  double targetConfidence(const world::WorldModel& world) const override;
+};
+
+// turn_to: turn in place to face (x, y), or the ball when `ball` is set (goal arguments x, y override).
+// Success when the bearing is within `tolerance_deg`.
+class TurnTo : public behavior::Leaf {
+ public:
+  double x = 15, y = 0;
+  bool ball = false;
+  double toleranceDeg = 5;
+  double maxAge = 5;  // s: the ball must have been seen this recently
+
+  behavior::Capability capability(const behavior::Context& c, const behavior::Goal& g) const override;
+  behavior::Status tick(behavior::Context& c, const behavior::Goal& g) override;
+
+  // Bearing (rad) of the target from the torso heading; nullopt without a target.
+  std::optional<double> bearing(const behavior::Context& c, const behavior::Goal& g) const;
+};
+
+void registerWalkLeaves(behavior::Registry& registry);
+
+}  // namespace roost::skills

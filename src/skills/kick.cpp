@@ -1,0 +1,97 @@
+#include "roost/skills/kick.hpp"
+
+#include <cmath>
+
+#include "roost/robot/robot_type.hpp"
+#include "roost/skills/access.hpp"
+#include "roost/world/angles.hpp"
+
+namespace roost::skills {
+
+using behavior::Capability;
+using behavior::Context;
+using behavior::Goal;
+using behavior::Num;
+using behavior::Status;
+
+KickChoice chooseKick(const Eigen::Vector2d& ball, const world::Pose2& pose, const Eigen::Vector2d& goal,
+                      const KickGeometry& g) {
+  KickChoice out;
+  out.left = ball.y() >= 0;
+  // The ball must be ahead of the toes; behind them no kick reaches it.
+  if (ball.x() < 0.05) return out;
+  const double dx = (ball.x() - g.spotX) / g.sigmaX;
+  const double dy = (ball.y() - (out.left ? g.footY : -g.footY)) / g.sigmaY;
+  const double reach = std::exp(-0.5 * (dx * dx + dy * dy));
+  // The kick goes where the torso faces: the error between that and the direction from the ball to goal.
+  const Eigen::Vector2d ballField = pose.toField(ball);
+  const Eigen::Vector2d toGoal = goal - ballField;
+  const double aimError = world::normalizeAngle(std::atan2(toGoal.y(), toGoal.x()) - pose.heading);
+  const double ratio = std::abs(aimError) / world::degToRad(g.aimToleranceDeg);
+  const double aim = ratio >= 1 ? 0.0 : 1.0 - ratio * ratio;
+  out.value = reach * aim;
+  return out;
+}
+
+std::optional<KickChoice> Kick::choice(const Context& c) const {
+  const world::WorldModel& world = worldOf(c);
+  const auto age = ballAge(world);
+  const auto ball = ballLocal(world);
+  if (world.fallen() || !ball || !age || *age > maxAge) return std::nullopt;
+  KickGeometry g{spotX, 0.055, sigmaX, sigmaY, aimToleranceDeg};
+  const int type = playerOf(c).robotType;
+  if (robot::isValidRobotType(type)) g.footY = robot::robotType(type).hip1RelTorsoX;
+  KickChoice k = chooseKick(*ball, world.pose(), world.field().opponentGoal(), g);
+  if (foot != "auto") {
+    const bool left = foot == "left";
+    if (left != k.left) k.value = 0;  // the ball is in front of the other foot
+    k.left = left;
+  }
+  return k;
+}
+
+void Kick::onEnter(Context& c) {
+  start_ = c.time;
+  ++run_;
+  const auto k = choice(c);
+  const bool left = k ? k->left : foot != "right";
+  script_ = left ? "kick_left" : "kick_right";
+}
+
+Capability Kick::capability(const Context& c, const Goal&) const {
+  const auto k = choice(c);
+  if (!k) return {0.0, 1.0};
+  const Eigen::Matrix2d cov = worldOf(c).ball().positionCovariance();
+  return {k->value, confidenceFromSigma(std::sqrt(std::max(cov(0, 0), cov(1, 1))), 0.05)};
+}
+
+Status Kick::tick(Context& c, const Goal&) {
+  if (c.time - start_ >= duration) return Status::Success;
+  motion::MotionRequest& r = requestOf(c);
+  r.kind = motion::MotionRequest::Kind::kScript;
+  r.script = script_;
+  r.mirrored = false;
+  r.scriptRun = run_;
+  return Status::Running;
+}
+
+void registerKick(behavior::Registry& registry) {
+  registry
+      .leaf<Kick>("kick",
+                  "kick_left or kick_right by the foot the ball is in front of; Success after the script")
+      .param("foot", &Kick::foot, behavior::Str().def("auto").oneOf({"auto", "left", "right"}))
+      .param("duration", &Kick::duration,
+             Num().def(2.9).range(0.1, 20).unit("s").help("the script's length: Success after it"))
+      .param("max_age", &Kick::maxAge,
+             Num().def(1).range(0, 10).unit("s").help("the ball must have been seen this recently"))
+      .param("spot_x", &Kick::spotX,
+             Num().def(0.17).range(0, 0.5).unit("m").help("ideal ball distance ahead of the torso centre"))
+      .param("sigma_x", &Kick::sigmaX,
+             Num().def(0.06).range(0.005, 0.5).unit("m").help("forward spread of the capability"))
+      .param("sigma_y", &Kick::sigmaY,
+             Num().def(0.035).range(0.005, 0.5).unit("m").help("sideways spread of the capability"))
+      .param("aim_tolerance", &Kick::aimToleranceDeg,
+             Num().def(25).range(1, 180).unit("deg").help("largest heading error towards the goal"));
+}
+
+}  // namespace roost::skills

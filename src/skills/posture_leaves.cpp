@@ -1,0 +1,83 @@
+#include "roost/skills/posture_leaves.hpp"
+
+#include <vector>
+
+#include "roost/motion/posture.hpp"
+#include "roost/skills/access.hpp"
+
+namespace roost::skills {
+
+using behavior::Capability;
+using behavior::Context;
+using behavior::Goal;
+using behavior::Status;
+
+void Stand::onEnter(Context& c) {
+  start_ = c.time;
+}
+
+Capability Stand::capability(const Context& c, const Goal&) const {
+  return {worldOf(c).fallen() ? 0.0 : 1.0, 1.0};
+}
+
+Status Stand::tick(Context& c, const Goal&) {
+  motion::MotionRequest& r = requestOf(c);
+  r.kind = motion::MotionRequest::Kind::kPosture;
+  r.posture = posture;
+  r.interrupt = interrupt;
+  if (duration > 0 && c.time - start_ >= duration) return Status::Success;
+  return Status::Running;
+}
+
+void GetUp::onEnter(Context& c) {
+  const world::WorldModel& world = worldOf(c);
+  start_ = c.time;
+  ++run_;
+  const world::FallDirection direction = world.body().fall().direction();
+  bool front = direction == world::FallDirection::kFront;
+  if (direction == world::FallDirection::kLeft || direction == world::FallDirection::kRight) {
+    // Lying on a side: the chest's tilt towards the ground decides (up points to -y when face down).
+    front = world.body().orientation().upInTorso().y() < 0;
+  }
+  script_ = front ? frontScript : backScript;
+}
+
+Capability GetUp::capability(const Context& c, const Goal&) const {
+  return {worldOf(c).fallen() ? 1.0 : 0.0, 1.0};
+}
+
+Status GetUp::tick(Context& c, const Goal&) {
+  const world::WorldModel& world = worldOf(c);
+  if (world.body().fall().state() == world::FallState::kUpright) return Status::Success;
+  if (c.time - start_ > timeout && world.fallen()) return Status::Failure;
+  motion::MotionRequest& r = requestOf(c);
+  r.kind = motion::MotionRequest::Kind::kScript;
+  r.script = script_;
+  r.mirrored = false;
+  r.scriptRun = run_;
+  // The first tick cuts whatever the gait or a kick was doing; later ones must not restart the script
+  // (motion's own autoGetUp may have started the same script under another run number).
+  r.interrupt = c.time <= start_;
+  return Status::Running;
+}
+
+void registerPostureLeaves(behavior::Registry& registry) {
+  std::vector<std::string> postures;
+  for (auto name : motion::postureNames())
+    postures.emplace_back(name);
+  registry.leaf<Stand>("stand", "holds a named posture (Running, or Success after duration)")
+      .param("posture", &Stand::posture, behavior::Str().def("stand").oneOf(postures).help("posture name"))
+      .param("duration", &Stand::duration,
+             behavior::Num().def(0).range(0, 600).unit("s").help("0: forever, else succeed after it"))
+      .param("interrupt", &Stand::interrupt,
+             behavior::Bool().def(false).help("cut a running script or the gait at once"));
+  registry
+      .leaf<GetUp>("get_up",
+                   "plays the get-up script for the side the robot lies on; Success when upright again")
+      .param("front_script", &GetUp::frontScript, behavior::Str().def("getup_front").help("lying face down"))
+      .param("back_script", &GetUp::backScript, behavior::Str().def("getup_back").help("lying face up"))
+      .param("timeout", &GetUp::timeout,
+             behavior::Num().def(6).range(0.5, 60).unit("s").help("Failure when still lying after it"));
+}
+
+}  // namespace roost::skills

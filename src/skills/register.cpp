@@ -1,0 +1,19 @@
+#include "roost/skills/register.hpp"
+
+#include "roost/skills/head_leaves.hpp"
+#include "roost/skills/kick.hpp"
+#include "roost/skills/posture_leaves.hpp"
+#include "roost/skills/predicates.hpp"
+#include "roost/skills/walk_leaves.hpp"
+
+namespace roost::skills {
+
+void registerSkills(behavior::Registry& registry) {
+  registerPostureLeaves(registry);
+  registerWalkLeaves(registry);
+  registerKick(registry);
+  registerHeadLeaves(registry);
+  registerPredicates(registry);
+}
+
+}  // namespace roost::skills

@@ -1,0 +1,191 @@
+#include "roost/skills/walk_leaves.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "roost/skills/access.hpp"
+#include "roost/world/angles.hpp"
+
+namespace roost::skills {
+
+using behavior::Capability;
+using behavior::Context;
+using behavior::Goal;
+using behavior::Num;
+using behavior::Status;
+
+namespace {
+
+void requestWalk(Context& c, const motion::WalkRequest& walk) {
+  motion::MotionRequest& r = requestOf(c);
+  r.kind = motion::MotionRequest::Kind::kWalk;
+  r.walk = walk;
+}
+
+}  // namespace
+
+void Walk::onEnter(Context& c) {
+  start_ = c.time;
+}
+
+Capability Walk::capability(const Context& c, const Goal&) const {
+  return {worldOf(c).fallen() ? 0.0 : fixedCapability, 1.0};
+}
+
+Status Walk::tick(Context& c, const Goal&) {
+  const motion::WalkRequest& max = playerOf(c).maxWalk;
+  requestWalk(c, {vx * max.vx, vy * max.vy, omega * max.omega});
+  if (duration > 0 && c.time - start_ >= duration) return Status::Success;
+  return Status::Running;
+}
+
+WalkTarget WalkToBase::makeTarget(const Eigen::Vector2d& p, std::optional<double> heading) const {
+  WalkTarget t;
+  t.position = p;
+  t.heading = heading;
+  t.tolerance = tolerance;
+  t.headingTolerance = world::degToRad(headingToleranceDeg);
+  return t;
+}
+
+Capability WalkToBase::capability(const Context& c, const Goal& g) const {
+  const world::WorldModel& world = worldOf(c);
+  if (world.fallen()) return {0.0, 1.0};
+  const auto t = target(c, g);
+  if (!t) return {0.0, 1.0};
+  const motion::WalkRequest& max = playerOf(c).maxWalk;
+  const WalkCommand command = walkToward(world.pose(), *t, max);
+  const double value = capabilityFromTime(walkTime(command, max), halfTime);
+  return {value, confidenceFromSigma(poseSigma(world), 0.3) * targetConfidence(world)};
+}
+
+Status WalkToBase::tick(Context& c, const Goal& g) {
+  const world::WorldModel& world = worldOf(c);
+  const auto t = target(c, g);
+  if (!t) return Status::Failure;
+  const WalkCommand command = walkToward(world.pose(), *t, playerOf(c).maxWalk);
+  if (command.arrived) return Status::Success;  // the request stays the agent's default stand
+  requestWalk(c, command.walk);
+  return Status::Running;
+}
+
+std::optional<WalkTarget> WalkTo::target(const Context&, const Goal& g) const {
+  const Eigen::Vector2d p(g.arg("x", x), g.arg("y", y));
+  std::optional<double> heading;
+  if (g.has("heading")) {
+    heading = world::degToRad(g.arg("heading", headingDeg));
+  } else if (useHeading) {
+    heading = world::degToRad(headingDeg);
+  }
+  return makeTarget(p, heading);
+}
+
+std::optional<WalkTarget> GoHome::target(const Context& c, const Goal&) const {
+  return makeTarget(playerOf(c).home, 0.0);
+}
+
+std::optional<WalkTarget> GoToBall::target(const Context& c, const Goal&) const {
+  const world::WorldModel& world = worldOf(c);
+  const auto age = ballAge(world);
+  if (!world.ball().known() || !age || *age > maxAge) return std::nullopt;
+  const Eigen::Vector2d ball = world.ball().position();
+  const Eigen::Vector2d toGoal = world.field().opponentGoal() - ball;
+  const double norm = toGoal.norm();
+  // At the goal's centre (no direction): approach along the robot's own line instead.
+  const Eigen::Vector2d dir = norm > 1e-6 ? Eigen::Vector2d(toGoal / norm)
+                                          : Eigen::Vector2d((ball - world.pose().position).normalized());
+  return makeTarget(ball - distance * dir, std::atan2(dir.y(), dir.x()));
+}
+
+double GoToBall::targetConfidence(const world::WorldModel& world) const {
+  const Eigen::Matrix2d cov = world.ball().positionCovariance();
+  return confidenceFromSigma(std::sqrt(std::max(cov(0, 0), cov(1, 1))), 0.3);
+}
+
+std::optional<double> TurnTo::bearing(const Context& c, const Goal& g) const {
+  const world::WorldModel& world = worldOf(c);
+  Eigen::Vector2d local;
+  if (ball) {
+    const auto age = ballAge(world);
+    const auto b = ballLocal(world);
+    if (!b || !age || *age > maxAge) return std::nullopt;
+    local = *b;
+  } else {
+    local = world.pose().toLocal(Eigen::Vector2d(g.arg("x", x), g.arg("y", y)));
+  }
+  if (local.norm() < 1e-6) return 0.0;
+  return std::atan2(local.y(), local.x());
+}
+
+Capability TurnTo::capability(const Context& c, const Goal& g) const {
+  const world::WorldModel& world = worldOf(c);
+  const auto b = bearing(c, g);
+  if (world.fallen() || !b) return {0.0, 1.0};
+  const double seconds = std::abs(*b) / std::max(playerOf(c).maxWalk.omega, 1e-3);
+  return {capabilityFromTime(seconds, 10.0), ball ? 1.0 : confidenceFromSigma(headingSigma(world), 0.2)};
+}
+
+Status TurnTo::tick(Context& c, const Goal& g) {
+  const auto b = bearing(c, g);
+  if (!b) return Status::Failure;
+  if (std::abs(*b) <= world::degToRad(toleranceDeg)) return Status::Success;
+  const double maxOmega = playerOf(c).maxWalk.omega;
+  requestWalk(c, {0.0, 0.0, std::clamp(WalkGains{}.turnGain * *b, -maxOmega, maxOmega)});
+  return Status::Running;
+}
+
+namespace {
+
+template <class T>
+void walkToParams(behavior::LeafRegistration<T>& r) {
+  r.param("tolerance", &T::tolerance, Num().def(0.1).range(0.01, 5).unit("m").help("arrival distance"))
+      .param("heading_tolerance", &T::headingToleranceDeg,
+             Num().def(8).range(0.5, 180).unit("deg").help("arrival heading error"))
+      .param("half_time", &T::halfTime,
+             Num().def(10).range(0.1, 600).unit("s").help("walking time at which the capability is 0.5"));
+}
+
+}  // namespace
+
+void registerWalkLeaves(behavior::Registry& registry) {
+  registry.leaf<Walk>("walk", "a fixed walk request as fractions of the gait's full speed")
+      .param("vx", &Walk::vx, Num().def(0).range(-1, 1).unit("fraction").help("forward"))
+      .param("vy", &Walk::vy, Num().def(0).range(-1, 1).unit("fraction").help("to the left"))
+      .param("omega", &Walk::omega, Num().def(0).range(-1, 1).unit("fraction").help("turn, left positive"))
+      .param("duration", &Walk::duration,
+             Num().def(0).range(0, 600).unit("s").help("0: forever, else succeed after it"))
+      .param("capability", &Walk::fixedCapability,
+             Num().def(0.1).range(0, 1).help("the capability it reports (0 while fallen)"));
+
+  auto walkTo = registry.leaf<WalkTo>("walk_to", "walks to a point of the own field frame (P controller)");
+  walkTo.param("x", &WalkTo::x, Num().def(0).range(-20, 20).unit("m").help("goal arg x overrides"))
+      .param("y", &WalkTo::y, Num().def(0).range(-15, 15).unit("m").help("goal arg y overrides"))
+      .param("heading", &WalkTo::headingDeg,
+             Num().def(0).range(-180, 180).unit("deg").help("final heading when use_heading (goal arg too)"))
+      .param("use_heading", &WalkTo::useHeading,
+             behavior::Bool().def(false).help("turn to heading at the end"));
+  walkToParams(walkTo);
+
+  auto home = registry.leaf<GoHome>("go_home", "walks to PlayerInfo::home, facing the opponent goal");
+  walkToParams(home);
+
+  auto toBall = registry.leaf<GoToBall>(
+      "go_to_ball", "walks to the kick spot behind the ball on the line from the opponent goal");
+  toBall
+      .param("distance", &GoToBall::distance,
+             Num().def(0.2).range(0, 2).unit("m").help("how far behind the ball to stop"))
+      .param("max_age", &GoToBall::maxAge,
+             Num().def(5).range(0, 60).unit("s").help("the ball must have been seen this recently"));
+  walkToParams(toBall);
+
+  registry.leaf<TurnTo>("turn_to", "turns in place to face a field point or the ball")
+      .param("x", &TurnTo::x, Num().def(15).range(-20, 20).unit("m").help("goal arg x overrides"))
+      .param("y", &TurnTo::y, Num().def(0).range(-15, 15).unit("m").help("goal arg y overrides"))
+      .param("ball", &TurnTo::ball, behavior::Bool().def(false).help("face the ball instead of (x, y)"))
+      .param("tolerance", &TurnTo::toleranceDeg,
+             Num().def(5).range(0.5, 90).unit("deg").help("Success within this bearing"))
+      .param("max_age", &TurnTo::maxAge,
+             Num().def(5).range(0, 60).unit("s").help("with ball: seen this recently"));
+}
+
+}  // namespace roost::skills
