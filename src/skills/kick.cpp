@@ -33,14 +33,22 @@ KickChoice chooseKick(const Eigen::Vector2d& ball, const world::Pose2& pose, con
   return out;
 }
 
+KickGeometry kickGeometry(int robotType) {
+  KickGeometry g;
+  if (robot::isValidRobotType(robotType)) g.footY = robot::robotType(robotType).hip1RelTorsoX;
+  return g;
+}
+
 std::optional<KickChoice> Kick::choice(const Context& c) const {
   const world::WorldModel& world = worldOf(c);
   const auto age = ballAge(world);
   const auto ball = ballLocal(world);
   if (world.fallen() || !ball || !age || *age > maxAge) return std::nullopt;
-  KickGeometry g{spotX, 0.055, sigmaX, sigmaY, aimToleranceDeg};
-  const int type = playerOf(c).robotType;
-  if (robot::isValidRobotType(type)) g.footY = robot::robotType(type).hip1RelTorsoX;
+  KickGeometry g = kickGeometry(playerOf(c).robotType);
+  g.spotX = spotX;
+  g.sigmaX = sigmaX;
+  g.sigmaY = sigmaY;
+  g.aimToleranceDeg = aimToleranceDeg;
   KickChoice k = chooseKick(*ball, world.pose(), world.field().opponentGoal(), g);
   if (foot != "auto") {
     const bool left = foot == "left";
@@ -52,6 +60,7 @@ std::optional<KickChoice> Kick::choice(const Context& c) const {
 
 void Kick::onEnter(Context& c) {
   start_ = c.time;
+  active_ = true;
   ++run_;
   const auto k = choice(c);
   const bool left = k ? k->left : foot != "right";
@@ -59,6 +68,8 @@ void Kick::onEnter(Context& c) {
 }
 
 Capability Kick::capability(const Context& c, const Goal&) const {
+  const bool running = active_ && c.time - lastTick_ <= 0.1 && c.time - start_ < duration;
+  if (running && !worldOf(c).fallen()) return {1.0, 1.0};
   const auto k = choice(c);
   if (!k) return {0.0, 1.0};
   const Eigen::Matrix2d cov = worldOf(c).ball().positionCovariance();
@@ -66,7 +77,11 @@ Capability Kick::capability(const Context& c, const Goal&) const {
 }
 
 Status Kick::tick(Context& c, const Goal&) {
-  if (c.time - start_ >= duration) return Status::Success;
+  lastTick_ = c.time;
+  if (c.time - start_ >= duration) {
+    active_ = false;
+    return Status::Success;
+  }
   motion::MotionRequest& r = requestOf(c);
   r.kind = motion::MotionRequest::Kind::kScript;
   r.script = script_;
@@ -76,6 +91,18 @@ Status Kick::tick(Context& c, const Goal&) {
 }
 
 void registerKick(behavior::Registry& registry) {
+  registry.predicate(
+      "kickable",
+      [](const Context& c, const Goal& g) {
+        const world::WorldModel& world = worldOf(c);
+        const auto age = ballAge(world);
+        const auto ball = ballLocal(world);
+        if (world.fallen() || !ball || !age || *age > 1.0) return false;
+        const KickChoice k = chooseKick(*ball, world.pose(), world.field().opponentGoal(),
+                                        kickGeometry(playerOf(c).robotType));
+        return k.value >= g.arg("min", 0.5);
+      },
+      "a kick towards the opponent goal has at least goal arg min (default 0.5) capability now");
   registry
       .leaf<Kick>("kick",
                   "kick_left or kick_right by the foot the ball is in front of; Success after the script")

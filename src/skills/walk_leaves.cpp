@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "roost/skills/access.hpp"
+#include "roost/skills/kick.hpp"
 #include "roost/world/angles.hpp"
 
 namespace roost::skills {
@@ -94,7 +95,11 @@ std::optional<WalkTarget> GoToBall::target(const Context& c, const Goal&) const 
   // At the goal's centre (no direction): approach along the robot's own line instead.
   const Eigen::Vector2d dir = norm > 1e-6 ? Eigen::Vector2d(toGoal / norm)
                                           : Eigen::Vector2d((ball - world.pose().position).normalized());
-  return makeTarget(ball - distance * dir, std::atan2(dir.y(), dir.x()));
+  const Eigen::Vector2d leftOfDir(-dir.y(), dir.x());
+  const bool leftFoot = world.ballRelative().y() >= 0;
+  const double footY = kickGeometry(playerOf(c).robotType).footY;
+  const Eigen::Vector2d spot = ball - distance * dir - (leftFoot ? footY : -footY) * leftOfDir;
+  return makeTarget(spot, std::atan2(dir.y(), dir.x()));
 }
 
 double GoToBall::targetConfidence(const world::WorldModel& world) const {
@@ -137,8 +142,8 @@ Status TurnTo::tick(Context& c, const Goal& g) {
 namespace {
 
 template <class T>
-void walkToParams(behavior::LeafRegistration<T>& r) {
-  r.param("tolerance", &T::tolerance, Num().def(0.1).range(0.01, 5).unit("m").help("arrival distance"))
+void walkToParams(behavior::LeafRegistration<T>& r, double tolerance = 0.1) {
+  r.param("tolerance", &T::tolerance, Num().def(tolerance).range(0.01, 5).unit("m").help("arrival distance"))
       .param("heading_tolerance", &T::headingToleranceDeg,
              Num().def(8).range(0.5, 180).unit("deg").help("arrival heading error"))
       .param("half_time", &T::halfTime,
@@ -176,7 +181,7 @@ void registerWalkLeaves(behavior::Registry& registry) {
              Num().def(0.2).range(0, 2).unit("m").help("how far behind the ball to stop"))
       .param("max_age", &GoToBall::maxAge,
              Num().def(5).range(0, 60).unit("s").help("the ball must have been seen this recently"));
-  walkToParams(toBall);
+  walkToParams(toBall, 0.03);
 
   registry.leaf<TurnTo>("turn_to", "turns in place to face a field point or the ball")
       .param("x", &TurnTo::x, Num().def(15).range(-20, 20).unit("m").help("goal arg x overrides"))

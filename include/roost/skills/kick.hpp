@@ -31,6 +31,8 @@ struct KickChoice {
 KickChoice chooseKick(const Eigen::Vector2d& ballLocal, const world::Pose2& pose, const Eigen::Vector2d& goal,
                       const KickGeometry& geometry);
 
+// Once started, the kick keeps capability 1 until its script is over: the ball leaving the foot must not
+// cancel the kick half way.
 class Kick : public behavior::Leaf {
  public:
   std::string foot = "auto";  // auto, left, right
@@ -50,9 +52,16 @@ class Kick : public behavior::Leaf {
 
   std::string script_;
   double start_ = 0;
+  double lastTick_ = -1e9;
+  bool active_ = false;
   std::uint32_t run_ = 0;
 };
 
+// The kick geometry for a robot type (footY from its hip width); defaults for an invalid type.
+KickGeometry kickGeometry(int robotType);
+
+// Registers the kick leaf and the predicate kickable (goal arg min, default 0.5: the kick's value for the
+// ball and pose now is at least that).
 void registerKick(behavior::Registry& registry);
 
 }  // namespace roost::skills

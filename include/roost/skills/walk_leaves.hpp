@@ -65,12 +65,14 @@ class GoHome : public WalkToBase {
   std::optional<WalkTarget> target(const behavior::Context& c, const behavior::Goal& g) const override;
 };
 
-// go_to_ball: to the point `distance` m behind the ball on the line from the opponent goal's centre
-// through the ball, facing the goal: where a kick towards the goal starts. No target while the ball is
-// unknown or was last seen more than `max_age` s ago.
+// go_to_ball: to the kick spot: `distance` m behind the ball on the line from the opponent goal's centre
+// through the ball, and the foot's offset (KickGeometry::footY) to the side, so the ball ends up in front
+// of the foot it is nearer to now; facing the goal. No target while the ball is unknown or was last seen
+// more than `max_age` s ago.
 class GoToBall : public WalkToBase {
  public:
-  double distance = 0.2;
+  GoToBall() { tolerance = 0.03; }
+  double distance = 0.17;
   double maxAge = 5;
 
  protected:

@@ -1,0 +1,148 @@
+// conf/behaviors/player.xml with the registry the agent builds, ticked against synthetic worlds.
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "roost/behavior/generic_leaves.hpp"
+#include "roost/behavior/loader.hpp"
+#include "roost/skills/register.hpp"
+#include "skill_world.hpp"
+
+namespace roost::skills {
+namespace {
+
+using behavior::Status;
+using Kind = motion::MotionRequest::Kind;
+
+const std::string kPlayerXml = std::string(ROOST_SOURCE_DIR) + "/conf/behaviors/player.xml";
+
+class PlayerTree : public ::testing::Test {
+ protected:
+  PlayerTree() {
+    registerSkills(registry);
+    behavior::registerGenericLeaves(registry);
+  }
+
+  std::unique_ptr<behavior::Tree> load() {
+    behavior::LoadResult r = behavior::loadTreeFile(kPlayerXml, registry);
+    EXPECT_TRUE(r.ok()) << r.errorText();
+    EXPECT_TRUE(r.diagnostics.empty()) << r.errorText();  // not even a warning
+    return std::move(r.tree);
+  }
+
+  // One agent cycle: a fresh default request, then the tick.
+  Status tick(behavior::Tree& tree, test::SkillWorld& w) {
+    w.resetRequest();
+    return tree.tick(w.context, w.world.time(), &trace);
+  }
+
+  behavior::Registry registry;
+  behavior::Trace trace;
+};
+
+TEST_F(PlayerTree, LoadsWithoutErrorsOrWarnings) {
+  auto tree = load();
+  ASSERT_TRUE(tree);
+  EXPECT_EQ(tree->rootName(), "field_player");
+  for (const char* name : {"recover", "attack", "approach_ball", "kick_ball", "look_at_ball", "scan"})
+    EXPECT_TRUE(tree->contains(name)) << name;
+}
+
+TEST_F(PlayerTree, FallenRequestsAGetUpScript) {
+  auto tree = load();
+  ASSERT_TRUE(tree);
+  test::SkillWorld w;
+  w.place({-2, 0}, 0);
+  w.setBall(Eigen::Vector2d(0, 0));
+  w.stand(150);
+  EXPECT_EQ(tick(*tree, w), Status::Running);
+  EXPECT_EQ(w.request.kind, Kind::kWalk);  // PlayOn: attacking
+  w.fall(-1);
+  EXPECT_EQ(tick(*tree, w), Status::Running) << trace.compact();
+  EXPECT_EQ(w.request.kind, Kind::kScript) << trace.compact();
+  EXPECT_EQ(w.request.script, "getup_front");
+  EXPECT_TRUE(tree->ranLastTick("recover"));
+  // Up again: back to the ball.
+  w.rise();
+  tick(*tree, w);
+  tick(*tree, w);
+  EXPECT_FALSE(tree->ranLastTick("recover")) << trace.compact();
+  EXPECT_EQ(w.request.kind, Kind::kWalk) << trace.compact();
+}
+
+TEST_F(PlayerTree, PlayOnWithTheBallAheadWalksTowardsItAndLooksAtIt) {
+  auto tree = load();
+  ASSERT_TRUE(tree);
+  test::SkillWorld w;
+  w.place({-3, 1}, 0);
+  w.setBall(Eigen::Vector2d(-1, 1));  // 2 m ahead
+  w.stand(150);
+  EXPECT_EQ(tick(*tree, w), Status::Running) << trace.compact();
+  EXPECT_TRUE(tree->ranLastTick("approach_ball")) << trace.compact();
+  EXPECT_EQ(w.request.kind, Kind::kWalk);
+  EXPECT_GT(w.request.walk.vx, 0.2);
+  EXPECT_LT(std::abs(w.request.walk.omega), 0.1);
+  ASSERT_TRUE(w.request.head);
+  EXPECT_TRUE(tree->ranLastTick("look_at_ball"));
+  EXPECT_NEAR((*w.request.head)[0], 0, world::degToRad(5));
+}
+
+TEST_F(PlayerTree, KicksWhenTheBallIsAtTheFoot) {
+  auto tree = load();
+  ASSERT_TRUE(tree);
+  test::SkillWorld w;
+  w.place({0, 0}, 0);
+  w.setBall(Eigen::Vector2d(0.17, -0.055));
+  w.cam.headPitch = world::degToRad(-40);  // the ball at the feet is in view
+  w.stand(150);
+  tick(*tree, w);
+  EXPECT_TRUE(tree->ranLastTick("kick_ball")) << trace.compact();
+  EXPECT_EQ(w.request.kind, Kind::kScript);
+  EXPECT_EQ(w.request.script, "kick_right");
+  EXPECT_TRUE(tree->isCommitted("kick_ball"));
+}
+
+TEST_F(PlayerTree, BeforeKickOffStandsAndWithoutBallLooksAround) {
+  auto tree = load();
+  ASSERT_TRUE(tree);
+  test::SkillWorld w;
+  w.mode = protocol::PlayMode::kBeforeKickOff;
+  w.place({-5, 0}, 0);
+  w.stand(20);
+  EXPECT_EQ(tick(*tree, w), Status::Running) << trace.compact();
+  EXPECT_TRUE(tree->ranLastTick("wait_for_kick_off"));
+  EXPECT_EQ(w.request.kind, Kind::kPosture);
+  EXPECT_EQ(w.request.posture, "stand");
+  EXPECT_TRUE(tree->ranLastTick("scan"));
+  EXPECT_TRUE(w.request.head);
+}
+
+TEST_F(PlayerTree, PlayOnWithoutBallSearchesByTurning) {
+  auto tree = load();
+  ASSERT_TRUE(tree);
+  test::SkillWorld w;
+  w.place({-5, 0}, 0);
+  w.stand(150);
+  tick(*tree, w);
+  EXPECT_TRUE(tree->ranLastTick("search_ball")) << trace.compact();
+  EXPECT_GT(w.request.walk.omega, 0);
+}
+
+TEST_F(PlayerTree, ABadParameterIsReportedWithFileAndLine) {
+  const char* xml = R"(<behaviors>
+  <priority name="p">
+    <leaf type="kick" foot="middle"/>
+    <leaf type="walk" vx="3"/>
+  </priority>
+</behaviors>)";
+  behavior::LoadResult r = behavior::loadTreeString(xml, "bad.xml", registry);
+  EXPECT_FALSE(r.ok());
+  const std::string text = r.errorText();
+  EXPECT_NE(text.find("bad.xml:3"), std::string::npos) << text;
+  EXPECT_NE(text.find("foot"), std::string::npos) << text;
+  EXPECT_NE(text.find("bad.xml:4"), std::string::npos) << text;
+  EXPECT_NE(text.find("out of range"), std::string::npos) << text;
+}
+
+}  // namespace
+}  // namespace roost::skills

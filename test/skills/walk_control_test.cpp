@@ -1,0 +1,85 @@
+#include "roost/skills/walk_control.hpp"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "roost/world/angles.hpp"
+
+namespace roost::skills {
+namespace {
+
+using world::degToRad;
+
+const motion::WalkRequest kMax{0.3, 0.12, 0.24};
+
+WalkTarget to(double x, double y, std::optional<double> heading = std::nullopt, double tolerance = 0.1,
+              double headingTolerance = 0.1) {
+  return {{x, y}, heading, tolerance, headingTolerance};
+}
+
+TEST(WalkControl, FarTargetAheadWalksStraightAtFullSpeed) {
+  const WalkCommand c = walkToward({{0, 0}, 0}, to(5, 0), kMax);
+  EXPECT_DOUBLE_EQ(c.walk.vx, kMax.vx);
+  EXPECT_DOUBLE_EQ(c.walk.vy, 0);
+  EXPECT_DOUBLE_EQ(c.walk.omega, 0);
+  EXPECT_NEAR(c.distance, 5, 1e-12);
+  EXPECT_FALSE(c.arrived);
+}
+
+TEST(WalkControl, TurnsTowardsATargetAndSlowsDownWhileItIsOffToTheSide) {
+  // From (1, 1) facing +y (90 deg) the point (1, -4) is straight behind: turn, no forward speed.
+  const WalkCommand behind = walkToward({{1, 1}, degToRad(90)}, to(1, -4), kMax);
+  EXPECT_NEAR(std::abs(behind.bearing), world::kPi, 1e-9);
+  EXPECT_NEAR(std::abs(behind.walk.omega), kMax.omega, 1e-12);
+  EXPECT_DOUBLE_EQ(behind.walk.vx, 0);
+  // 30 deg to the left, 2 m away: turn left (saturated) and walk at cos^2(30 deg) of the P term.
+  const Eigen::Vector2d target(2 * std::cos(degToRad(30)), 2 * std::sin(degToRad(30)));
+  const WalkCommand left = walkToward({{0, 0}, 0}, to(target.x(), target.y()), kMax);
+  EXPECT_NEAR(left.bearing, degToRad(30), 1e-9);
+  EXPECT_GT(left.walk.omega, 0);
+  EXPECT_NEAR(left.walk.vx, std::min(kMax.vx, 2 * 0.75), 1e-9);
+  // A right-hand target turns right.
+  EXPECT_LT(walkToward({{0, 0}, 0}, to(2, -1), kMax).walk.omega, 0);
+}
+
+TEST(WalkControl, NearTheTargetStepsSidewaysAndTurnsToTheFinalHeading) {
+  const WalkTarget t = to(0.1, 0.3, degToRad(90));
+  const WalkCommand c = walkToward({{0, 0}, 0}, t, kMax);
+  EXPECT_NEAR(c.walk.vx, 0.1, 1e-9);
+  EXPECT_NEAR(c.walk.vy, kMax.vy, 1e-9);  // 0.3 saturated at 0.12
+  EXPECT_NEAR(c.walk.omega, kMax.omega, 1e-9);
+  EXPECT_NEAR(c.headingError, degToRad(90), 1e-9);
+  // Behind and close: step back at most half the forward speed.
+  EXPECT_NEAR(walkToward({{0, 0}, 0}, to(-0.5, 0, 0.0), kMax).walk.vx, -0.15, 1e-9);
+}
+
+TEST(WalkControl, ArrivesWithinTheTolerancesAndRequestsNothingThen) {
+  const WalkTarget t = to(1.05, 2, degToRad(10), 0.1, degToRad(5));
+  const WalkCommand there = walkToward({{1, 2}, degToRad(8)}, t, kMax);
+  EXPECT_TRUE(there.arrived);
+  EXPECT_EQ(there.walk.vx, 0);
+  EXPECT_EQ(there.walk.omega, 0);
+  // In place, but facing 20 deg off: not arrived, turns on the spot.
+  const WalkCommand turning = walkToward({{1, 2}, degToRad(-10)}, t, kMax);
+  EXPECT_FALSE(turning.arrived);
+  EXPECT_EQ(turning.walk.vx, 0);
+  EXPECT_GT(turning.walk.omega, 0);
+  // Without a final heading any heading will do.
+  EXPECT_TRUE(walkToward({{1, 2}, 3.0}, to(1.05, 2), kMax).arrived);
+}
+
+TEST(WalkControl, CapabilityFallsWithTheWalkingTime) {
+  const WalkCommand nearC = walkToward({{0, 0}, 0}, to(1, 0), kMax);
+  const WalkCommand farC = walkToward({{0, 0}, 0}, to(8, 0), kMax);
+  const WalkCommand behindC = walkToward({{0, 0}, 0}, to(-1, 0), kMax);
+  EXPECT_NEAR(walkTime(farC, kMax), 8 / 0.3, 1e-9);
+  EXPECT_GT(walkTime(behindC, kMax), walkTime(nearC, kMax));  // the same distance plus a half turn
+  EXPECT_DOUBLE_EQ(capabilityFromTime(0, 10), 1.0);
+  EXPECT_DOUBLE_EQ(capabilityFromTime(10, 10), 0.5);
+  EXPECT_GT(capabilityFromTime(walkTime(nearC, kMax), 10), capabilityFromTime(walkTime(farC, kMax), 10));
+  EXPECT_EQ(capabilityFromTime(std::nan(""), 10), 0.0);
+}
+
+}  // namespace
+}  // namespace roost::skills
