@@ -12,6 +12,18 @@ const PlayerInfo& playerOf(const behavior::Context& c) {
   return info != nullptr ? *info : kDefaults;
 }
 
+motion::WalkRequest maxWalkOf(const behavior::Context& c) {
+  const PlayerInfo defaults;
+  motion::WalkRequest max = playerOf(c).maxWalk;
+  auto fix = [](double& v, double fallback) {
+    if (!std::isfinite(v) || v <= 0) v = fallback;
+  };
+  fix(max.vx, defaults.maxWalk.vx);
+  fix(max.vy, defaults.maxWalk.vy);
+  fix(max.omega, defaults.maxWalk.omega);
+  return max;
+}
+
 std::optional<double> ballAge(const world::WorldModel& world) {
   if (!world.ballLastSeen()) return std::nullopt;
   return std::max(0.0, world.time() - *world.ballLastSeen());

@@ -34,7 +34,7 @@ Capability Walk::capability(const Context& c, const Goal&) const {
 }
 
 Status Walk::tick(Context& c, const Goal&) {
-  const motion::WalkRequest& max = playerOf(c).maxWalk;
+  const motion::WalkRequest max = maxWalkOf(c);
   requestWalk(c, {vx * max.vx, vy * max.vy, omega * max.omega});
   if (duration > 0 && c.time - start_ >= duration) return Status::Success;
   return Status::Running;
@@ -54,7 +54,7 @@ Capability WalkToBase::capability(const Context& c, const Goal& g) const {
   if (world.fallen()) return {0.0, 1.0};
   const auto t = target(c, g);
   if (!t) return {0.0, 1.0};
-  const motion::WalkRequest& max = playerOf(c).maxWalk;
+  const motion::WalkRequest max = maxWalkOf(c);
   const WalkCommand command = walkToward(world.pose(), *t, max);
   const double value = capabilityFromTime(walkTime(command, max), halfTime);
   return {value, confidenceFromSigma(poseSigma(world), 0.3) * targetConfidence(world)};
@@ -64,7 +64,7 @@ Status WalkToBase::tick(Context& c, const Goal& g) {
   const world::WorldModel& world = worldOf(c);
   const auto t = target(c, g);
   if (!t) return Status::Failure;
-  const WalkCommand command = walkToward(world.pose(), *t, playerOf(c).maxWalk);
+  const WalkCommand command = walkToward(world.pose(), *t, maxWalkOf(c));
   if (command.arrived) return Status::Success;  // the request stays the agent's default stand
   requestWalk(c, command.walk);
   return Status::Running;
@@ -82,7 +82,9 @@ std::optional<WalkTarget> WalkTo::target(const Context&, const Goal& g) const {
 }
 
 std::optional<WalkTarget> GoHome::target(const Context& c, const Goal&) const {
-  return makeTarget(playerOf(c).home, 0.0);
+  const Eigen::Vector2d home = playerOf(c).home;
+  if (!home.allFinite()) return std::nullopt;
+  return makeTarget(home, 0.0);
 }
 
 std::optional<WalkTarget> GoToBall::target(const Context& c, const Goal&) const {
@@ -126,7 +128,7 @@ Capability TurnTo::capability(const Context& c, const Goal& g) const {
   const world::WorldModel& world = worldOf(c);
   const auto b = bearing(c, g);
   if (world.fallen() || !b) return {0.0, 1.0};
-  const double seconds = std::abs(*b) / std::max(playerOf(c).maxWalk.omega, 1e-3);
+  const double seconds = std::abs(*b) / std::max(maxWalkOf(c).omega, 1e-3);
   return {capabilityFromTime(seconds, 10.0), ball ? 1.0 : confidenceFromSigma(headingSigma(world), 0.2)};
 }
 
@@ -134,7 +136,7 @@ Status TurnTo::tick(Context& c, const Goal& g) {
   const auto b = bearing(c, g);
   if (!b) return Status::Failure;
   if (std::abs(*b) <= world::degToRad(toleranceDeg)) return Status::Success;
-  const double maxOmega = playerOf(c).maxWalk.omega;
+  const double maxOmega = maxWalkOf(c).omega;
   requestWalk(c, {0.0, 0.0, std::clamp(WalkGains{}.turnGain * *b, -maxOmega, maxOmega)});
   return Status::Running;
 }

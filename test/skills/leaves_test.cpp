@@ -1,5 +1,6 @@
 // Each leaf against a real world model fed with synthetic perceptions of a known pose and ball.
 #include <cmath>
+#include <limits>
 
 #include <gtest/gtest.h>
 
@@ -341,6 +342,32 @@ TEST(Leaves, ThrowANamedErrorWhenTheWorldIsNotBound) {
   } catch (const std::logic_error& e) {
     EXPECT_NE(std::string(e.what()).find("nothing bound"), std::string::npos);
   }
+}
+
+}  // namespace
+}  // namespace roost::skills
+
+namespace roost::skills {
+namespace {
+
+TEST(Leaves, IgnoreNonFiniteOrNegativePlayerInfo) {
+  test::SkillWorld w;
+  settle(w, {-1, 0}, 0);
+  w.player.maxWalk = {std::nan(""), -1, std::numeric_limits<double>::infinity()};
+  w.player.home = {std::nan(""), 0};
+  Walk walk;
+  walk.vx = 1;
+  walk.omega = 1;
+  w.resetRequest();
+  walk.tick(w.context, {});
+  const PlayerInfo defaults;
+  EXPECT_DOUBLE_EQ(w.request.walk.vx, defaults.maxWalk.vx);
+  EXPECT_DOUBLE_EQ(w.request.walk.omega, defaults.maxWalk.omega);
+  GoHome home;
+  EXPECT_EQ(home.capability(w.context, {}).value, 0.0);
+  w.resetRequest();
+  EXPECT_EQ(home.tick(w.context, {}), behavior::Status::Failure);
+  EXPECT_EQ(w.request.kind, motion::MotionRequest::Kind::kPosture);
 }
 
 }  // namespace

@@ -21,6 +21,8 @@ inline motion::MotionRequest& requestOf(behavior::Context& c) {
 }
 // The bound PlayerInfo, or PlayerInfo's defaults when none is bound.
 const PlayerInfo& playerOf(const behavior::Context& c);
+// PlayerInfo::maxWalk with every component that is not a finite positive number replaced by the default.
+motion::WalkRequest maxWalkOf(const behavior::Context& c);
 
 // Seconds since the ball was last seen directly; nullopt when it never was.
 std::optional<double> ballAge(const world::WorldModel& world);
