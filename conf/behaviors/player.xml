@@ -25,7 +25,7 @@
     <behavior name="approach_and_kick">
       <step>
         <slot goal="kickable">
-          <arg name="min" value="0.5"/>
+          <arg name="min" value="0.7"/>
           <leaf name="approach_ball" type="go_to_ball"/>
           <!-- Ball unknown: turn on the spot while the head looks around (a low fixed capability). -->
           <leaf name="search_ball" type="walk" omega="0.8" capability="0.05"/>

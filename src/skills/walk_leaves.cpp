@@ -180,7 +180,7 @@ void registerWalkLeaves(behavior::Registry& registry) {
       "go_to_ball", "walks to the kick spot behind the ball on the line from the opponent goal");
   toBall
       .param("distance", &GoToBall::distance,
-             Num().def(0.2).range(0, 2).unit("m").help("how far behind the ball to stop"))
+             Num().def(KickGeometry{}.spotX).range(0, 2).unit("m").help("how far behind the ball to stop"))
       .param("max_age", &GoToBall::maxAge,
              Num().def(5).range(0, 60).unit("s").help("the ball must have been seen this recently"));
   walkToParams(toBall, 0.03);

@@ -5,6 +5,7 @@
 
 #include "roost/behavior/generic_leaves.hpp"
 #include "roost/behavior/loader.hpp"
+#include "roost/skills/kick.hpp"
 #include "roost/skills/register.hpp"
 #include "skill_world.hpp"
 
@@ -142,6 +143,42 @@ TEST_F(PlayerTree, ABadParameterIsReportedWithFileAndLine) {
   EXPECT_NE(text.find("foot"), std::string::npos) << text;
   EXPECT_NE(text.find("bad.xml:4"), std::string::npos) << text;
   EXPECT_NE(text.find("out of range"), std::string::npos) << text;
+}
+
+}  // namespace
+}  // namespace roost::skills
+
+namespace roost::skills {
+namespace {
+
+// Walking the whole way: the world is told the true pose moved as the request said (no physics), until the
+// tree kicks. Checks that go_to_ball ends where kick can take over.
+TEST_F(PlayerTree, ApproachEndsInAKick) {
+  auto tree = load();
+  ASSERT_TRUE(tree);
+  test::SkillWorld w;
+  w.place({-2, 0.5}, 20);
+  w.setBall(Eigen::Vector2d(0, 0));
+  w.cam.headPitch = world::degToRad(-40);
+  w.stand(150);
+  bool kicked = false;
+  for (int i = 0; i < 3000 && !kicked; ++i) {
+    tick(*tree, w);
+    kicked = w.request.kind == Kind::kScript && w.request.script.rfind("kick_", 0) == 0;
+    if (w.request.kind == Kind::kWalk) {
+      const auto& v = w.request.walk;
+      const world::Pose2 p = w.cam.pose;
+      w.place(p.toField(Eigen::Vector2d(v.vx * 0.02, v.vy * 0.02)),
+              world::radToDeg(p.heading + v.omega * 0.02));
+    }
+    w.stand(1);
+  }
+  EXPECT_TRUE(kicked) << trace.compact();
+  const Eigen::Vector2d ballLocal = w.cam.pose.toLocal(Eigen::Vector2d(0, 0));
+  // player.xml kicks once the kick's capability reaches 0.7 (true pose and ball here).
+  EXPECT_GE(chooseKick(ballLocal, w.cam.pose, {15, 0}, KickGeometry{}).value, 0.6);
+  EXPECT_NEAR(ballLocal.x(), 0.17, 0.05);
+  EXPECT_NEAR(std::abs(ballLocal.y()), 0.055, 0.03);
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 
 #include "roost/behavior/leaf.hpp"
 #include "roost/behavior/registry.hpp"
+#include "roost/skills/kick.hpp"
 #include "roost/skills/walk_control.hpp"
 #include "roost/world/world_model.hpp"
 
@@ -72,7 +73,7 @@ class GoHome : public WalkToBase {
 class GoToBall : public WalkToBase {
  public:
   GoToBall() { tolerance = 0.03; }
-  double distance = 0.17;
+  double distance = KickGeometry{}.spotX;  // m
   double maxAge = 5;
 
  protected:
