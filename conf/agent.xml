@@ -16,4 +16,12 @@
     <player unum="10" type="3" class="attacker"   x="-2.5"  y="7.0"/>
     <player unum="11" type="4" class="attacker"   x="-3.0"  y="-2.5"/>
   </players>
+  <!-- Which behavior tree each player class plays (docs/behavior.md); paths relative to this file. -->
+  <player-classes default="field">
+    <class name="keeper" tree="behaviors/player.xml"/>
+    <class name="defender" tree="behaviors/player.xml"/>
+    <class name="midfielder" tree="behaviors/player.xml"/>
+    <class name="attacker" tree="behaviors/player.xml"/>
+    <class name="field" tree="behaviors/player.xml"/>
+  </player-classes>
 </agent>

@@ -1,5 +1,9 @@
 #include "roost/agent/config.hpp"
 
+#include <fmt/format.h>
+
+#include <filesystem>
+
 #include "roost/agent/xml_reader.hpp"
 
 namespace roost::agent {
@@ -19,6 +23,8 @@ AgentConfig loadAgentConfig(const std::string& path) {
   XmlReader xml(path);
   AgentConfig config;
   config.sourceFile = path;
+  const auto dir = std::filesystem::path(path).parent_path();
+  config.confDir = (dir.empty() ? std::filesystem::current_path() : dir).string();
   const xmlNode* root = xml.root();
   if (!isElement(root, "agent")) xml.fail(root, "the root element must be <agent>");
 
@@ -30,8 +36,7 @@ AgentConfig loadAgentConfig(const std::string& path) {
       for (const xmlNode* p = node->children; p; p = p->next) {
         if (p->type != XML_ELEMENT_NODE) continue;
         if (!isElement(p, "player"))
-          xml.fail(p,
-                   "unexpected <" + std::string(reinterpret_cast<const char*>(p->name)) + "> in <players>");
+          xml.fail(p, fmt::format("unexpected <{}> in <players>", reinterpret_cast<const char*>(p->name)));
         PlayerConfig player;
         xml.requiredAttribute(p, "unum");
         player.unum = *xml.intAttribute(p, "unum", 1, 11);
@@ -42,13 +47,14 @@ AgentConfig loadAgentConfig(const std::string& path) {
         player.beamY = xml.doubleAttribute(p, "y", -10.0, 10.0).value_or(0.0);
         player.beamRotDeg = xml.doubleAttribute(p, "rot", -180.0, 180.0).value_or(0.0);
         if (config.players.count(player.unum)) {
-          xml.fail(p, "uniform number " + std::to_string(player.unum) + " appears twice");
+          xml.fail(p, fmt::format("uniform number {} appears twice", player.unum));
         }
         config.players[player.unum] = player;
       }
+    } else if (isElement(node, "player-classes")) {
+      // Read by the behavior module (docs/behavior.md): which tree each player class plays.
     } else {
-      xml.fail(node,
-               "unexpected <" + std::string(reinterpret_cast<const char*>(node->name)) + "> in <agent>");
+      xml.fail(node, fmt::format("unexpected <{}> in <agent>", reinterpret_cast<const char*>(node->name)));
     }
   }
   return config;

@@ -1,6 +1,10 @@
 #include "roost/agent/player.hpp"
 
-#include "roost/motion/posture.hpp"
+#include <filesystem>
+#include <utility>
+
+#include "roost/agent/leaves.hpp"
+#include "roost/behavior/player_classes.hpp"
 #include "roost/protocol/action_codec.hpp"
 
 namespace roost::agent {
@@ -19,6 +23,13 @@ bool beamAllowedIn(protocol::PlayMode mode) {
          mode == protocol::PlayMode::kGoalRight;
 }
 
+std::string joined(const std::vector<std::string>& lines) {
+  std::string out;
+  for (const auto& l : lines)
+    out += (out.empty() ? "" : "; ") + l;
+  return out;
+}
+
 }  // namespace
 
 Player::Player(PlayerOptions options, AgentConfig config, LogSink log)
@@ -28,11 +39,51 @@ Player::Player(PlayerOptions options, AgentConfig config, LogSink log)
       robotType_(options_.robotType.value_or(player_.robotType)),
       log_(std::move(log)),
       world_(worldConfig(options_)),
-      controller_(robot::jointCountForType(robotType_), config_.controllerGain),
-      posture_(motion::standPosture()) {}
+      motion_(makeMotionSystem()) {
+  info_.unum = player_.unum;
+  info_.playerClass = player_.playerClass;
+  info_.home = {player_.beamX, player_.beamY};
+  info_.robotType = robotType_;
+  registerAgentBehaviors(registry_);
+  loadTree();
+  context_.bind(std::as_const(world_)).bind(request_).bind(std::as_const(info_));
+}
 
 void Player::log(LogLevel level, const std::string& text) const {
   if (log_) log_(level, text);
+}
+
+motion::MotionSystem Player::makeMotionSystem() {
+  motion::MotionConfig mc;
+  mc.jointCount = robot::jointCountForType(robotType_);
+  mc.gain = config_.controllerGain;
+  std::vector<std::string> errors;
+  auto system = motion::MotionSystem::fromConf(config_.confDir, mc, errors);
+  for (const auto& e : errors)
+    log(LogLevel::kWarn, "motion: " + e);
+  return system;
+}
+
+void Player::loadTree() {
+  if (config_.sourceFile.empty()) return;
+  const auto classes = behavior::loadPlayerClasses(config_.sourceFile);
+  for (const auto& d : classes.diagnostics)
+    log(LogLevel::kWarn, d.str());
+  if (!classes.classes) return;
+  const behavior::PlayerClass* cls = classes.classes->byName(player_.playerClass);
+  if (!cls) cls = classes.classes->forUniform(player_.unum);
+  if (!cls) {
+    log(LogLevel::kWarn, "no behavior tree for player class '" + player_.playerClass + "': standing only");
+    return;
+  }
+  tree_.emplace(cls->tree, registry_, behavior::LoadOptions{cls->root},
+                [this](const std::string& line) { log(LogLevel::kInfo, line); });
+  if (!tree_->tree()) {
+    log(LogLevel::kError,
+        "behavior tree " + cls->tree + " did not load: " + behavior::format(tree_->lastDiagnostics()));
+  } else {
+    log(LogLevel::kInfo, "playing " + cls->name + " from " + cls->tree);
+  }
 }
 
 std::string Player::greeting() const {
@@ -50,6 +101,19 @@ bool Player::shouldBeam() const {
   // Once per stretch of a beam-allowing mode: again after a goal, not every cycle (a beam resets the
   // robot's velocities and drops it from 0.4 m).
   return beamedInMode_ != mode;
+}
+
+void Player::think() {
+  request_ = motion::MotionRequest{};
+  if (!tree_) return;
+  tree_->reloadIfChanged();  // logs what changed, or why the new file was refused
+  if (!tree_->tree()) return;
+  trace_.clear();
+  tree_->tick(context_, world_.time(), options_.trace ? &trace_ : nullptr);
+  if (options_.trace) {
+    log(LogLevel::kDebug, "tree: " + trace_.compact());
+    if (const auto changes = trace_.changes(); !changes.empty()) log(LogLevel::kInfo, "tree: " + changes);
+  }
 }
 
 std::string Player::onMessage(std::string_view message) {
@@ -72,8 +136,7 @@ std::string Player::onMessage(std::string_view message) {
 
   if (perception_.gameState && perception_.gameState->side != protocol::Side::kUnknown) sideKnown_ = true;
   const auto& report = world_.update(perception_);
-  for (const auto& line : report.rejected)
-    log(LogLevel::kWarn, "perception: " + line);
+  if (!report.rejected.empty()) log(LogLevel::kWarn, "perception: " + joined(report.rejected));
   if (world_.playMode() && !beamAllowedIn(*world_.playMode())) beamedInMode_.reset();
 
   if (shouldBeam()) {
@@ -84,12 +147,18 @@ std::string Player::onMessage(std::string_view message) {
         "beam to (" + std::to_string(player_.beamX) + ", " + std::to_string(player_.beamY) + ")");
   }
 
-  const auto control = controller_.step(world_.body().joints(), posture_);
-  for (const auto& e : control.errors(world_.body().joints(), posture_))
-    log(LogLevel::kWarn, "joint control: " + e);
+  think();
+
+  motion::MotionInput input;
+  input.time = world_.time();
+  input.angles = world_.body().joints();
+  if (perception_.gyroDegPerSec) input.gyroDegPerSec = *perception_.gyroDegPerSec;
+  if (perception_.acceleration) input.acc = *perception_.acceleration;
+  const auto& motion = motion_.step(input, request_);
+  if (!motion.error.empty()) log(LogLevel::kWarn, "motion: " + motion.error);
   const std::size_t joints = robot::jointCountForType(robotType_);
   for (std::size_t j = 0; j < joints; ++j)
-    action.jointVelocities[j] = control.velocity[j];
+    action.jointVelocities[j] = motion.velocity[j];
 
   if (auto error = protocol::writeAction(action, out)) {
     log(LogLevel::kError, "cannot write the action: " + *error);

@@ -2,8 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <vector>
 
 #include "roost/motion/posture.hpp"
@@ -37,8 +40,15 @@ PlayerOptions options(std::string team, int unum, bool sync, std::optional<int> 
   return o;
 }
 
-AgentConfig configWithKeeper() {
+// The shipped motions and gaits, no behavior tree: the player stands.
+AgentConfig baseConfig() {
   AgentConfig config;
+  config.confDir = std::string(ROOST_SOURCE_DIR) + "/conf";
+  return config;
+}
+
+AgentConfig configWithKeeper() {
+  AgentConfig config = baseConfig();
   PlayerConfig keeper;
   keeper.unum = 1;
   keeper.robotType = 2;
@@ -78,9 +88,10 @@ TEST(Player, InitsOnceThenBeamsWhenItKnowsItsSideAndHoldsThePosture) {
   ASSERT_TRUE(second.beam);
   EXPECT_DOUBLE_EQ(second.beam->x, -14);
   EXPECT_DOUBLE_EQ(second.beam->y, 0.5);
-  // Every joint is commanded toward the standing posture: v = gamma * (target - angle), clipped.
+  // Every joint is commanded toward the motion system's target: v = gamma * (target - angle), clipped.
+  EXPECT_EQ(player.motionRequest().kind, motion::MotionRequest::Kind::kPosture);
   const auto& angles = player.world().body().joints();
-  const auto& target = motion::standPosture();
+  const auto& target = player.motion().output().targets;
   for (std::size_t j = 0; j < robot::kHingeCount; ++j) {
     ASSERT_TRUE(second.jointVelocities[j]) << robot::kJoints[j].effector;
     const double v = *second.jointVelocities[j];
@@ -97,7 +108,7 @@ TEST(Player, InitsOnceThenBeamsWhenItKnowsItsSideAndHoldsThePosture) {
 
 TEST(Player, BrokenServerMessageIsCountedAndAnsweredWithSynOnly) {
   std::vector<std::string> logged;
-  Player player(options("Roost", 3, true), AgentConfig{},
+  Player player(options("Roost", 3, true), baseConfig(),
                 [&](LogLevel, const std::string& text) { logged.push_back(text); });
   player.onMessage(recordedServerMessages()[0]);
   const std::string reply = player.onMessage("(time (now 12.0)(GS (t 0");
@@ -105,7 +116,7 @@ TEST(Player, BrokenServerMessageIsCountedAndAnsweredWithSynOnly) {
   EXPECT_EQ(player.badMessages(), 1u);
   ASSERT_FALSE(logged.empty());
   EXPECT_NE(logged.back().find("byte"), std::string::npos) << logged.back();
-  Player noSync(options("Roost", 3, false), AgentConfig{});
+  Player noSync(options("Roost", 3, false), baseConfig());
   noSync.onMessage(recordedServerMessages()[0]);
   EXPECT_EQ(noSync.onMessage(")("), "");
 }
@@ -117,6 +128,74 @@ TEST(Player, EveryRecordedMessageGetsAWellFormedReply) {
     EXPECT_TRUE(reply.syn);
   }
   EXPECT_EQ(player.badMessages(), 0u);
+}
+
+}  // namespace
+}  // namespace roost::agent
+
+namespace roost::agent {
+namespace {
+
+TEST(PlayerTree, EveryShippedPlayerLoadsItsClassTree) {
+  const auto config = loadAgentConfig(std::string(ROOST_SOURCE_DIR) + "/conf/agent.xml");
+  for (int unum = 1; unum <= 11; ++unum) {
+    std::vector<std::string> errors;
+    Player player(options("Roost", unum, true), config, [&](LogLevel level, const std::string& text) {
+      if (level == LogLevel::kError || level == LogLevel::kWarn) errors.push_back(text);
+    });
+    ASSERT_NE(player.tree(), nullptr) << "unum " << unum;
+    EXPECT_NE(player.tree()->tree(), nullptr) << "unum " << unum;
+    EXPECT_TRUE(errors.empty()) << "unum " << unum << ": " << errors.front();
+  }
+}
+
+// A running player picks up a saved tree at the next message, and keeps the old one when the new file is
+// broken, saying where.
+TEST(PlayerTree, SavedTreeIsPlayedFromTheNextCycleAndABrokenOneIsRefused) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("roost_player_reload_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir / "behaviors");
+  fs::copy(fs::path(ROOST_SOURCE_DIR) / "conf/motions", dir / "motions", fs::copy_options::recursive);
+  fs::copy(fs::path(ROOST_SOURCE_DIR) / "conf/gaits", dir / "gaits", fs::copy_options::recursive);
+  std::ofstream(dir / "agent.xml") << R"(<agent><players><player unum="2" class="field" x="-5"/></players>
+      <player-classes default="field"><class name="field" tree="behaviors/tree.xml"/></player-classes></agent>)";
+  const auto writeTree = [&](const std::string& body) {
+    // A new file replaces the old one at once (as editors save), so the watcher never sees half a file.
+    std::ofstream(dir / "behaviors/tree.tmp") << body;
+    fs::rename(dir / "behaviors/tree.tmp", dir / "behaviors/tree.xml");
+  };
+  writeTree(R"(<behaviors root="main"><behavior name="main"><step><slot>
+      <leaf name="walking" type="walk" vx="1"/></slot></step></behavior></behaviors>)");
+
+  std::vector<std::string> logged;
+  Player player(options("Roost", 2, true), loadAgentConfig((dir / "agent.xml").string()),
+                [&](LogLevel, const std::string& text) { logged.push_back(text); });
+  const auto messages = recordedServerMessages();
+  player.onMessage(messages[0]);
+  EXPECT_EQ(player.motionRequest().kind, motion::MotionRequest::Kind::kWalk);
+
+  // Different size and a later modification time, so that the change is seen even on coarse clocks.
+  writeTree(R"(<behaviors root="main"><behavior name="main"><step><slot>
+      <leaf name="standing_still" type="stand" posture="walk_ready"/></slot></step></behavior></behaviors>)");
+  fs::last_write_time(dir / "behaviors/tree.xml", fs::file_time_type::clock::now() + std::chrono::seconds(2));
+  player.onMessage(messages[4]);
+  EXPECT_EQ(player.motionRequest().kind, motion::MotionRequest::Kind::kPosture);
+  EXPECT_EQ(player.motionRequest().posture, "walk_ready");
+
+  writeTree(
+      "<behaviors root=\"main\">\n<behavior name=\"main\">\n<step><slot>\n<leaf type=\"no_such_leaf\"/>\n"
+      "</slot></step></behavior></behaviors>");
+  fs::last_write_time(dir / "behaviors/tree.xml", fs::file_time_type::clock::now() + std::chrono::seconds(4));
+  logged.clear();
+  player.onMessage(messages[5]);
+  EXPECT_EQ(player.motionRequest().posture, "walk_ready");  // the old tree plays on
+  std::string all;
+  for (const auto& l : logged)
+    all += l + "\n";
+  EXPECT_NE(all.find("tree.xml:4"), std::string::npos) << all;
+  EXPECT_NE(all.find("no_such_leaf"), std::string::npos) << all;
+  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -41,7 +41,9 @@ TEST_F(StandTest, AgentBeamsAndHoldsItsPostureForTenSeconds) {
       EXPECT_NEAR(a["pos"][0].get<double>(), -14.0, 0.15);
       EXPECT_NEAR(a["pos"][1].get<double>(), 0.0, 0.15);
       ++tracked;
-      for (std::size_t j = 0; j < robot::kHingeCount; ++j) {
+      // The arms and legs hold the standing posture; the head (hj1, hj2) belongs to the head behavior of
+      // the player's tree (tracking the ball or looking around), so it is not part of the posture.
+      for (std::size_t j = robot::index(robot::JointId::kLArm1); j < robot::kHingeCount; ++j) {
         const std::string name(robot::kJoints[j].perceptor);
         ASSERT_TRUE(a["joints"].contains(name)) << name;
         EXPECT_NEAR(a["joints"][name].get<double>(), robot::radToDeg(target[j]), 2.0)

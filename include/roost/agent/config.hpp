@@ -22,6 +22,7 @@ struct PlayerConfig {
 
 struct AgentConfig {
   std::string sourceFile;
+  std::string confDir;          // the folder of sourceFile: motions/ and gaits/ are read from here
   double controllerGain = 8.0;  // gamma of v = gamma * (target - angle), 1/s
   std::map<int, PlayerConfig> players;
 

@@ -9,9 +9,13 @@
 #include <string_view>
 
 #include "roost/agent/config.hpp"
-#include "roost/motion/joint_controller.hpp"
+#include "roost/behavior/live_tree.hpp"
+#include "roost/behavior/registry.hpp"
+#include "roost/behavior/trace.hpp"
+#include "roost/motion/motion_system.hpp"
 #include "roost/protocol/action.hpp"
 #include "roost/protocol/perception_codec.hpp"
+#include "roost/skills/player_info.hpp"
 #include "roost/world/world_model.hpp"
 
 namespace roost::agent {
@@ -21,6 +25,7 @@ struct PlayerOptions {
   int unum = 0;                  // 0: the server assigns one
   bool sync = false;             // append (syn) to every message
   std::optional<int> robotType;  // overrides conf/agent.xml
+  bool trace = false;            // log every tick's behavior trace (debug level)
 };
 
 // Where a log line comes from and how bad it is; the Agent sends these to spdlog.
@@ -40,7 +45,10 @@ class Player {
 
   const world::WorldModel& world() const { return world_; }
   const PlayerConfig& playerConfig() const { return player_; }
-  const robot::JointArray& postureTarget() const { return posture_; }
+  // The behavior tree this player runs (nullptr: none configured, or it failed to load).
+  const behavior::LiveTree* tree() const { return tree_ ? &*tree_ : nullptr; }
+  const motion::MotionRequest& motionRequest() const { return request_; }
+  const motion::MotionSystem& motion() const { return motion_; }
   int robotType() const { return robotType_; }
   std::uint64_t cyclesSeen() const { return cycles_; }
   std::uint64_t badMessages() const { return badMessages_; }
@@ -48,6 +56,9 @@ class Player {
  private:
   bool shouldBeam() const;
   void log(LogLevel level, const std::string& text) const;
+  void loadTree();
+  motion::MotionSystem makeMotionSystem();
+  void think();
 
   PlayerOptions options_;
   AgentConfig config_;
@@ -57,8 +68,13 @@ class Player {
   protocol::PerceptionParser parser_;
   protocol::Perception perception_;
   world::WorldModel world_;
-  motion::JointController controller_;
-  robot::JointArray posture_{};
+  skills::PlayerInfo info_;
+  behavior::Registry registry_;
+  std::optional<behavior::LiveTree> tree_;
+  behavior::Context context_;
+  behavior::Trace trace_;
+  motion::MotionSystem motion_;
+  motion::MotionRequest request_;
   bool initSent_ = false;
   bool sideKnown_ = false;  // GS named our side (the world model assumes left until then)
   std::optional<protocol::PlayMode> beamedInMode_;

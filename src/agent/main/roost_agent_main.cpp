@@ -52,6 +52,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, 4));
   app.add_option("--conf", confPath, "agent configuration (conf/agent.xml)")->capture_default_str();
   app.add_flag("--sync", options.player.sync, "append (syn) to every message (server in sync mode)");
+  app.add_flag("--trace", options.player.trace,
+               "log the behavior trace of every tick (with --log-level debug)");
   app.add_option("--server-timeout", serverTimeout, "exit when the server is silent this long (s)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
