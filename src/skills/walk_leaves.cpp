@@ -101,7 +101,25 @@ std::optional<WalkTarget> GoToBall::target(const Context& c, const Goal&) const 
   const bool leftFoot = world.ballRelative().y() >= 0;
   const double footY = kickGeometry(playerOf(c).robotType).footY;
   const Eigen::Vector2d spot = ball - distance * dir - (leftFoot ? footY : -footY) * leftOfDir;
+  // Not behind the ball yet: first to a point beside and behind it, on the robot's side, so the way to
+  // the spot does not run through the ball.
+  const Eigen::Vector2d fromBall = world.pose().position - ball;
+  // The waypoint lies a little deeper than the spot so that walking to it does end the detour.
+  if (clearance > 0 && fromBall.dot(dir) > -distance) {
+    const double side = fromBall.dot(leftOfDir) >= 0 ? 1.0 : -1.0;
+    return makeTarget(ball - (distance + 0.15) * dir + side * clearance * leftOfDir, std::nullopt);
+  }
   return makeTarget(spot, std::atan2(dir.y(), dir.x()));
+}
+
+Status GoToBall::tick(Context& c, const Goal& g) {
+  const world::WorldModel& world = worldOf(c);
+  if (const auto ball = ballLocal(world)) {
+    const KickChoice k =
+        chooseKick(*ball, world.pose(), world.field().opponentGoal(), kickGeometry(playerOf(c).robotType));
+    if (k.value >= ready) return Status::Success;
+  }
+  return WalkToBase::tick(c, g);
 }
 
 double GoToBall::targetConfidence(const world::WorldModel& world) const {
@@ -144,10 +162,10 @@ Status TurnTo::tick(Context& c, const Goal& g) {
 namespace {
 
 template <class T>
-void walkToParams(behavior::LeafRegistration<T>& r, double tolerance = 0.1) {
-  r.param("tolerance", &T::tolerance, Num().def(tolerance).range(0.01, 5).unit("m").help("arrival distance"))
+void walkToParams(behavior::LeafRegistration<T>& r, double tolerance = 0.1, double headingTolerance = 8) {
+  r.param("tolerance", &T::tolerance, Num().def(tolerance).range(0.005, 5).unit("m").help("arrival distance"))
       .param("heading_tolerance", &T::headingToleranceDeg,
-             Num().def(8).range(0.5, 180).unit("deg").help("arrival heading error"))
+             Num().def(headingTolerance).range(0.5, 180).unit("deg").help("arrival heading error"))
       .param("half_time", &T::halfTime,
              Num().def(10).range(0.1, 600).unit("s").help("walking time at which the capability is 0.5"));
 }
@@ -182,8 +200,12 @@ void registerWalkLeaves(behavior::Registry& registry) {
       .param("distance", &GoToBall::distance,
              Num().def(KickGeometry{}.spotX).range(0, 2).unit("m").help("how far behind the ball to stop"))
       .param("max_age", &GoToBall::maxAge,
-             Num().def(5).range(0, 60).unit("s").help("the ball must have been seen this recently"));
-  walkToParams(toBall, 0.03);
+             Num().def(5).range(0, 60).unit("s").help("the ball must have been seen this recently"))
+      .param("ready", &GoToBall::ready,
+             Num().def(0.8).range(0, 1).help("Success once a kick from here has this capability"))
+      .param("clearance", &GoToBall::clearance,
+             Num().def(0.35).range(0, 2).unit("m").help("sideways detour around the ball; 0: none"));
+  walkToParams(toBall, 0.01, 2.0);
 
   registry.leaf<TurnTo>("turn_to", "turns in place to face a field point or the ball")
       .param("x", &TurnTo::x, Num().def(15).range(-20, 20).unit("m").help("goal arg x overrides"))

@@ -151,32 +151,59 @@ TEST_F(PlayerTree, ABadParameterIsReportedWithFileAndLine) {
 namespace roost::skills {
 namespace {
 
-// Walking the whole way: the world is told the true pose moved as the request said (no physics), until the
-// tree kicks. Checks that go_to_ball ends where kick can take over.
-TEST_F(PlayerTree, ApproachEndsInAKick) {
-  auto tree = load();
-  ASSERT_TRUE(tree);
-  test::SkillWorld w;
-  w.place({-2, 0.5}, 20);
-  w.setBall(Eigen::Vector2d(0, 0));
-  w.cam.headPitch = world::degToRad(-40);
-  w.stand(150);
-  bool kicked = false;
-  for (int i = 0; i < 3000 && !kicked; ++i) {
-    tick(*tree, w);
-    kicked = w.request.kind == Kind::kScript && w.request.script.rfind("kick_", 0) == 0;
+// Walking the whole way: the true pose moves as the walk request says and the head goes where it is asked
+// (no physics), until the tree kicks. Returns whether it kicked; `closest` is the nearest the torso came to
+// the ball (at the origin) while not yet behind it (x > -0.1).
+bool approach(behavior::Tree& tree, test::SkillWorld& w, behavior::Trace& trace, double& closest) {
+  closest = 1e9;
+  for (int i = 0; i < 5000; ++i) {
+    w.resetRequest();
+    tree.tick(w.context, w.world.time(), &trace);
+    if (w.request.kind == Kind::kScript && w.request.script.rfind("kick_", 0) == 0) return true;
     if (w.request.kind == Kind::kWalk) {
       const auto& v = w.request.walk;
       const world::Pose2 p = w.cam.pose;
       w.place(p.toField(Eigen::Vector2d(v.vx * 0.02, v.vy * 0.02)),
               world::radToDeg(p.heading + v.omega * 0.02));
     }
+    if (w.request.head) {
+      w.cam.headYaw = (*w.request.head)[0];
+      w.cam.headPitch = (*w.request.head)[1];
+    }
+    if (w.cam.pose.position.x() > -0.1) closest = std::min(closest, w.cam.pose.position.norm());
     w.stand(1);
   }
-  EXPECT_TRUE(kicked) << trace.compact();
+  return false;
+}
+
+TEST_F(PlayerTree, ApproachEndsInAKick) {
+  auto tree = load();
+  ASSERT_TRUE(tree);
+  test::SkillWorld w;
+  w.place({-2, 0.5}, 20);
+  w.setBall(Eigen::Vector2d(0, 0));
+  w.stand(150);
+  double closest = 0;
+  EXPECT_TRUE(approach(*tree, w, trace, closest)) << trace.compact();
   const Eigen::Vector2d ballLocal = w.cam.pose.toLocal(Eigen::Vector2d(0, 0));
   // player.xml kicks once the kick's capability reaches 0.7 (true pose and ball here).
   EXPECT_GE(chooseKick(ballLocal, w.cam.pose, {15, 0}, KickGeometry{}).value, 0.6);
+  EXPECT_NEAR(ballLocal.x(), 0.17, 0.05);
+  EXPECT_NEAR(std::abs(ballLocal.y()), 0.055, 0.03);
+}
+
+TEST_F(PlayerTree, FromInFrontOfTheBallItWalksAroundIt) {
+  auto tree = load();
+  ASSERT_TRUE(tree);
+  test::SkillWorld w;
+  w.place({1.2, 0.05}, 180);  // between the ball and the opponent goal, facing the ball
+  w.setBall(Eigen::Vector2d(0, 0));
+  w.cam.headPitch = world::degToRad(-30);
+  w.stand(150);
+  double closest = 0;
+  EXPECT_TRUE(approach(*tree, w, trace, closest)) << trace.compact();
+  EXPECT_GT(closest, 0.25);  // it went around the ball, not over it
+  const Eigen::Vector2d ballLocal = w.cam.pose.toLocal(Eigen::Vector2d(0, 0));
   EXPECT_NEAR(ballLocal.x(), 0.17, 0.05);
   EXPECT_NEAR(std::abs(ballLocal.y()), 0.055, 0.03);
 }

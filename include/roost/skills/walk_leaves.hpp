@@ -69,12 +69,22 @@ class GoHome : public WalkToBase {
 // go_to_ball: to the kick spot: `distance` m behind the ball on the line from the opponent goal's centre
 // through the ball, and the foot's offset (KickGeometry::footY) to the side, so the ball ends up in front
 // of the foot it is nearer to now; facing the goal. No target while the ball is unknown or was last seen
-// more than `max_age` s ago.
+// more than `max_age` s ago. While the robot is not yet behind the ball (as seen from the goal) it first
+// walks to a point `clearance` m beside the ball on its own side and `distance` + 0.15 m behind it. Success
+// as soon as a kick from where it stands would have capability `ready` (chooseKick), or at the spot itself
+// (within the tight default tolerances, which keep the controller correcting until then).
 class GoToBall : public WalkToBase {
  public:
-  GoToBall() { tolerance = 0.03; }
+  GoToBall() {
+    tolerance = 0.01;
+    headingToleranceDeg = 2;
+  }
+  double ready = 0.8;
   double distance = KickGeometry{}.spotX;  // m
   double maxAge = 5;
+  double clearance = 0.35;  // m
+
+  behavior::Status tick(behavior::Context& c, const behavior::Goal& g) override;
 
  protected:
   std::optional<WalkTarget> target(const behavior::Context& c, const behavior::Goal& g) const override;
