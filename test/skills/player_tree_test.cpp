@@ -210,3 +210,30 @@ TEST_F(PlayerTree, FromInFrontOfTheBallItWalksAroundIt) {
 
 }  // namespace
 }  // namespace roost::skills
+
+namespace roost::skills {
+namespace {
+
+TEST_F(PlayerTree, OnTheRightSideOurKickOffAttacksAndTheirsWatches) {
+  auto tree = load();
+  ASSERT_TRUE(tree);
+  test::SkillWorld w(protocol::Side::kRight);
+  w.mode = protocol::PlayMode::kKickOffRight;
+  w.place({-2, 0}, 0);  // own frame: facing the opponent goal
+  w.setBall(Eigen::Vector2d(0, 0));
+  w.stand(150);
+  tick(*tree, w);
+  EXPECT_TRUE(tree->ranLastTick("approach_ball")) << trace.compact();
+  EXPECT_EQ(w.request.kind, Kind::kWalk);
+  EXPECT_GT(w.request.walk.vx, 0.2);
+  w.mode = protocol::PlayMode::kKickOffLeft;  // the opponent's kick-off: back home (-3, 0), behind us
+  w.stand(1);
+  tick(*tree, w);
+  EXPECT_TRUE(tree->ranLastTick("walk_home")) << trace.compact();
+  EXPECT_EQ(w.request.kind, Kind::kWalk);
+  EXPECT_DOUBLE_EQ(w.request.walk.vx, 0);  // turning round first
+  EXPECT_NE(w.request.walk.omega, 0);
+}
+
+}  // namespace
+}  // namespace roost::skills
