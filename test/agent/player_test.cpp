@@ -1,5 +1,7 @@
 #include "roost/agent/player.hpp"
 
+#include "../common/recorded_messages.hpp"
+
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -16,11 +18,7 @@ namespace roost::agent {
 namespace {
 
 std::vector<std::string> recordedServerMessages() {
-  std::ifstream in(std::string(ROOST_TEST_DATA_DIR) + "/rcssserver3d/server_to_agent.txt");
-  std::vector<std::string> lines;
-  for (std::string line; std::getline(in, line);)
-    lines.push_back(line);
-  return lines;
+  return roost::test::recordedLines("server_to_agent.txt");
 }
 
 protocol::Action parse(const std::string& text) {

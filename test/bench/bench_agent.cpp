@@ -6,17 +6,14 @@
 #include <string>
 #include <vector>
 
+#include "../common/recorded_messages.hpp"
 #include "roost/agent/config.hpp"
 #include "roost/agent/player.hpp"
 
 namespace {
 
 std::vector<std::string> recordedMessages() {
-  std::ifstream in(std::string(ROOST_TEST_DATA_DIR) + "/rcssserver3d/server_to_agent.txt");
-  std::vector<std::string> lines;
-  for (std::string line; std::getline(in, line);)
-    lines.push_back(line);
-  return lines;
+  return roost::test::recordedLines("server_to_agent.txt");
 }
 
 void BM_AgentCycleRecordedMessages(benchmark::State& state) {

@@ -1,6 +1,8 @@
 #pragma once
 // The recorded messages and their index files from test/data/rcssserver3d.
 
+#include "../common/recorded_messages.hpp"
+
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -10,13 +12,7 @@
 namespace roost::protocol::test {
 
 inline std::vector<std::string> readLines(const std::string& name) {
-  const std::string path = std::string(ROOST_TEST_DATA_DIR) + "/rcssserver3d/" + name;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot open " + path);
-  std::vector<std::string> lines;
-  for (std::string line; std::getline(in, line);)
-    lines.push_back(line);
-  return lines;
+  return roost::test::recordedLines(name);
 }
 
 // Rows of a .index.tsv, header removed, each split at tabs.
