@@ -25,3 +25,6 @@ if(train_sources AND TARGET roost_sim)
   add_executable(roost-train ${CMAKE_CURRENT_SOURCE_DIR}/train/main.cpp)
   target_link_libraries(roost-train PRIVATE roost_train CLI11::CLI11 roost_options)
 endif()
+
+add_executable(roost-localization-report ${CMAKE_CURRENT_SOURCE_DIR}/measure/localization_report.cpp)
+target_link_libraries(roost-localization-report PRIVATE nlohmann_json::nlohmann_json roost_options)

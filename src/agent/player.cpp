@@ -47,6 +47,7 @@ Player::Player(PlayerOptions options, AgentConfig config, LogSink log)
   registerAgentBehaviors(registry_);
   loadTree();
   context_.bind(std::as_const(world_)).bind(request_).bind(std::as_const(info_));
+  if (!options_.beliefLog.empty()) beliefLog_ = std::make_unique<BeliefLog>(options_.beliefLog);
 }
 
 void Player::log(LogLevel level, const std::string& text) const {
@@ -137,6 +138,7 @@ std::string Player::onMessage(std::string_view message) {
   if (perception_.gameState && perception_.gameState->side != protocol::Side::kUnknown) sideKnown_ = true;
   const auto& report = world_.update(perception_);
   if (!report.rejected.empty()) log(LogLevel::kWarn, "perception: " + joined(report.rejected));
+  if (beliefLog_) beliefLog_->write(world_);
   if (world_.playMode() && !beamAllowedIn(*world_.playMode())) beamedInMode_.reset();
 
   if (shouldBeam()) {

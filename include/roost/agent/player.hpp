@@ -4,10 +4,12 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
 
+#include "roost/agent/belief_log.hpp"
 #include "roost/agent/config.hpp"
 #include "roost/behavior/live_tree.hpp"
 #include "roost/behavior/registry.hpp"
@@ -26,6 +28,7 @@ struct PlayerOptions {
   bool sync = false;             // append (syn) to every message
   std::optional<int> robotType;  // overrides conf/agent.xml
   bool trace = false;            // log every tick's behavior trace (debug level)
+  std::string beliefLog;         // write the world model's belief here every cycle (docs/agent-log.md)
 };
 
 // Where a log line comes from and how bad it is; the Agent sends these to spdlog.
@@ -80,6 +83,7 @@ class Player {
   std::optional<protocol::PlayMode> beamedInMode_;
   std::uint64_t cycles_ = 0;
   std::uint64_t badMessages_ = 0;
+  std::unique_ptr<BeliefLog> beliefLog_;
 };
 
 }  // namespace roost::agent

@@ -6,6 +6,7 @@
 #include <csignal>
 #include <fstream>
 #include <iostream>
+#include <stdexcept>
 
 #include "roost/agent/agent.hpp"
 #include "roost/agent/config.hpp"
@@ -52,6 +53,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, 4));
   app.add_option("--conf", confPath, "agent configuration (conf/agent.xml)")->capture_default_str();
   app.add_flag("--sync", options.player.sync, "append (syn) to every message (server in sync mode)");
+  app.add_option("--belief-log", options.player.beliefLog,
+                 "write the world model's belief every cycle to this JSON Lines file (docs/agent-log.md)");
   app.add_flag("--trace", options.player.trace,
                "log the behavior trace of every tick (with --log-level debug)");
   app.add_option("--server-timeout", serverTimeout, "exit when the server is silent this long (s)")
@@ -76,6 +79,9 @@ int main(int argc, char** argv) {
     const auto config = roost::agent::loadAgentConfig(confPath);
     return roost::agent::runAgent(options, config);
   } catch (const roost::agent::ConfigError& e) {
+    std::cerr << "roost-agent: " << e.what() << "\n";
+    return 2;
+  } catch (const std::runtime_error& e) {
     std::cerr << "roost-agent: " << e.what() << "\n";
     return 2;
   }
