@@ -14,7 +14,11 @@
 // is measured when it has stopped (6 s). Counters: distance (m), direction off straight ahead (deg,
 // positive = left), whether the kicker fell.
 //
-// ROOST_TRIAL_TRACE=1 prints each attempt (and a line every 0.2 s of it) to stderr.
+// Environment: ROOST_TRIAL_TRACE=1 prints each attempt (and a line every 0.2 s of it) to stderr;
+// ROOST_TRIAL_CONF=DIR reads the scripts from DIR/motions (and DIR/gaits) instead of the repository's conf;
+// ROOST_TRIAL_N overrides the number of get-up attempts; ROOST_KICK_DX_MM the ball's distance ahead.
+// The start variations hardly change the lying pose the robot settles into (flat ground, same fall), so
+// the attempts are close to one another; the counters say so in their spread (worst_s vs mean_s).
 
 #include <benchmark/benchmark.h>
 
@@ -245,8 +249,8 @@ void BM_Kick(benchmark::State& state) {
 }
 BENCHMARK(BM_Kick)
     ->ArgNames({"leg", "dx_mm", "seed"})
-    ->Args({0, 100, 1})
-    ->Args({1, 100, 1})
+    ->Args({0, 80, 1})
+    ->Args({1, 80, 1})
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
 
