@@ -1,0 +1,49 @@
+#pragma once
+// rcssserver3d's trainer commands, as monitors send them on the monitor port (docs/monitor.md):
+//   (playMode MODE) (kickOff Left|Right|None) (dropBall) (ball (pos X Y Z) (vel X Y Z))
+//   (agent (unum N) (team Left|Right) (pos X Y Z) (move X Y Z ROT)) (reqfullstate) (killsim)
+// Several may come in one message. Unknown or malformed commands are reported with their byte offset and
+// skipped; the others in the message still count.
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "roost/protocol/play_mode.hpp"
+
+namespace roost::server {
+
+struct SetPlayModeCommand {
+  protocol::PlayMode mode;
+};
+struct KickOffCommand {
+  protocol::Side side;  // kUnknown: the referee picks
+};
+struct DropBallCommand {};
+struct BallCommand {
+  std::optional<Eigen::Vector3d> pos, vel;
+};
+struct AgentCommand {
+  int unum = 0;
+  protocol::Side side = protocol::Side::kUnknown;
+  std::optional<Eigen::Vector3d> pos;  // torso centre, field coordinates
+  std::optional<double> yawDeg;        // from (move X Y Z ROT): the direction it faces, 0 = +x
+};
+struct RequestFullStateCommand {};
+struct KillSimCommand {};
+
+using TrainerCommand = std::variant<SetPlayModeCommand, KickOffCommand, DropBallCommand, BallCommand,
+                                    AgentCommand, RequestFullStateCommand, KillSimCommand>;
+
+struct TrainerMessage {
+  std::vector<TrainerCommand> commands;
+  std::vector<std::string> errors;  // "byte 12: (playMode Foo): unknown play mode 'Foo'"
+};
+
+TrainerMessage parseTrainerMessage(std::string_view payload);
+
+}  // namespace roost::server
