@@ -26,13 +26,18 @@ void MatchFixture::TearDown() {
 }
 
 void MatchFixture::startServer(std::vector<std::string> extraArgs) {
-  std::vector<std::string> argv{ROOST_SERVER_BIN, "--port", "0", "--log", logPath_.string()};
+  std::vector<std::string> argv{ROOST_SERVER_BIN, "--port",         "0", "--monitor-port", "0",
+                                "--log",          logPath_.string()};
   argv.insert(argv.end(), extraArgs.begin(), extraArgs.end());
   server_ = std::make_unique<ChildProcess>(argv);
   const auto line = server_->waitForLine("listening on port", std::chrono::seconds(20));
   ASSERT_TRUE(line) << "roost-server did not report its port";
   port_ = std::stoi(line->substr(line->rfind(' ') + 1));
   ASSERT_GT(port_, 0);
+  const auto monitorLine = server_->waitForLine("monitor on port", std::chrono::seconds(20));
+  ASSERT_TRUE(monitorLine) << "roost-server did not report its monitor port";
+  monitorPort_ = std::stoi(monitorLine->substr(monitorLine->rfind(' ') + 1));
+  ASSERT_GT(monitorPort_, 0);
 }
 
 ChildProcess& MatchFixture::startAgent(const std::string& team, int unum,

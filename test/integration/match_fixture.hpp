@@ -20,7 +20,7 @@ class MatchFixture : public ::testing::Test {
   void SetUp() override;
   void TearDown() override;
 
-  // Starts the server (real-time unless extraArgs has --sync) and reads its port.
+  // Starts the server (real-time unless extraArgs has --sync, monitor port ephemeral) and reads its ports.
   void startServer(std::vector<std::string> extraArgs);
   ChildProcess& startAgent(const std::string& team, int unum, std::vector<std::string> extraArgs = {});
   // Waits for the server to exit by itself (e.g. --stop-after) and returns its exit status.
@@ -32,6 +32,7 @@ class MatchFixture : public ::testing::Test {
   std::unique_ptr<ChildProcess> server_;
   std::vector<std::unique_ptr<ChildProcess>> agents_;
   int port_ = 0;
+  int monitorPort_ = 0;
 };
 
 }  // namespace roost::test

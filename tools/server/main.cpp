@@ -25,6 +25,14 @@ int main(int argc, char** argv) {
   app.add_option("--host", options.host, "address to listen on")->capture_default_str();
   app.add_option("--port", options.port, "agent port (0: pick a free one and print it)")
       ->capture_default_str();
+  int monitorPort = 3200;
+  app.add_option("--monitor-port", monitorPort,
+                 "monitor/trainer port (0: pick a free one and print it; -1: none), docs/monitor.md")
+      ->check(CLI::Range(-1, 65535))
+      ->capture_default_str();
+  app.add_option("--monitor-interval", options.monitorInterval, "send the scene to monitors every Nth cycle")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   app.add_flag("--sync", options.sync, "step as soon as every agent has sent (syn)");
   app.add_option("--sync-timeout", syncTimeoutSeconds, "sync mode: drop an agent silent for this long (s)")
       ->check(CLI::PositiveNumber)
@@ -40,6 +48,10 @@ int main(int argc, char** argv) {
                             ->check(CLI::NonNegativeNumber);
   app.add_flag("--summary", options.printSummary,
                "print a summary of the match on standard output at the end");
+  app.add_option("--threads", options.threads,
+                 "ODE island threads (more than 1 is faster with free cores, but not bit-reproducible)")
+      ->check(CLI::Range(1, 16))
+      ->capture_default_str();
   app.add_flag("--ground-truth", options.groundTruth, "add mypos, myorien and ballpos to See");
   app.add_flag("!--no-vision-noise", options.visionNoise, "turn off the noise of See");
   app.add_option("--max-frame", options.maxFrameSize, "largest accepted agent message (bytes)")
@@ -47,6 +59,10 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   options.syncTimeout = std::chrono::milliseconds(static_cast<long>(syncTimeoutSeconds * 1000));
+  if (monitorPort < 0)
+    options.monitorPort.reset();
+  else
+    options.monitorPort = static_cast<std::uint16_t>(monitorPort);
   if (stopOption->count() > 0) options.stopAfter = stopAfter;
   if (kickOffOption->count() > 0) options.kickOffAfter = kickOffAfter;
 
@@ -58,6 +74,8 @@ int main(int argc, char** argv) {
     std::signal(SIGTERM, onSignal);
     // Scripts and tests read the port from this line, so it goes to standard output, at once.
     std::printf("roost-server listening on port %u\n", static_cast<unsigned>(server.port()));
+    if (server.monitorPort() != 0)
+      std::printf("roost-server monitor on port %u\n", static_cast<unsigned>(server.monitorPort()));
     std::fflush(stdout);
     const int status = server.run();
     g_server = nullptr;

@@ -30,6 +30,7 @@ sim::SimConfig simConfig(const ServerOptions& options) {
   config.seed = options.seed;
   config.visionNoise = options.visionNoise;
   config.groundTruthVision = options.groundTruth;
+  config.threads = options.threads;
   return config;
 }
 
@@ -49,6 +50,11 @@ SoccerServer::SoccerServer(ServerOptions options)
       referee_(sim_) {
   auto listener = net_.listen(options_.host, options_.port);
   if (!listener) throw std::runtime_error("cannot listen for agents: " + listener.error());
+  if (options_.monitorPort) {
+    auto monitors = net_.listen(options_.host, *options_.monitorPort);
+    if (!monitors) throw std::runtime_error("cannot listen for monitors: " + monitors.error());
+    monitorListener_ = *monitors;
+  }
   if (!options_.logFile.empty()) gameLog_.open(options_.logFile);
   lastStep_ = Clock::now();
 }
@@ -57,6 +63,10 @@ SoccerServer::~SoccerServer() = default;
 
 std::uint16_t SoccerServer::port() const {
   return net_.port(0);
+}
+
+std::uint16_t SoccerServer::monitorPort() const {
+  return monitorListener_ ? net_.port(*monitorListener_) : 0;
 }
 
 std::string SoccerServer::describe(const Session& s) const {
@@ -193,6 +203,12 @@ void SoccerServer::handleFrame(Session& s, const std::string& payload) {
 void SoccerServer::handleNetwork(std::chrono::milliseconds timeout) {
   const net::PollEvents& events = net_.poll(timeout);
   for (const net::ConnectionId id : events.accepted) {
+    if (monitorListener_ && net_.listenerOf(id) == *monitorListener_) {
+      monitors_[id].peer = net_.peer(id);
+      log_->info("monitor {} ({}) connected", id, monitors_[id].peer);
+      sendToMonitors(id);  // the header and the whole scene at once, as rcssserver3d does
+      continue;
+    }
     Session s;
     s.connection = id;
     s.peer = net_.peer(id);
@@ -201,11 +217,20 @@ void SoccerServer::handleNetwork(std::chrono::milliseconds timeout) {
     log_->info("{} connected", describe(s));
   }
   for (const net::IncomingFrame& frame : events.frames) {
+    if (monitors_.count(frame.id) && net_.isOpen(frame.id)) {
+      handleMonitorFrame(frame.id, frame.payload);
+      continue;
+    }
     auto it = sessions_.find(frame.id);
     if (it != sessions_.end() && net_.isOpen(frame.id)) handleFrame(it->second, frame.payload);
   }
-  for (const net::ClosedConnection& closed : events.closed)
+  for (const net::ClosedConnection& closed : events.closed) {
+    if (monitors_.erase(closed.id)) {
+      log_->info("monitor {} left: {}", closed.id, closed.reason);
+      continue;
+    }
     dropSession(closed.id, closed.reason);
+  }
   for (const std::string& error : events.errors)
     log_->error("{}", error);
 }
@@ -262,6 +287,9 @@ void SoccerServer::stepAndSend() {
     net_.send(id, outgoing_);
   }
   recordCycle();
+  if (!monitors_.empty() &&
+      sim_.cycle() % static_cast<std::uint64_t>(std::max(1, options_.monitorInterval)) == 0)
+    sendToMonitors();
 }
 
 void SoccerServer::recordCycle() {

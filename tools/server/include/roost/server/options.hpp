@@ -10,7 +10,10 @@ namespace roost::server {
 struct ServerOptions {
   std::string host = "0.0.0.0";
   std::uint16_t port = 3100;  // 0: an ephemeral port, printed on standard output
-  bool sync = false;          // step as soon as every agent has sent (syn)
+  // Monitor / trainer port (docs/monitor.md); 0: an ephemeral port, printed on standard output.
+  std::optional<std::uint16_t> monitorPort = 3200;  // nullopt: no monitor port
+  int monitorInterval = 1;                          // send the scene to monitors every Nth cycle
+  bool sync = false;                                // step as soon as every agent has sent (syn)
   // Sync mode: an agent that has not sent (syn) for this long (wall clock) is dropped so the rest go on.
   std::chrono::milliseconds syncTimeout{5000};
   std::uint64_t seed = 1;
@@ -20,6 +23,7 @@ struct ServerOptions {
   std::size_t maxFrameSize = 64u << 10;  // incoming frames; rcssserver3d agents send a few hundred bytes
   bool groundTruth = false;              // mypos, myorien, ballpos in See
   bool visionNoise = true;
+  unsigned threads = 1;  // ODE island threads (SimConfig::threads)
   int maxPlayersPerTeam = 11;
   bool printSummary = false;
   // Kick off by itself after this many simulated seconds in BeforeKickOff (rcssserver3d waits for a

@@ -14,7 +14,9 @@
 #include "roost/protocol/perception_codec.hpp"
 #include "roost/server/game_log.hpp"
 #include "roost/server/match_summary.hpp"
+#include "roost/server/monitor_scene.hpp"
 #include "roost/server/options.hpp"
+#include "roost/server/trainer_command.hpp"
 #include "roost/sim/referee.hpp"
 #include "roost/sim/simulation.hpp"
 
@@ -32,6 +34,7 @@ class SoccerServer {
   ~SoccerServer();
 
   std::uint16_t port() const;
+  std::uint16_t monitorPort() const;  // 0 when the monitor port is off
   sim::Simulation& simulation() { return sim_; }
 
   // Serves until stop() is called, or --stop-after is reached. Returns the process exit status.
@@ -54,7 +57,17 @@ class SoccerServer {
     std::chrono::steady_clock::time_point lastHeard;
   };
 
+  struct MonitorSession {
+    std::string peer;
+    MonitorStream stream;
+  };
+
   void handleNetwork(std::chrono::milliseconds timeout);
+  void handleMonitorFrame(net::ConnectionId id, const std::string& payload);
+  void applyTrainerCommand(net::ConnectionId id, const TrainerCommand& command);
+  Session* findPlayer(protocol::Side side, int unum);
+  // The scene to every monitor, or only to a new one.
+  void sendToMonitors(std::optional<net::ConnectionId> only = std::nullopt);
   void handleFrame(Session& session, const std::string& payload);
   void handleScene(Session& session, const protocol::SceneRequest& scene);
   void handleInit(Session& session, const protocol::InitRequest& init);
@@ -78,6 +91,9 @@ class SoccerServer {
   protocol::Action action_;
   std::string outgoing_;
   std::map<net::ConnectionId, Session> sessions_;
+  std::map<net::ConnectionId, MonitorSession> monitors_;
+  std::optional<net::ListenerId> monitorListener_;
+  MonitorFrame monitorFrame_;
   std::vector<std::string> pendingEvents_;
   std::chrono::steady_clock::time_point lastStep_;
   std::atomic<bool> stopRequested_{false};

@@ -1,0 +1,121 @@
+// The monitor / trainer side of SoccerServer: trainer commands in, the scene out (docs/monitor.md).
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "roost/server/soccer_server.hpp"
+#include "roost/sim/physics.hpp"
+
+namespace roost::server {
+
+namespace {
+
+std::string formatVector(const Eigen::Vector3d& v) {
+  return fmt::format("{:.2f} {:.2f} {:.2f}", v.x(), v.y(), v.z());
+}
+
+// The direction the torso faces (its local y axis) on the field, degrees from +x.
+double facingDeg(const Eigen::Quaterniond& q) {
+  const Eigen::Vector3d forward = q * Eigen::Vector3d::UnitY();
+  return std::atan2(forward.y(), forward.x()) * 180.0 / M_PI;
+}
+
+}  // namespace
+
+SoccerServer::Session* SoccerServer::findPlayer(protocol::Side side, int unum) {
+  for (auto& [id, s] : sessions_) {
+    if (s.stage == Stage::kPlaying && s.side == side && s.unum == unum && net_.isOpen(id)) return &s;
+  }
+  return nullptr;
+}
+
+void SoccerServer::handleMonitorFrame(net::ConnectionId id, const std::string& payload) {
+  const TrainerMessage message = parseTrainerMessage(payload);
+  for (const auto& error : message.errors)
+    log_->warn("monitor {}: {}", id, error);
+  for (const auto& command : message.commands)
+    applyTrainerCommand(id, command);
+}
+
+void SoccerServer::applyTrainerCommand(net::ConnectionId id, const TrainerCommand& command) {
+  auto event = [&](std::string text) {
+    log_->info("monitor {}: {}", id, text);
+    pendingEvents_.push_back("trainer " + text);
+  };
+  if (const auto* c = std::get_if<SetPlayModeCommand>(&command)) {
+    referee_.setPlayMode(c->mode);
+    event(fmt::format("playMode {}", protocol::playModeName(c->mode)));
+  } else if (const auto* c = std::get_if<KickOffCommand>(&command)) {
+    referee_.kickOff(c->side);
+    event(fmt::format("kickOff {}", protocol::sideName(c->side)));
+  } else if (std::holds_alternative<DropBallCommand>(command)) {
+    // As rcssserver3d's DropBall: the ball on the ground inside the field where it is, then PlayOn.
+    Eigen::Vector3d ball = sim_.ballPosition();
+    ball.x() = std::clamp(ball.x(), -15.0, 15.0);
+    ball.y() = std::clamp(ball.y(), -10.0, 10.0);
+    ball.z() = sim::physics::kBallRadius;
+    sim_.setBall(ball);
+    referee_.setPlayMode(protocol::PlayMode::kPlayOn);
+    event("dropBall at " + formatVector(ball));
+  } else if (const auto* c = std::get_if<BallCommand>(&command)) {
+    const Eigen::Vector3d pos = c->pos.value_or(sim_.ballPosition());
+    const Eigen::Vector3d vel = c->vel.value_or(c->pos ? Eigen::Vector3d::Zero() : sim_.ballVelocity());
+    sim_.setBall(pos, vel);
+    event("ball pos " + formatVector(pos) + " vel " + formatVector(vel));
+  } else if (const auto* c = std::get_if<AgentCommand>(&command)) {
+    Session* player = findPlayer(c->side, c->unum);
+    if (!player) {
+      log_->warn("monitor {}: (agent ...): no {} player #{}", id, protocol::sideName(c->side), c->unum);
+      return;
+    }
+    if (!c->pos) return;
+    const auto truth = sim_.truth(*player->agent);
+    const double yaw = c->yawDeg.value_or(facingDeg(truth.torsoOrientation));
+    sim_.place(*player->agent, *c->pos, yaw);
+    event(fmt::format("agent {} {} pos {} rot {:.1f}", protocol::sideName(c->side), c->unum,
+                      formatVector(*c->pos), yaw));
+  } else if (std::get_if<RequestFullStateCommand>(&command)) {
+    auto it = monitors_.find(id);
+    if (it != monitors_.end()) it->second.stream.requestFullState();
+  } else if (std::get_if<KillSimCommand>(&command)) {
+    event("killsim");
+    stop();
+  }
+}
+
+void SoccerServer::sendToMonitors(std::optional<net::ConnectionId> only) {
+  MonitorFrame& f = monitorFrame_;
+  const auto& game = sim_.game();
+  f.time = sim_.time();
+  f.playMode = game.playMode;
+  f.half = game.half;
+  f.scoreLeft = game.scoreLeft;
+  f.scoreRight = game.scoreRight;
+  f.teamLeft = game.teamLeft;
+  f.teamRight = game.teamRight;
+  f.ball = sim_.ballPosition();
+  f.robots.clear();
+  for (const auto& [id, s] : sessions_) {
+    if (s.stage != Stage::kPlaying) continue;
+    MonitorRobot r;
+    r.unum = s.unum;
+    r.side = s.side;
+    r.robotType = s.robotType;
+    for (std::size_t p = 0; p < robot::kBodyPartCount; ++p)
+      r.parts[p] = sim_.partPose(*s.agent, robot::bodyPartAt(p));
+    f.robots.push_back(r);
+  }
+  std::sort(f.robots.begin(), f.robots.end(), [](const MonitorRobot& a, const MonitorRobot& b) {
+    return std::tie(a.side, a.unum) < std::tie(b.side, b.unum);
+  });
+  for (auto& [id, m] : monitors_) {
+    if (!net_.isOpen(id) || (only && id != *only)) continue;
+    outgoing_.clear();
+    m.stream.write(f, outgoing_);
+    net_.send(id, outgoing_);
+  }
+}
+
+}  // namespace roost::server
