@@ -1,5 +1,6 @@
 #include "roost/agent/player.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <utility>
 
@@ -17,6 +18,8 @@ world::WorldModelConfig worldConfig(const PlayerOptions& options) {
   c.unum = options.unum;
   return c;
 }
+
+constexpr double kCycleSeconds = 0.02;
 
 bool beamAllowedIn(protocol::PlayMode mode) {
   return mode == protocol::PlayMode::kBeforeKickOff || mode == protocol::PlayMode::kGoalLeft ||
@@ -98,10 +101,18 @@ std::string Player::greeting() const {
 
 bool Player::shouldBeam() const {
   const auto mode = world_.playMode();
-  if (!mode || !sideKnown_ || !beamAllowedIn(*mode)) return false;
+  if (!mode || !world_.sideKnown() || !beamAllowedIn(*mode)) return false;
   // Once per stretch of a beam-allowing mode: again after a goal, not every cycle (a beam resets the
   // robot's velocities and drops it from 0.4 m).
   return beamedInMode_ != mode;
+}
+
+bool Player::mySayTurn() const {
+  // Teammates take turns, one per cycle, since the server delivers at most one teammate's message a cycle.
+  const int unum = world_.unum();
+  if (unum < 1 || !world_.sideKnown()) return false;
+  const auto cycle = static_cast<long long>(std::llround(world_.time() / kCycleSeconds));
+  return cycle % 11 == unum - 1;
 }
 
 void Player::think() {
@@ -135,7 +146,8 @@ std::string Player::onMessage(std::string_view message) {
     log(LogLevel::kWarn, "server message: " + w.describe());
   ++cycles_;
 
-  if (perception_.gameState && perception_.gameState->side != protocol::Side::kUnknown) sideKnown_ = true;
+  if (pendingOdometry_) world_.addOdometry(*pendingOdometry_);
+  pendingOdometry_.reset();
   const auto& report = world_.update(perception_);
   if (!report.rejected.empty()) log(LogLevel::kWarn, "perception: " + joined(report.rejected));
   if (beliefLog_) beliefLog_->write(world_);
@@ -154,10 +166,21 @@ std::string Player::onMessage(std::string_view message) {
   motion::MotionInput input;
   input.time = world_.time();
   input.angles = world_.body().joints();
-  if (perception_.gyroDegPerSec) input.gyroDegPerSec = *perception_.gyroDegPerSec;
-  if (perception_.acceleration) input.acc = *perception_.acceleration;
+  input.gyroDegPerSec = world_.gyroDegPerSec();
+  input.acc = world_.acceleration();
   const auto& motion = motion_.step(input, request_);
   if (!motion.error.empty()) log(LogLevel::kWarn, "motion: " + motion.error);
+  if (!motion_.gait().idle()) {
+    // What the gait believes it walks during the coming cycle, for the localizer's prediction.
+    const auto walk = motion_.gait().currentRequest();
+    world::Odometry odometry;
+    odometry.delta = {walk.vx * kCycleSeconds, walk.vy * kCycleSeconds, walk.omega * kCycleSeconds};
+    pendingOdometry_ = odometry;
+  }
+  if (mySayTurn()) {
+    const std::string message = world_.sayMessage();
+    if (!protocol::sayMessageError(message)) action.say = message;
+  }
   const std::size_t joints = robot::jointCountForType(robotType_);
   for (std::size_t j = 0; j < joints; ++j)
     action.jointVelocities[j] = motion.velocity[j];

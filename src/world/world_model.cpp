@@ -84,6 +84,7 @@ void WorldModel::readGameState(const protocol::GameState& gs) {
       reject("GS unum: " + std::to_string(*gs.unum) + " outside [0, 11]");
     }
   }
+  if (gs.side != protocol::Side::kUnknown) sideKnown_ = true;
   if (gs.side != protocol::Side::kUnknown && gs.side != field_.side()) {
     // The frame flips: nothing tracked so far is valid in it.
     field_ = Field(gs.side, field_.dims());
@@ -127,6 +128,7 @@ void WorldModel::readBody(const protocol::Perception& p, double dt) {
       reject(*bad);
     } else {
       gyro = *p.gyroDegPerSec * (kPi / 180);
+      gyroDegPerSec_ = *p.gyroDegPerSec;
     }
   }
   if (p.acceleration) {
@@ -134,6 +136,7 @@ void WorldModel::readBody(const protocol::Perception& p, double dt) {
       reject(*bad);
     } else {
       acc = *p.acceleration;
+      acceleration_ = *p.acceleration;
     }
   }
   body_.update(gyro, acc, dt);

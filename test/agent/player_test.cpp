@@ -198,3 +198,31 @@ TEST(PlayerTree, SavedTreeIsPlayedFromTheNextCycleAndABrokenOneIsRefused) {
 
 }  // namespace
 }  // namespace roost::agent
+
+namespace roost::agent {
+namespace {
+
+TEST(PlayerSay, TeammatesTakeTurnsToShareTheirBeliefs) {
+  // The recorded message naming unum 1 on the left, replayed over 33 consecutive cycles.
+  const std::string recorded = recordedServerMessages()[2];
+  const auto end = recorded.find("))");
+  ASSERT_EQ(recorded.rfind("(time (now ", 0), 0u);
+  for (int unum : {1}) {  // the recorded GS names unum 1
+    Player player(options("UTA", unum, true), configWithKeeper());
+    int said = 0;
+    for (int k = 0; k < 33; ++k) {
+      const std::string message = "(time (now " + std::to_string(100 + 0.02 * k) + recorded.substr(end);
+      const auto reply = parse(player.onMessage(message));
+      const auto cycle = std::llround(player.world().time() / 0.02);
+      EXPECT_EQ(reply.say.has_value(), cycle % 11 == unum - 1) << "unum " << unum << " cycle " << cycle;
+      if (reply.say) {
+        ++said;
+        EXPECT_FALSE(protocol::sayMessageError(*reply.say));
+      }
+    }
+    EXPECT_EQ(said, 3) << "unum " << unum << " speaks once every 11 cycles";
+  }
+}
+
+}  // namespace
+}  // namespace roost::agent

@@ -62,6 +62,7 @@ class Player {
   void loadTree();
   motion::MotionSystem makeMotionSystem();
   void think();
+  bool mySayTurn() const;
 
   PlayerOptions options_;
   AgentConfig config_;
@@ -78,8 +79,8 @@ class Player {
   behavior::Trace trace_;
   motion::MotionSystem motion_;
   motion::MotionRequest request_;
+  std::optional<world::Odometry> pendingOdometry_;
   bool initSent_ = false;
-  bool sideKnown_ = false;  // GS named our side (the world model assumes left until then)
   std::optional<protocol::PlayMode> beamedInMode_;
   std::uint64_t cycles_ = 0;
   std::uint64_t badMessages_ = 0;

@@ -66,13 +66,17 @@ class WorldModel {
   double time() const { return time_; }  // server time, s
   std::optional<double> gameTime() const { return gameTime_; }
   std::optional<protocol::PlayMode> playMode() const { return playMode_; }
-  protocol::Side side() const { return field_.side(); }
+  protocol::Side side() const { return field_.side(); }  // left until GS names the side
+  bool sideKnown() const { return sideKnown_; }
   int unum() const { return unum_; }
   const std::string& teamName() const { return teamName_; }
   const Field& field() const { return field_; }
 
   // Own body.
   const BodyState& body() const { return body_; }
+  // The latest accepted GYR and ACC readings, as the server sent them (deg/s, m/s^2, torso frame).
+  const Eigen::Vector3d& gyroDegPerSec() const { return gyroDegPerSec_; }
+  const Eigen::Vector3d& acceleration() const { return acceleration_; }
   bool fallen() const { return body_.fall().fallen(); }
 
   // Self.
@@ -115,6 +119,9 @@ class WorldModel {
 
   double time_ = 0;
   bool haveTime_ = false;
+  bool sideKnown_ = false;
+  Eigen::Vector3d gyroDegPerSec_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d acceleration_{0, 0, 9.81};
   std::optional<double> gameTime_;
   std::optional<protocol::PlayMode> playMode_;
   std::optional<double> ballLastSeen_;
