@@ -11,12 +11,14 @@ namespace {
 
 const std::string kDir = std::string(ROOST_SOURCE_DIR) + "/conf/behaviors/";
 
-TEST(ExamplesTest, EveryTreeFileLoadsWithoutErrors) {
+// The soccer trees (player.xml ...) need the skills' leaves: test/skills and test/agent load those.
+TEST(ExamplesTest, EveryToyExampleLoadsWithoutErrors) {
   Registry registry;
   registerToy(registry);
   int files = 0;
   for (const auto& entry : std::filesystem::directory_iterator(kDir)) {
-    if (entry.path().extension() != ".xml" || entry.path().filename() == "player_classes.xml") continue;
+    const std::string name = entry.path().filename().string();
+    if (entry.path().extension() != ".xml" || name.rfind("toy_", 0) != 0) continue;
     ++files;
     LoadResult r = loadTreeFile(entry.path().string(), registry);
     EXPECT_TRUE(r.ok()) << r.errorText();
