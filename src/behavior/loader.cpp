@@ -1,5 +1,7 @@
 #include "roost/behavior/loader.hpp"
 
+#include "read_file.hpp"
+
 #include <libxml/parser.h>
 #include <libxml/tree.h>
 #include <libxml/xmlschemas.h>
@@ -555,16 +557,10 @@ LoadResult loadTreeString(std::string_view xml, const std::string& sourceName, c
 }
 
 LoadResult loadTreeFile(const std::string& path, const Registry& registry, const LoadOptions& options) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    LoadResult result;
-    result.diagnostics.push_back(
-        {path, 0, std::string("cannot read the file: ") + std::strerror(errno), false});
-    return result;
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return loadTreeString(text.str(), path, registry, options);
+  LoadResult result;
+  const auto text = detail::readWholeFile(path, result.diagnostics);
+  if (!text) return result;
+  return loadTreeString(*text, path, registry, options);
 }
 
 }  // namespace roost::behavior

@@ -1,5 +1,7 @@
 #include "roost/behavior/player_classes.hpp"
 
+#include "read_file.hpp"
+
 #include <libxml/parser.h>
 #include <libxml/tree.h>
 
@@ -159,16 +161,10 @@ PlayerClassesResult parsePlayerClasses(std::string_view xml, const std::string& 
 }
 
 PlayerClassesResult loadPlayerClasses(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    PlayerClassesResult result;
-    result.diagnostics.push_back(
-        {path, 0, std::string("cannot read the file: ") + std::strerror(errno), false});
-    return result;
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parsePlayerClasses(text.str(), path, std::filesystem::path(path).parent_path().string());
+  PlayerClassesResult result;
+  const auto text = detail::readWholeFile(path, result.diagnostics);
+  if (!text) return result;
+  return parsePlayerClasses(*text, path, std::filesystem::path(path).parent_path().string());
 }
 
 }  // namespace roost::behavior
