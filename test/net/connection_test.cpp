@@ -8,18 +8,15 @@
 #include "roost/net/connection.hpp"
 #include "roost/net/listener.hpp"
 
+#include "net_test_support.hpp"
+
 namespace roost::net {
 namespace {
 
 using namespace std::chrono_literals;
 
-// Generous bounds for "this must happen": they only limit how long a broken build hangs.
-constexpr auto kPatience = 10s;
-
-std::string rawHeader(std::uint32_t length) {
-  const auto h = frameHeader(length);
-  return std::string(h.data(), h.size());
-}
+using test::kPatience;
+using test::rawHeader;
 
 struct Pair {
   Listener listener;

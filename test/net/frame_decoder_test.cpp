@@ -6,6 +6,8 @@
 
 #include "roost/net/frame.hpp"
 
+#include "net_test_support.hpp"
+
 namespace roost::net {
 namespace {
 
@@ -15,10 +17,7 @@ std::string frame(std::string_view payload) {
   return out;
 }
 
-std::string rawHeader(std::uint32_t length) {
-  const auto h = frameHeader(length);
-  return std::string(h.data(), h.size());
-}
+using test::rawHeader;
 
 std::vector<std::string> drain(FrameDecoder& d) {
   std::vector<std::string> out;

@@ -15,18 +15,15 @@
 #include "roost/net/connection.hpp"
 #include "roost/net/server.hpp"
 
+#include "net_test_support.hpp"
+
 namespace roost::net {
 namespace {
 
 using namespace std::chrono_literals;
 
-// Bounds only for how long a broken build may hang; nothing asserts on time.
-constexpr auto kPatience = 10s;
-
-std::string rawHeader(std::uint32_t length) {
-  const auto h = frameHeader(length);
-  return std::string(h.data(), h.size());
-}
+using test::kPatience;
+using test::rawHeader;
 
 // Everything the server reported, accumulated over several polls.
 struct Log {
