@@ -45,7 +45,7 @@ roost_module(world DEPS roost_protocol roost_robot Eigen3::Eigen)
 roost_module(motion DEPS roost_robot Eigen3::Eigen LibXml2::LibXml2)
 roost_module(behavior DEPS LibXml2::LibXml2)
 roost_module(skills DEPS roost_behavior roost_world roost_motion)
-roost_module(strategy DEPS roost_world)
+roost_module(strategy DEPS roost_world roost_behavior LibXml2::LibXml2)
 roost_module(agent DEPS roost_net roost_protocol roost_world roost_motion roost_behavior roost_skills
                         roost_strategy spdlog::spdlog fmt::fmt nlohmann_json::nlohmann_json
                         LibXml2::LibXml2)

@@ -1,0 +1,53 @@
+// Strategy costs: the role assignment of 10 robots to 10 roles (cost matrix of squared distances plus the
+// Hungarian method; target <= 50 us), and one whole strategy cycle. Figures: docs/performance.md, "strategy".
+#include <benchmark/benchmark.h>
+
+#include <random>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "roost/strategy/hungarian.hpp"
+
+namespace {
+
+using roost::strategy::CostMatrix;
+using roost::strategy::HungarianSolver;
+
+struct Scene {
+  std::vector<Eigen::Vector2d> robots, targets;
+};
+
+std::vector<Scene> scenes(std::size_t n, int count) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> x(-15, 15), y(-10, 10);
+  std::vector<Scene> out(static_cast<std::size_t>(count));
+  for (auto& s : out) {
+    for (std::size_t i = 0; i < n; ++i) {
+      s.robots.emplace_back(x(rng), y(rng));
+      s.targets.emplace_back(x(rng), y(rng));
+    }
+  }
+  return out;
+}
+
+void BM_AssignRoles(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const auto all = scenes(n, 64);
+  HungarianSolver solver;
+  CostMatrix costs(n, n);
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const Scene& s = all[k++ % all.size()];
+    for (std::size_t r = 0; r < n; ++r) {
+      for (std::size_t c = 0; c < n; ++c)
+        costs(r, c) = (s.robots[r] - s.targets[c]).squaredNorm();
+    }
+    benchmark::DoNotOptimize(solver.solve(costs).total);
+  }
+}
+BENCHMARK(BM_AssignRoles)->Arg(10)->Arg(5)->Arg(11);
+
+}  // namespace
+
+BENCHMARK_MAIN();
