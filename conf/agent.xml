@@ -18,10 +18,10 @@
   </players>
   <!-- Which behavior tree each player class plays (docs/behavior.md); paths relative to this file. -->
   <player-classes default="field">
-    <class name="keeper" tree="behaviors/player.xml"/>
-    <class name="defender" tree="behaviors/player.xml"/>
-    <class name="midfielder" tree="behaviors/player.xml"/>
-    <class name="attacker" tree="behaviors/player.xml"/>
+    <class name="keeper" tree="behaviors/keeper.xml"/>
+    <class name="defender" tree="behaviors/defender.xml"/>
+    <class name="midfielder" tree="behaviors/midfielder.xml"/>
+    <class name="attacker" tree="behaviors/attacker.xml"/>
     <class name="field" tree="behaviors/player.xml"/>
   </player-classes>
 </agent>

@@ -1,9 +1,12 @@
 #include "roost/skills/register.hpp"
 
+#include "roost/skills/dribble.hpp"
 #include "roost/skills/head_leaves.hpp"
 #include "roost/skills/kick.hpp"
+#include "roost/skills/positioning.hpp"
 #include "roost/skills/posture_leaves.hpp"
 #include "roost/skills/predicates.hpp"
+#include "roost/skills/team_predicates.hpp"
 #include "roost/skills/walk_leaves.hpp"
 
 namespace roost::skills {
@@ -14,6 +17,9 @@ void registerSkills(behavior::Registry& registry) {
   registerKick(registry);
   registerHeadLeaves(registry);
   registerPredicates(registry);
+  registerDribble(registry);
+  registerPositioningLeaves(registry);
+  registerTeamPredicates(registry);
 }
 
 }  // namespace roost::skills

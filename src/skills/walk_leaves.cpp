@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "roost/skills/access.hpp"
+#include "roost/skills/avoidance.hpp"
 #include "roost/skills/kick.hpp"
 #include "roost/world/angles.hpp"
 
@@ -64,8 +65,19 @@ Status WalkToBase::tick(Context& c, const Goal& g) {
   const world::WorldModel& world = worldOf(c);
   const auto t = target(c, g);
   if (!t) return Status::Failure;
-  const WalkCommand command = walkToward(world.pose(), *t, maxWalkOf(c));
+  const motion::WalkRequest max = maxWalkOf(c);
+  WalkCommand command = walkToward(world.pose(), *t, max);
   if (command.arrived) return Status::Success;  // the request stays the agent's default stand
+  if (avoid) {
+    const Eigen::Vector2d way =
+        detour(world.pose().position, t->position, obstaclesOf(world), {avoidClearance, 0.15});
+    if (way != t->position) {
+      WalkTarget waypoint = *t;
+      waypoint.position = way;
+      waypoint.heading.reset();
+      command = walkToward(world.pose(), waypoint, max);
+    }
+  }
   requestWalk(c, command.walk);
   return Status::Running;
 }
@@ -158,19 +170,6 @@ Status TurnTo::tick(Context& c, const Goal& g) {
   requestWalk(c, {0.0, 0.0, std::clamp(WalkGains{}.turnGain * *b, -maxOmega, maxOmega)});
   return Status::Running;
 }
-
-namespace {
-
-template <class T>
-void walkToParams(behavior::LeafRegistration<T>& r, double tolerance = 0.1, double headingTolerance = 8) {
-  r.param("tolerance", &T::tolerance, Num().def(tolerance).range(0.005, 5).unit("m").help("arrival distance"))
-      .param("heading_tolerance", &T::headingToleranceDeg,
-             Num().def(headingTolerance).range(0.5, 180).unit("deg").help("arrival heading error"))
-      .param("half_time", &T::halfTime,
-             Num().def(10).range(0.1, 600).unit("s").help("walking time at which the capability is 0.5"));
-}
-
-}  // namespace
 
 void registerWalkLeaves(behavior::Registry& registry) {
   registry.leaf<Walk>("walk", "a fixed walk request as fractions of the gait's full speed")

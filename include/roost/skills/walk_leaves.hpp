@@ -38,6 +38,9 @@ class WalkToBase : public behavior::Leaf {
   double tolerance = 0.1;          // m
   double headingToleranceDeg = 8;  // deg
   double halfTime = 10;            // s: capability 0.5 for a target that far away in walking time
+  // Walk round the other robots on the way (avoidance.hpp's tangent detour), at this centre distance.
+  bool avoid = true;
+  double avoidClearance = 0.45;  // m
 
   behavior::Capability capability(const behavior::Context& c, const behavior::Goal& g) const override;
   behavior::Status tick(behavior::Context& c, const behavior::Goal& g) override;
@@ -108,5 +111,20 @@ class TurnTo : public behavior::Leaf {
 };
 
 void registerWalkLeaves(behavior::Registry& registry);
+
+// The parameters every WalkToBase leaf shares: tolerance, heading_tolerance, half_time, avoid,
+// avoid_clearance.
+template <class T>
+void walkToParams(behavior::LeafRegistration<T>& r, double tolerance = 0.1, double headingTolerance = 8) {
+  using behavior::Num;
+  r.param("tolerance", &T::tolerance, Num().def(tolerance).range(0.005, 5).unit("m").help("arrival distance"))
+      .param("heading_tolerance", &T::headingToleranceDeg,
+             Num().def(headingTolerance).range(0.5, 180).unit("deg").help("arrival heading error"))
+      .param("half_time", &T::halfTime,
+             Num().def(10).range(0.1, 600).unit("s").help("walking time at which the capability is 0.5"))
+      .param("avoid", &T::avoid, behavior::Bool().def(true).help("walk round other robots on the way"))
+      .param("avoid_clearance", &T::avoidClearance,
+             Num().def(0.45).range(0.1, 3).unit("m").help("centre distance that counts as a collision"));
+}
 
 }  // namespace roost::skills

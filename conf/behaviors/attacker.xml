@@ -1,0 +1,64 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- The attacker (conf/agent.xml's class attacker); docs/soccer.md explains the trees, docs/skills.md the leaves.
+     The field players' trees (defender, midfielder, attacker) differ only in the formation parameters of
+     their position leaves. Whoever of the team is closest to the ball (closest_to_ball, from the world
+     model's teammates, fed by vision and by the teammates' say messages) plays it; everybody else takes
+     the formation spot (home shifted with the ball), walking round other robots on the way. -->
+<behaviors root="attacker">
+
+  <behavior name="attacker">
+    <step>
+      <slot><loop name="body_loop"><use ref="body"/></loop></slot>
+      <slot><loop name="head_loop"><use ref="head"/></loop></slot>
+    </step>
+  </behavior>
+
+  <!-- One child per play mode class; getting up preempts everything, even a committed kick. -->
+  <priority name="body" preempt="always">
+    <leaf name="recover" type="get_up" when="fallen" commit="true"/>
+    <!-- BeforeKickOff and after a goal the agent beams to its home; GameOver: nothing more to do. -->
+    <leaf name="wait_for_kick_off" type="stand" when="before_kick_off or goal_scored or game_over"/>
+    <!-- Their kick-off: own half, outside the centre circle. Their kick-in, corner, goal kick, free kick:
+         the formation spot, but at least 2.3 m from the ball (the rule's 2 m and a margin). -->
+    <leaf name="their_kick_off_wait" type="position" when="their_kick_off" max_x="-0.4" min_x="-8"
+          ball_x="0" ball_y="0" min_ball_distance="2.3"/>
+    <leaf name="their_restart_wait" type="position" when="their_set_play" ball_x="0.7" max_x="12"
+          min_x="-8" min_ball_distance="2.3"/>
+    <!-- Our kick-off: the nearest player kicks off, everybody else stays in the own half. -->
+    <use ref="play_ball" when="our_kick_off and closest_to_ball"/>
+    <leaf name="kick_off_support" type="position" when="our_kick_off" max_x="-0.4" min_x="-8"
+          ball_x="0" ball_y="0"/>
+    <!-- PlayOn and our restarts: the nearest player plays the ball, the others support. -->
+    <use ref="play_ball" when="closest_to_ball"/>
+    <leaf name="support" type="position" ball_x="0.7" max_x="12" min_x="-8"/>
+  </priority>
+
+  <!-- Near their goal: shoot (walk to the kick spot, kick). Elsewhere: dribble towards the goal. -->
+  <priority name="play_ball">
+    <use ref="shoot" when="ball_near_their_goal"/>
+    <leaf name="dribble_ball" type="dribble" when="ball_seen_recently"/>
+    <!-- The ball not seen for 2 s: turn on the spot while the head looks around. -->
+    <leaf name="find_ball" type="walk" omega="0.8"/>
+  </priority>
+
+  <loop name="shoot">
+    <behavior name="approach_and_kick">
+      <step>
+        <slot goal="kickable">
+          <arg name="min" value="0.7"/>
+          <leaf name="approach_ball" type="go_to_ball"/>
+          <leaf name="search_ball" type="walk" omega="0.8" capability="0.05"/>
+        </slot>
+      </step>
+      <step>
+        <slot><leaf name="kick_ball" type="kick" commit="true"/></slot>
+      </step>
+    </behavior>
+  </loop>
+
+  <priority name="head">
+    <leaf name="look_at_ball" type="track_ball" when="ball_seen_recently"/>
+    <leaf name="scan" type="look_around"/>
+  </priority>
+
+</behaviors>

@@ -1,0 +1,60 @@
+#pragma once
+// dribble: walk the ball forward towards a target (default the opponent goal's centre).
+//  - in control (the ball ahead of the torso within `reach` m and the lane's half width sideways, the torso
+//    facing within `aim_tolerance` of the ball-to-target line): walk forward at `speed`, stepping sideways
+//    to keep the ball centred and turning towards the target, so the feet push the ball on;
+//  - otherwise: walk_to the spot `behind` m behind the ball on the line from the target through it, facing
+//    the target, going round the ball first when the robot is on its far side (as go_to_ball does).
+
+#include <optional>
+
+#include <Eigen/Core>
+
+#include "roost/behavior/leaf.hpp"
+#include "roost/behavior/registry.hpp"
+#include "roost/skills/walk_control.hpp"
+#include "roost/world/world_model.hpp"
+
+namespace roost::skills {
+
+struct DribbleParams {
+  double speed = 1.0;           // fraction of the full forward speed while in control
+  double reach = 0.35;          // m: the ball at most this far ahead counts as at the feet
+  double lane = 0.09;           // m: the ball at most this far sideways counts as at the feet
+  double aimToleranceDeg = 25;  // facing error to the ball-to-target line allowed in control
+  double behind = 0.2;          // m behind the ball to approach
+  double clearance = 0.35;      // m sideways round the ball when approaching from its far side
+};
+
+struct DribbleDecision {
+  bool inControl = false;
+  motion::WalkRequest walk;  // what to request now (zero: stand)
+  double seconds = 0;        // rough time until the ball is at the feet (0 in control)
+};
+
+// The decision from the pose, the ball (field and egocentric) and the target, all in the own frame.
+DribbleDecision decideDribble(const world::Pose2& pose, const Eigen::Vector2d& ballField,
+                              const Eigen::Vector2d& ballLocal, const Eigen::Vector2d& target,
+                              const motion::WalkRequest& max, const DribbleParams& p);
+
+// Capability: 1 / (1 + seconds / half_time) from the time to have the ball at the feet, 0 without a ball
+// seen within `max_age` or while fallen; confidence from the pose and ball sigmas. Running; Failure
+// without a ball; Success once the ball is within `until` m of the target (0: never).
+class Dribble : public behavior::Leaf {
+ public:
+  double x = 15, y = 0;  // target, own frame (goal args x, y override)
+  double speed = 1.0, reach = 0.35, lane = 0.09, aimToleranceDeg = 25, behind = 0.2, clearance = 0.35;
+  double maxAge = 2;
+  double halfTime = 10;
+  double until = 0;
+
+  behavior::Capability capability(const behavior::Context& c, const behavior::Goal& g) const override;
+  behavior::Status tick(behavior::Context& c, const behavior::Goal& g) override;
+
+ private:
+  std::optional<DribbleDecision> decide(const behavior::Context& c, const behavior::Goal& g) const;
+};
+
+void registerDribble(behavior::Registry& registry);
+
+}  // namespace roost::skills

@@ -1,0 +1,37 @@
+#pragma once
+// Play-mode classes and team-play questions for the player trees: whose restart it is, who of the team
+// should go for the ball, where the ball is.
+
+#include "roost/behavior/registry.hpp"
+#include "roost/world/world_model.hpp"
+
+namespace roost::skills {
+
+// The opponent's kick-off.
+bool isTheirKickOff(const world::WorldModel& world);
+// A restart other than the kick-off taken by us (kick-in, corner, goal kick, free kick, direct free kick,
+// pass mode, or an offside of theirs) or by them.
+bool isOurSetPlay(const world::WorldModel& world);
+bool isTheirSetPlay(const world::WorldModel& world);
+// Goal_Left or Goal_Right (the pause after a goal, while beaming is allowed).
+bool isGoalScored(const world::WorldModel& world);
+bool isGameOver(const world::WorldModel& world);
+
+// The time-like cost of a player at `position` going for `ball` to play it towards the opponent goal:
+// the distance, plus `wrongSidePenalty` when the player stands between the ball and the goal (it must
+// walk round the ball first).
+double chaseCost(const Eigen::Vector2d& position, const Eigen::Vector2d& ball, double wrongSidePenalty = 1.0);
+// True when no teammate the world model knows of (news within 2 s, upright; the keeper #1 left out unless
+// `withKeeper`) has a chaseCost more than `margin` below this agent's own. False when the ball is unknown.
+bool isClosestToBall(const world::WorldModel& world, double margin, bool withKeeper = false);
+// The ball estimate lies in the own penalty area grown by `margin` m.
+bool isBallInOwnPenaltyArea(const world::WorldModel& world, double margin);
+// The ball estimate is within `distance` m of the opponent goal's centre.
+bool isBallNearTheirGoal(const world::WorldModel& world, double distance);
+
+// their_kick_off, our_set_play, their_set_play, goal_scored, game_over, closest_to_ball (goal args margin,
+// default 0.3 m, and with_keeper, default 0), ball_in_own_penalty_area (goal arg margin, default 0.3 m),
+// ball_near_their_goal (goal arg distance, default 5 m), ball_in_own_half.
+void registerTeamPredicates(behavior::Registry& registry);
+
+}  // namespace roost::skills
