@@ -2,14 +2,15 @@
 <!--
   omni: the hand-set omnidirectional sinusoidal gait (schema in docs/motion.md). Angles in degrees.
   x = 2*pi*frequency*t. The left foot is in the air for sin(x) > 0, the right one for sin(x) < 0.
-  Set from the Nao's geometry (thigh 0.12 m, shank 0.10 m), then the request amplitudes were raised and
-  <speed> calibrated in a few 10 s trials in roost-server's in-process simulation (docs/motion.md): forward
-  0.31-0.34 m/s at vx 0.3, sideways 0.12 m/s at vy 0.12, turning 14 deg/s at omega 0.24, no fall, no
-  self-collision. Not systematically tuned (no optimiser run, few seeds); turning is weak.
+  Set from the Nao's geometry (thigh 0.12 m, shank 0.10 m), then tuned by hand in 10 s trials in
+  roost-server's in-process simulation (test/bench/bench_motion_trials.cpp, BM_Walk; figures in
+  docs/motion.md): frequency, the sideways swing, the turning swing and its phase, and the extra lift, stance
+  width and arm abduction while turning or stepping sideways; <speed> is calibrated to what the robot then
+  achieves at full amplitude.
 -->
-<gait name="omni" frequency="2.0" ramp="0.5" rest="walk_ready">
+<gait name="omni" frequency="2.3" ramp="0.5" rest="walk_ready">
   <!-- The request that gives full amplitude (m/s, m/s, rad/s), and how fast the request may change. -->
-  <speed vx="0.3" vy="0.12" omega="0.24"/>
+  <speed vx="0.3" vy="0.16" omega="0.9"/>
   <rate vx="0.6" vy="0.4" omega="2.0"/>
   <!-- Gyro/accelerometer feedback on the ankles and hips (balance.hpp); switch with enabled. -->
   <balance enabled="true" ankle_pitch_gyro="0.05" ankle_roll_gyro="0.05" hip_pitch_acc="0.5"
@@ -45,28 +46,46 @@
   </pattern>
 
   <!-- Sideways (vy > 0 is to the left): the hips roll the airborne leg outwards on the side of travel,
-       -cos(x) on both hips, +-10 degrees; the ankles keep the soles flat. -->
+       -cos(x) on both hips, +-12 degrees; the ankles keep the soles flat. While stepping sideways the arms
+       abduct 10 degrees more (the lower arms otherwise touch the swinging thighs). -->
   <pattern input="vy" scale="signed">
-    <joint name="llj2"><term amp="10" phase="-90"/></joint>
-    <joint name="rlj2"><term amp="10" phase="90"/></joint>
-    <joint name="llj6"><term amp="-10" phase="-90"/></joint>
-    <joint name="rlj6"><term amp="-10" phase="90"/></joint>
+    <joint name="llj2"><term amp="12" phase="-90"/></joint>
+    <joint name="rlj2"><term amp="12" phase="90"/></joint>
+    <joint name="llj6"><term amp="-12" phase="-90"/></joint>
+    <joint name="rlj6"><term amp="-12" phase="90"/></joint>
+  </pattern>
+  <pattern input="vy" scale="abs">
+    <joint name="laj2"><term offset="10"/></joint>
+    <joint name="raj2"><term offset="-10"/></joint>
   </pattern>
 
   <!-- Turning (omega > 0 turns left). The hip yaw-pitch joints only open the feet outwards (lj1 <= 0), so
-       both legs follow -T (1 - sign(omega) cos x) / 2 with T = 35 (more makes the feet collide): a constant part that grows with |omega|
-       and a cos(x) part that grows with omega. The hip pitch takes back the pitch that lj1 adds
-       (0.707 * lj1). -->
+       both legs follow -T (1 - sign(omega) cos(x + 40)) / 2 with T = 50: a constant part that grows with
+       |omega| and a cos part that grows with omega; the stance foot opening while the other is in the air is
+       what turns the torso; the 40 degree phase shift (found by trial) turned fastest. The hip
+       pitch takes back the pitch that lj1 adds (0.707 * lj1). While turning the legs lift twice as high
+       (the base lift once more), the stance is 5 degrees wider per leg and the arms abduct 15 degrees more,
+       so the opened feet clear each other and the arms clear the thighs. -->
   <pattern input="omega" scale="abs">
-    <joint name="llj1"><term offset="-17.5"/></joint>
-    <joint name="rlj1"><term offset="-17.5"/></joint>
-    <joint name="llj3"><term offset="-12.374"/></joint>
-    <joint name="rlj3"><term offset="-12.374"/></joint>
+    <joint name="llj1"><term offset="-25"/></joint>
+    <joint name="rlj1"><term offset="-25"/></joint>
+    <joint name="llj3"><term amp="12" offset="-10.037"/><term amp="5.093" harmonic="2" phase="-90"/></joint>
+    <joint name="rlj3"><term amp="12" phase="180" offset="-10.037"/><term amp="5.093" harmonic="2" phase="-90"/></joint>
+    <joint name="llj4"><term amp="-24" offset="-15.28"/><term amp="-10.186" harmonic="2" phase="-90"/></joint>
+    <joint name="rlj4"><term amp="-24" phase="180" offset="-15.28"/><term amp="-10.186" harmonic="2" phase="-90"/></joint>
+    <joint name="llj5"><term amp="12" offset="7.64"/><term amp="5.093" harmonic="2" phase="-90"/></joint>
+    <joint name="rlj5"><term amp="12" phase="180" offset="7.64"/><term amp="5.093" harmonic="2" phase="-90"/></joint>
+    <joint name="laj2"><term offset="15"/></joint>
+    <joint name="raj2"><term offset="-15"/></joint>
+    <joint name="llj2"><term offset="5"/></joint>
+    <joint name="rlj2"><term offset="-5"/></joint>
+    <joint name="llj6"><term offset="-5"/></joint>
+    <joint name="rlj6"><term offset="5"/></joint>
   </pattern>
   <pattern input="omega" scale="signed">
-    <joint name="llj1"><term amp="17.5" phase="90"/></joint>
-    <joint name="rlj1"><term amp="17.5" phase="90"/></joint>
-    <joint name="llj3"><term amp="12.374" phase="90"/></joint>
-    <joint name="rlj3"><term amp="12.374" phase="90"/></joint>
+    <joint name="llj1"><term amp="25" phase="130"/></joint>
+    <joint name="rlj1"><term amp="25" phase="130"/></joint>
+    <joint name="llj3"><term amp="17.677" phase="130"/></joint>
+    <joint name="rlj3"><term amp="17.677" phase="130"/></joint>
   </pattern>
 </gait>

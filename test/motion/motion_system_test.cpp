@@ -68,9 +68,9 @@ TEST(MotionSystem, HoldsThePostureAndRespectsSpeedLimits) {
   EXPECT_TRUE(m.output().error.empty());
 }
 
-// At full forward amplitude the omni pattern itself moves a hip up to ~9 deg per cycle; hand-overs must
-// add no jump beyond that.
-constexpr double kMaxStep = degToRad(11);
+// At 2.3 Hz the omni pattern itself moves a hip up to ~11 deg per cycle (the forward swing plus the lift);
+// hand-overs must add no jump beyond that.
+constexpr double kMaxStep = degToRad(12.5);
 
 TEST(MotionSystem, WalkOwnsTheLegsHeadControllerTheHeadAndHandOversAreSmooth) {
   auto m = makeSystem();
