@@ -29,14 +29,23 @@ TEST_F(RefereeTest, BeforeKickOffWaitsAndTimeStandsStill) {
   EXPECT_TRUE(ref.takeEvents().empty());
 }
 
-TEST_F(RefereeTest, KickOffTurnsIntoPlayOnWhenTheBallMoves) {
+TEST_F(RefereeTest, KickOffWaitsForARobotToTouchTheBall) {
   ref.kickOff(Side::kLeft);
   EXPECT_EQ(mode(), PlayMode::kKickOffLeft);
   EXPECT_TRUE(sim.ballPosition().isApprox(Eigen::Vector3d(0, 0, 0.042)));
   run(10);
   EXPECT_EQ(mode(), PlayMode::kKickOffLeft);
+  // Rolling without a touch does not start play (rcssserver3d waits for a colliding agent).
   sim.setBall({0, 0, 0.042}, {1, 0, 0});
   run(10);
+  EXPECT_EQ(mode(), PlayMode::kKickOffLeft);
+  const AgentId a = sim.addAgent(0);
+  sim.setTeam(a, 9, Side::kLeft, "A");
+  sim.place(a, {-0.3, 0, 0.385}, 0);
+  run(5);
+  const Eigen::Vector3d foot = sim.partPose(a, robot::BodyPartId::kRFoot).translation();
+  sim.setBall({foot.x() + 0.08 + 0.03, foot.y(), 0.042});
+  run(2);
   EXPECT_EQ(mode(), PlayMode::kPlayOn);
   const auto events = ref.takeEvents();
   ASSERT_EQ(events.size(), 2u);
@@ -53,7 +62,7 @@ TEST_F(RefereeTest, RestartIsDroppedAfterFifteenSeconds) {
 }
 
 TEST_F(RefereeTest, GoalScoresPausesAndTheOtherTeamKicksOff) {
-  ref.kickOff(Side::kLeft);
+  ref.setPlayMode(PlayMode::kPlayOn);
   sim.setBall({14, 0.3, 0.2}, {5, 0, 0});
   run(40);
   EXPECT_EQ(mode(), PlayMode::kGoalLeft);
@@ -75,7 +84,8 @@ TEST_F(RefereeTest, BallOverTheGoalLineBesideTheGoalIsAGoalKick) {
   run(30);
   // Nobody touched it: the defenders (right) get the goal kick.
   EXPECT_EQ(mode(), PlayMode::kGoalKickRight);
-  EXPECT_NEAR(sim.ballPosition().x(), 15 - 1.8, 1e-9);
+  EXPECT_NEAR(sim.ballPosition().x(), 15 - 1.0, 1e-9);  // GoalKickDist
+  EXPECT_NEAR(sim.ballPosition().y(), 0, 1e-9);
 }
 
 TEST_F(RefereeTest, BallOverTheTouchLineIsAKickIn) {
@@ -83,7 +93,7 @@ TEST_F(RefereeTest, BallOverTheTouchLineIsAKickIn) {
   sim.setBall({3, 9.8, 0.042}, {0, 2, 0});
   run(30);
   EXPECT_EQ(mode(), PlayMode::kKickInLeft);
-  EXPECT_NEAR(sim.ballPosition().y(), 10, 1e-9);
+  EXPECT_NEAR(sim.ballPosition().y(), 10 - 0.042, 1e-9);  // on the line, inside the field
   EXPECT_NEAR(sim.ballPosition().x(), 3, 0.1);
 }
 
@@ -108,46 +118,85 @@ TEST_F(RefereeTest, TouchByARobotDecidesTheRestart) {
 }
 
 TEST_F(RefereeTest, PlayersLyingOnTheGroundAreRepositionedBesideTheField) {
-  Referee quick(sim, RefereeConfig{.groundMaxTime = 1.0, .goalieGroundMaxTime = 2.0});
+  RefereeConfig config;
+  config.fouls.notStandingMaxTime = 1.0;
+  config.fouls.goalieNotStandingMaxTime = 2.0;
+  Referee quick(sim, config);
   const AgentId player = sim.addAgent(0), goalie = sim.addAgent(0);
   sim.setTeam(player, 5, Side::kLeft, "A");
   sim.setTeam(goalie, 1, Side::kLeft, "A");
   quick.setPlayMode(PlayMode::kPlayOn);
-  // Hold both torsos at z 0.06 (sunk into the ground; on the ground either way) until the referee acts.
+  // Hold both torsos low (placed at z 0.06, the contacts push them up to about 0.19: not standing, as
+  // rcssserver3d judges it by the torso height) until the referee acts.
   int repositionedPlayerAt = -1, repositionedGoalieAt = -1;
+  std::string text;
+  Eigen::Vector3d playerMovedTo, goalieMovedTo;
   for (int c = 0; c < 150; ++c) {
     sim.step();
     quick.update();
     for (const auto& e : quick.takeEvents()) {
-      if (e.repositioned == player) repositionedPlayerAt = c;
-      if (e.repositioned == goalie) repositionedGoalieAt = c;
+      if (e.repositioned == player) {
+        repositionedPlayerAt = c;
+        text = e.describe();
+        playerMovedTo = sim.truth(player).torsoPosition;
+      }
+      if (e.repositioned == goalie) {
+        repositionedGoalieAt = c;
+        goalieMovedTo = sim.truth(goalie).torsoPosition;
+      }
     }
     if (repositionedPlayerAt < 0) sim.place(player, {-5, 2, 0.06}, 0);
     if (repositionedGoalieAt < 0) sim.place(goalie, {-12, 2, 0.06}, 0);
   }
   EXPECT_NEAR(repositionedPlayerAt, 50, 1);
   EXPECT_NEAR(repositionedGoalieAt, 100, 1);
-  EXPECT_LT(sim.truth(player).torsoPosition.y(), -10);
-  EXPECT_NEAR(sim.truth(player).torsoPosition.x(), -5, 0.1);
+  EXPECT_EQ(text, "foul left 5 incapable (repositioned)");
+  // rcssserver3d's RepositionOutsidePos: x = -0.6 (7 - unum) for the left team, beside the touch line away
+  // from the ball (the ball is at y = 0: the -y side).
+  EXPECT_NEAR(playerMovedTo.x(), -1.2, 1e-6);
+  EXPECT_NEAR(playerMovedTo.y(), -10.5, 1e-6);
+  EXPECT_NEAR(goalieMovedTo.x(), -3.6, 1e-6);
 }
 
 TEST_F(RefereeTest, HalvesAndGameOver) {
-  Referee shortGame(sim, RefereeConfig{.halfTime = 1.0});
-  shortGame.kickOff(Side::kLeft);
+  RefereeConfig config;
+  config.halfTime = 1.0;
+  Referee shortGame(sim, config);
+  shortGame.kickOff(Side::kUnknown);
+  EXPECT_EQ(mode(), PlayMode::kKickOffLeft);
   for (int i = 0; i < 51; ++i) {
     sim.step();
     shortGame.update();
   }
+  // Half time: BeforeKickOff, the clock stopped at the end of the first half, until the next kick-off.
   EXPECT_EQ(sim.game().half, 2);
+  EXPECT_EQ(mode(), PlayMode::kBeforeKickOff);
+  EXPECT_DOUBLE_EQ(sim.game().gameTime, 1.0);
+  EXPECT_TRUE(sim.game().beamAllowed());
+  for (int i = 0; i < 20; ++i) {
+    sim.step();
+    shortGame.update();
+  }
+  EXPECT_DOUBLE_EQ(sim.game().gameTime, 1.0);
+  // The team that did not kick off the first half kicks off the second.
+  shortGame.kickOff(Side::kUnknown);
   EXPECT_EQ(mode(), PlayMode::kKickOffRight);
   for (int i = 0; i < 60; ++i) {
     sim.step();
     shortGame.update();
   }
   EXPECT_EQ(mode(), PlayMode::kGameOver);
+  EXPECT_NEAR(sim.game().gameTime, 2.0, 1e-9);
   const double t = sim.game().gameTime;
-  run(10);
+  for (int i = 0; i < 10; ++i) {
+    sim.step();
+    shortGame.update();
+  }
   EXPECT_EQ(sim.game().gameTime, t);
+  int gameOvers = 0;
+  for (const auto& e : shortGame.takeEvents())
+    gameOvers += e.modeChange && e.playMode == PlayMode::kGameOver;
+  EXPECT_EQ(gameOvers, 1);
 }
 
 }  // namespace

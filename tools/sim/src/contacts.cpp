@@ -1,5 +1,6 @@
 #include "contacts.hpp"
 
+#include <algorithm>
 #include <array>
 
 #include "nao_body.hpp"
@@ -65,6 +66,8 @@ ContactStep::~ContactStep() {
 }
 
 void ContactStep::collide() {
+  ballToucher_ = nullptr;
+  robotTouches_.clear();
   dSpaceCollide(space_, this, &ContactStep::nearCallback);
 }
 
@@ -91,6 +94,15 @@ void ContactStep::touch(dGeomID a, dGeomID b) {
 
   if (tagA->kind == GeomKind::kBall && tagB->kind == GeomKind::kRobot) ballToucher_ = tagB->robot;
   if (tagB->kind == GeomKind::kBall && tagA->kind == GeomKind::kRobot) ballToucher_ = tagA->robot;
+  if (tagA->kind == GeomKind::kRobot && tagB->kind == GeomKind::kRobot && tagA->robot != tagB->robot) {
+    const auto same = [&](const RobotTouch& t) {
+      return (t.a == tagA->robot && t.b == tagB->robot) || (t.a == tagB->robot && t.b == tagA->robot);
+    };
+    if (std::none_of(robotTouches_.begin(), robotTouches_.end(), same)) {
+      robotTouches_.push_back(
+          {tagA->robot, tagB->robot, {geoms[0].pos[0], geoms[0].pos[1], geoms[0].pos[2]}});
+    }
+  }
 
   const dSurfaceParameters surface = mixSurfaces(surfaceOf(tagA->kind), surfaceOf(tagB->kind));
   const auto footIndex = [](const GeomTag* t) {

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <deque>
+#include <vector>
 
 #include <ode/ode.h>
 
@@ -36,6 +37,14 @@ class ContactStep {
   void collide();
   // The robot whose part touched the ball in this step's contacts (the last one found), if any.
   NaoBody* ballToucher() const { return ballToucher_; }
+  // Pairs of different robots whose parts touch in this step's contacts, each pair once, with the first
+  // contact point found (the referee's touch groups and charging).
+  struct RobotTouch {
+    NaoBody* a = nullptr;
+    NaoBody* b = nullptr;
+    std::array<double, 3> point{};
+  };
+  const std::vector<RobotTouch>& robotTouches() const { return robotTouches_; }
 
   // After dWorldStep: adds the forces on the feet to their robots' FootLoad, then removes the joints.
   void finish();
@@ -61,6 +70,7 @@ class ContactStep {
   dJointGroupID group_;
   std::deque<FootContact> feet_;
   NaoBody* ballToucher_ = nullptr;  // stable addresses: ODE writes into the feedback during the step
+  std::vector<RobotTouch> robotTouches_;
 };
 
 }  // namespace roost::sim

@@ -40,6 +40,10 @@ void Simulation::removeAgent(AgentId id) {
   const auto it = std::find_if(list.begin(), list.end(), [id](const auto& a) { return a->id == id; });
   if (it == list.end()) throw std::out_of_range("simulation: no agent with id " + std::to_string(id));
   list.erase(it);
+  auto& contacts = impl_->robotContacts;
+  contacts.erase(std::remove_if(contacts.begin(), contacts.end(),
+                                [id](const RobotContact& c) { return c.a == id || c.b == id; }),
+                 contacts.end());
 }
 
 bool Simulation::hasAgent(AgentId id) const {
@@ -93,6 +97,17 @@ void Simulation::place(AgentId id, const Eigen::Vector3d& torsoPosition, double 
   a.previousTorsoVelocity.setZero();
 }
 
+void Simulation::move(AgentId id, const Eigen::Vector3d& torsoPosition) {
+  AgentState& a = impl_->agent(id);
+  if (!torsoPosition.allFinite()) {
+    throw std::invalid_argument("simulation: move of agent " + std::to_string(id) + " to a non-finite place");
+  }
+  Eigen::Isometry3d pose = a.body->pose(BodyPartId::kTorso);
+  pose.translation() = torsoPosition;
+  a.body->placeTorso(pose);
+  a.previousTorsoVelocity.setZero();
+}
+
 void Simulation::setPosture(AgentId id, const robot::JointArray& angles) {
   for (std::size_t i = 0; i < angles.size(); ++i) {
     if (!std::isfinite(angles[i])) {
@@ -136,7 +151,11 @@ void Simulation::step() {
   s.heard.swap(s.said);
   s.said.clear();
   for (auto& a : s.agents) {
-    a->body->applyMotors(a->targetVelocity);
+    robot::JointArray velocity = a->targetVelocity;
+    for (std::size_t j = 0; j < velocity.size(); ++j) {
+      if (a->frozenUntil[j] > s.cycle) velocity[j] = 0;
+    }
+    a->body->applyMotors(velocity);
     a->body->applyDrag();
     a->previousTorsoVelocity = a->body->linearVelocity(BodyPartId::kTorso);
     a->body->footLoads() = {};
@@ -156,6 +175,16 @@ void Simulation::step() {
     for (const auto& a : s.agents) {
       if (a->body.get() == toucher) s.lastTouch = BallTouch{a->id, a->side, s.cycle};
     }
+  }
+  s.robotContacts.clear();
+  for (const auto& t : s.contacts->robotTouches()) {
+    RobotContact c;
+    c.point = Eigen::Vector3d(t.point[0], t.point[1], t.point[2]);
+    for (const auto& a : s.agents) {
+      if (a->body.get() == t.a) c.a = a->id;
+      if (a->body.get() == t.b) c.b = a->id;
+    }
+    s.robotContacts.push_back(c);
   }
 
   const Eigen::Vector3d gravity(0, 0, physics::kGravity);
@@ -239,6 +268,21 @@ void Simulation::setBall(const Eigen::Vector3d& position, const Eigen::Vector3d&
 
 std::optional<Simulation::BallTouch> Simulation::lastBallTouch() const {
   return impl_->lastTouch;
+}
+
+std::vector<Simulation::RobotContact> Simulation::robotContacts() const {
+  return impl_->robotContacts;
+}
+
+void Simulation::freezeJoints(AgentId id, const std::vector<JointId>& joints, double seconds) {
+  AgentState& a = impl_->agent(id);
+  const auto until = impl_->cycle + static_cast<std::uint64_t>(std::max(0.0, seconds) / physics::kStep + 0.5);
+  for (const JointId j : joints)
+    a.frozenUntil[robot::index(j)] = std::max(a.frozenUntil[robot::index(j)], until);
+}
+
+bool Simulation::jointFrozen(AgentId id, JointId joint) const {
+  return impl_->agent(id).frozenUntil[robot::index(joint)] > impl_->cycle;
 }
 
 GameStatus& Simulation::game() {

@@ -2,6 +2,7 @@
 // The state behind Simulation, shared by its source files (simulation.cpp: agents, actions, stepping;
 // simulation_world.cpp: the ODE world; simulation_perception.cpp: the perceptors).
 
+#include <array>
 #include <memory>
 #include <optional>
 #include <string>
@@ -42,6 +43,7 @@ struct AgentState {
   int robotType;
   std::unique_ptr<NaoBody> body;
   robot::JointArray targetVelocity{};
+  std::array<std::uint64_t, robot::kMaxJointCount> frozenUntil{};  // cycle; the referee's penalty
   int unum = 0;
   protocol::Side side = protocol::Side::kUnknown;
   std::string team;
@@ -86,8 +88,9 @@ struct Simulation::Impl {
   std::uint64_t cycle = 0;
   GameStatus game;
   std::optional<BallTouch> lastTouch;
-  std::vector<Utterance> said;   // this cycle, heard after the next step
-  std::vector<Utterance> heard;  // said in the cycle before the last step
+  std::vector<RobotContact> robotContacts;  // of the last step
+  std::vector<Utterance> said;              // this cycle, heard after the next step
+  std::vector<Utterance> heard;             // said in the cycle before the last step
 };
 
 }  // namespace roost::sim

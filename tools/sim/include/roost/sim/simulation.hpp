@@ -71,6 +71,10 @@ class Simulation {
   // finite.
   void place(AgentId id, const Eigen::Vector3d& torsoPosition, double yawDeg);
 
+  // The referee moving a player: the whole robot shifted so the torso centre is at torsoPosition, its
+  // orientation and joint angles kept, all velocities reset. std::invalid_argument when not finite.
+  void move(AgentId id, const Eigen::Vector3d& torsoPosition);
+
   // Teleport the limbs to the given joint angles (radians, clamped to the limits) around the current
   // torso pose, with zero velocities. For tests and the trainer; agents cannot do this.
   // std::invalid_argument (naming the joint) for an angle that is not finite.
@@ -119,6 +123,19 @@ class Simulation {
     std::uint64_t cycle = 0;
   };
   std::optional<BallTouch> lastBallTouch() const;
+
+  // Pairs of different robots whose parts touched in the last step, each pair once, with a contact point
+  // (field coordinates).
+  struct RobotContact {
+    AgentId a = 0, b = 0;
+    Eigen::Vector3d point = Eigen::Vector3d::Zero();
+  };
+  std::vector<RobotContact> robotContacts() const;
+
+  // The referee's self-collision penalty: these joints hold still (target velocity 0, whatever the agent
+  // asks) for the next `seconds`.
+  void freezeJoints(AgentId id, const std::vector<robot::JointId>& joints, double seconds);
+  bool jointFrozen(AgentId id, robot::JointId joint) const;
 
   // --- game state -------------------------------------------------------------------------------------
   GameStatus& game();
