@@ -65,5 +65,45 @@ TEST(TrainerCommand, AMalformedSExpressionIsOneErrorWithItsOffset) {
   EXPECT_THAT(m.errors[0], HasSubstr("byte "));
 }
 
+TEST(TrainerCommand, SelectKillReposTimeAndScore) {
+  const auto m = parseTrainerMessage(
+      "(select)(select (unum 3) (team Right))(kill)(kill (unum 9)(team Left))(repos)(repos (team Left)(unum "
+      "2))"
+      "(time 123.5)(time (now 7))(score (left 2) (right 1))(score 4 0)(score (right 3))");
+  ASSERT_TRUE(m.errors.empty()) << m.errors.front();
+  ASSERT_EQ(m.commands.size(), 11u);
+  EXPECT_FALSE(std::get<SelectCommand>(m.commands[0]).agent.named());
+  const auto& select = std::get<SelectCommand>(m.commands[1]).agent;
+  EXPECT_EQ(select.unum, 3);
+  EXPECT_EQ(select.side, protocol::Side::kRight);
+  EXPECT_FALSE(std::get<KillCommand>(m.commands[2]).agent.named());
+  EXPECT_EQ(std::get<KillCommand>(m.commands[3]).agent.unum, 9);
+  EXPECT_FALSE(std::get<ReposCommand>(m.commands[4]).agent.named());
+  EXPECT_EQ(std::get<ReposCommand>(m.commands[5]).agent.side, protocol::Side::kLeft);
+  EXPECT_EQ(std::get<TimeCommand>(m.commands[6]).gameTime, 123.5);
+  EXPECT_EQ(std::get<TimeCommand>(m.commands[7]).gameTime, 7);
+  const auto& score = std::get<ScoreCommand>(m.commands[8]);
+  EXPECT_EQ(score.left, 2);
+  EXPECT_EQ(score.right, 1);
+  EXPECT_EQ(std::get<ScoreCommand>(m.commands[9]).left, 4);
+  const auto& right = std::get<ScoreCommand>(m.commands[10]);
+  EXPECT_FALSE(right.left);
+  EXPECT_EQ(right.right, 3);
+}
+
+TEST(TrainerCommand, BadSelectTimeAndScoreAreReported) {
+  const auto m = parseTrainerMessage(
+      "(select (unum 3))(kill (unum 0)(team Left))(repos (foo 1))(time -1)(time nan)(time (then 3))"
+      "(score (left -1))(score)(score 1 x)");
+  EXPECT_TRUE(m.commands.empty());
+  ASSERT_EQ(m.errors.size(), 9u);
+  EXPECT_THAT(m.errors[0], HasSubstr("byte 0"));
+  EXPECT_THAT(m.errors[0], HasSubstr("both (unum N) and (team Left|Right), or neither"));
+  EXPECT_THAT(m.errors[1], HasSubstr("uniform number"));
+  EXPECT_THAT(m.errors[3], HasSubstr("cannot be negative"));
+  EXPECT_THAT(m.errors[4], HasSubstr("not a finite number"));
+  EXPECT_THAT(m.errors[6], HasSubstr("not a score"));
+}
+
 }  // namespace
 }  // namespace roost::server

@@ -43,9 +43,20 @@ int main(int argc, char** argv) {
   app.add_option("--log", options.logFile, "write a JSON Lines game log (docs/game-log.md)");
   app.add_flag("--log-joints", options.logJoints, "include every agent's joint angles in the game log");
   double kickOffAfter = 0;
-  auto* kickOffOption = app.add_option("--kickoff-after", kickOffAfter,
-                                       "kick off by itself after this many simulated seconds before kick-off")
-                            ->check(CLI::NonNegativeNumber);
+  auto* kickOffOption =
+      app.add_option("--kickoff-after", kickOffAfter,
+                     "kick off by itself after this many simulated seconds in BeforeKickOff (each half)")
+          ->check(CLI::NonNegativeNumber);
+  double quitAfterGameOver = 0;
+  auto* quitOption = app.add_option("--quit-after-game-over", quitAfterGameOver,
+                                    "exit 0 this many simulated seconds after GameOver (rcssserver3d's "
+                                    "AutomaticQuit waits 10)")
+                         ->check(CLI::NonNegativeNumber);
+  double syncWaitSeconds = 60;
+  app.add_option("--sync-wait", syncWaitSeconds,
+                 "sync mode: wait this long (s) for the first robot before stepping in real time")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   app.add_flag("--summary", options.printSummary,
                "print a summary of the match on standard output at the end");
   app.add_option("--threads", options.threads,
@@ -65,6 +76,8 @@ int main(int argc, char** argv) {
     options.monitorPort = static_cast<std::uint16_t>(monitorPort);
   if (stopOption->count() > 0) options.stopAfter = stopAfter;
   if (kickOffOption->count() > 0) options.kickOffAfter = kickOffAfter;
+  if (quitOption->count() > 0) options.quitAfterGameOver = quitAfterGameOver;
+  options.syncWait = std::chrono::milliseconds(static_cast<long>(syncWaitSeconds * 1000));
 
   std::signal(SIGPIPE, SIG_IGN);
   try {

@@ -192,8 +192,15 @@ void SoccerServer::handleFrame(Session& s, const std::string& payload) {
       const auto& b = *action_.beam;
       if (!std::isfinite(b.x) || !std::isfinite(b.y) || !std::isfinite(b.rotDeg)) {
         log_->warn("{}: beam with a non-finite value ignored", describe(s));
-      } else if (!sim_.beam(*s.agent, b.x, b.y, b.rotDeg)) {
-        log_->debug("{}: beam not allowed in {}", describe(s), protocol::playModeName(sim_.game().playMode));
+      } else if (!sim_.beam(*s.agent, b.x, b.y, b.rotDeg) &&
+                 s.beamRefusedInMode != referee_.modeStartCycle()) {
+        // Ignored, as rcssserver3d does; logged once per play mode and agent (league agents beam every
+        // cycle).
+        s.beamRefusedInMode = referee_.modeStartCycle();
+        const std::string text = fmt::format("beam refused {} {} in {}", protocol::sideName(s.side), s.unum,
+                                             protocol::playModeName(sim_.game().playMode));
+        log_->info("{}: {}", describe(s), text);
+        beamEvents_.push_back(text);
       }
     }
   }
@@ -262,15 +269,15 @@ void SoccerServer::stepAndSend() {
   sim_.step();
   referee_.update();
   if (options_.kickOffAfter && sim_.game().playMode == protocol::PlayMode::kBeforeKickOff &&
-      sim_.time() - sim_.config().startTime >= *options_.kickOffAfter - 1e-9) {
+      referee_.modeTime() >= *options_.kickOffAfter - 1e-9) {
     referee_.kickOff(protocol::Side::kUnknown);
   }
+  if (options_.quitAfterGameOver && sim_.game().playMode == protocol::PlayMode::kGameOver &&
+      referee_.modeTime() >= *options_.quitAfterGameOver - 1e-9) {
+    gameOverQuit_ = true;
+  }
   for (const auto& e : referee_.takeEvents()) {
-    std::string text = "mode " + std::string(protocol::playModeName(e.playMode));
-    if (e.goal)
-      text = "goal " + std::string(protocol::sideName(e.scoringSide)) + " at " +
-             fmt::format("{:.2f}", e.gameTime);
-    if (e.repositioned) text = "repositioned agent " + std::to_string(*e.repositioned) + " (unable to play)";
+    std::string text = e.describe();
     log_->info("{}", text);
     pendingEvents_.push_back(std::move(text));
   }
@@ -330,25 +337,42 @@ void SoccerServer::recordCycle() {
   });
   cycle.events = std::move(pendingEvents_);
   pendingEvents_.clear();
+  // Agents' frames of one cycle arrive in any order: their events in a fixed one.
+  std::sort(beamEvents_.begin(), beamEvents_.end());
+  cycle.events.insert(cycle.events.end(), beamEvents_.begin(), beamEvents_.end());
+  beamEvents_.clear();
   summary_.recordCycle(cycle);
   if (gameLog_.isOpen()) gameLog_.write(cycle);
 }
 
 bool SoccerServer::stopTimeReached() const {
-  return options_.stopAfter && sim_.time() - sim_.config().startTime >= *options_.stopAfter - 1e-9;
+  return gameOverQuit_ ||
+         (options_.stopAfter && sim_.time() - sim_.config().startTime >= *options_.stopAfter - 1e-9);
+}
+
+bool SoccerServer::anyRobot() const {
+  return std::any_of(sessions_.begin(), sessions_.end(),
+                     [](const auto& s) { return s.second.agent.has_value(); });
 }
 
 int SoccerServer::run() {
   log_->info("listening for agents on port {} ({} mode)", port(), options_.sync ? "sync" : "real-time");
-  auto nextCycle = Clock::now() + kCycle;
+  const auto started = Clock::now();
+  auto nextCycle = started + kCycle;
+  bool hadRobot = false;
   while (!stopRequested_.load() && !stopTimeReached()) {
-    if (options_.sync) {
+    hadRobot = hadRobot || anyRobot();
+    // Sync mode without robots: wait for the first one (up to --sync-wait), else step in real time.
+    const bool lockstep =
+        options_.sync && (anyRobot() || (!hadRobot && Clock::now() - started < options_.syncWait));
+    if (lockstep) {
       handleNetwork(everyAgentSynced() ? std::chrono::milliseconds(0) : std::chrono::milliseconds(20));
       if (everyAgentSynced()) {
         stepAndSend();
       } else {
         dropSilentAgents();
       }
+      nextCycle = Clock::now() + kCycle;
     } else {
       const auto now = Clock::now();
       if (now >= nextCycle) {
@@ -363,7 +387,9 @@ int SoccerServer::run() {
     }
   }
   log_->info("stopping at simulation time {:.2f} ({})", sim_.time() - sim_.config().startTime,
-             stopRequested_.load() ? "signal" : "--stop-after reached");
+             stopRequested_.load() ? "signal"
+             : gameOverQuit_       ? "--quit-after-game-over reached"
+                                   : "--stop-after reached");
   gameLog_.flush();
   gameLog_.close();
   if (options_.printSummary) {

@@ -31,6 +31,39 @@ SoccerServer::Session* SoccerServer::findPlayer(protocol::Side side, int unum) {
   return nullptr;
 }
 
+SoccerServer::Session* SoccerServer::trainerTarget(net::ConnectionId monitor, const AgentRef& ref,
+                                                   const char* command) {
+  Session* s = nullptr;
+  if (ref.named()) {
+    s = findPlayer(ref.side, ref.unum);
+    if (!s)
+      log_->warn("monitor {}: ({} ...): no {} player #{}", monitor, command, protocol::sideName(ref.side),
+                 ref.unum);
+  } else if (selected_) {
+    auto it = sessions_.find(*selected_);
+    if (it != sessions_.end() && it->second.stage == Stage::kPlaying) s = &it->second;
+  }
+  if (!s && !ref.named()) log_->warn("monitor {}: ({}): no agent is selected", monitor, command);
+  return s;
+}
+
+void SoccerServer::selectNext() {
+  // Players in side, then uniform number order; after the last one the first again.
+  std::vector<std::pair<std::pair<protocol::Side, int>, net::ConnectionId>> order;
+  for (const auto& [id, s] : sessions_) {
+    if (s.stage == Stage::kPlaying) order.push_back({{s.side, s.unum}, id});
+  }
+  std::sort(order.begin(), order.end());
+  if (order.empty()) {
+    selected_.reset();
+    return;
+  }
+  auto it = std::find_if(order.begin(), order.end(),
+                         [&](const auto& o) { return selected_ && o.second == *selected_; });
+  selected_ =
+      (it == order.end() || std::next(it) == order.end()) ? order.front().second : std::next(it)->second;
+}
+
 void SoccerServer::handleMonitorFrame(net::ConnectionId id, const std::string& payload) {
   const TrainerMessage message = parseTrainerMessage(payload);
   for (const auto& error : message.errors)
@@ -51,14 +84,10 @@ void SoccerServer::applyTrainerCommand(net::ConnectionId id, const TrainerComman
     referee_.kickOff(c->side);
     event(fmt::format("kickOff {}", protocol::sideName(c->side)));
   } else if (std::holds_alternative<DropBallCommand>(command)) {
-    // As rcssserver3d's DropBall: the ball on the ground inside the field where it is, then PlayOn.
-    Eigen::Vector3d ball = sim_.ballPosition();
-    ball.x() = std::clamp(ball.x(), -15.0, 15.0);
-    ball.y() = std::clamp(ball.y(), -10.0, 10.0);
-    ball.z() = sim::physics::kBallRadius;
-    sim_.setBall(ball);
-    referee_.setPlayMode(protocol::PlayMode::kPlayOn);
-    event("dropBall at " + formatVector(ball));
+    // As rcssserver3d's DropBall: the ball on the ground where it is (out of the penalty areas, inside the
+    // field), both teams moved away from it, PlayOn.
+    referee_.dropBall();
+    event("dropBall at " + formatVector(sim_.ballPosition()));
   } else if (const auto* c = std::get_if<BallCommand>(&command)) {
     const Eigen::Vector3d pos = c->pos.value_or(sim_.ballPosition());
     const Eigen::Vector3d vel = c->vel.value_or(c->pos ? Eigen::Vector3d::Zero() : sim_.ballVelocity());
@@ -82,6 +111,40 @@ void SoccerServer::applyTrainerCommand(net::ConnectionId id, const TrainerComman
   } else if (std::get_if<KillSimCommand>(&command)) {
     event("killsim");
     stop();
+  } else if (const auto* c = std::get_if<SelectCommand>(&command)) {
+    if (c->agent.named()) {
+      Session* s = trainerTarget(id, c->agent, "select");
+      if (!s) return;
+      selected_ = s->connection;
+    } else {
+      selectNext();
+    }
+    if (selected_) {
+      const Session& s = sessions_.at(*selected_);
+      event(fmt::format("select {} {}", protocol::sideName(s.side), s.unum));
+    }
+  } else if (const auto* c = std::get_if<KillCommand>(&command)) {
+    Session* s = trainerTarget(id, c->agent, "kill");
+    if (!s) return;
+    event(fmt::format("kill {} {}", protocol::sideName(s->side), s->unum));
+    const net::ConnectionId victim = s->connection;
+    net_.close(victim, "killed by the trainer");
+    dropSession(victim, "killed by the trainer");
+    if (selected_ == victim) selected_.reset();
+  } else if (const auto* c = std::get_if<ReposCommand>(&command)) {
+    Session* s = trainerTarget(id, c->agent, "repos");
+    if (!s) return;
+    referee_.moveAway(*s->agent);
+    event(fmt::format("repos {} {} to {}", protocol::sideName(s->side), s->unum,
+                      formatVector(sim_.truth(*s->agent).torsoPosition)));
+  } else if (const auto* c = std::get_if<TimeCommand>(&command)) {
+    sim_.game().gameTime = c->gameTime;
+    event(fmt::format("time {:.2f}", c->gameTime));
+  } else if (const auto* c = std::get_if<ScoreCommand>(&command)) {
+    auto& game = sim_.game();
+    if (c->left) game.scoreLeft = *c->left;
+    if (c->right) game.scoreRight = *c->right;
+    event(fmt::format("score {} {}", game.scoreLeft, game.scoreRight));
   }
 }
 

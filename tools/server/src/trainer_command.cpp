@@ -97,6 +97,42 @@ TrainerCommand parseAgent(const sexp::Expr& cmd) {
   return a;
 }
 
+// (select|kill|repos [(unum N) (team T)]).
+AgentRef parseAgentRef(const sexp::Expr& cmd) {
+  AgentRef r;
+  for (auto it = cmd.first().next(); it; it = it.next()) {
+    if (!it.isList() || it.size() != 2)
+      throw Failure{it.offset(), fmt::format("({} ...) takes (unum N) and (team Left|Right)", cmd.head())};
+    if (it.head() == "unum") {
+      const auto n = it[1].toInt();
+      if (!n.ok() || n.value < 1) throw Failure{it.offset(), "(unum N) needs a uniform number from 1"};
+      r.unum = n.value;
+    } else if (it.head() == "team") {
+      r.side = side(it[1], false);
+    } else {
+      throw Failure{it.offset(), fmt::format("({} ...) takes (unum N) and (team Left|Right)", cmd.head())};
+    }
+  }
+  if ((r.unum > 0) != (r.side != protocol::Side::kUnknown))
+    throw Failure{cmd.offset(),
+                  fmt::format("({} ...) needs both (unum N) and (team Left|Right), or neither", cmd.head())};
+  return r;
+}
+
+double finiteNumber(const sexp::Expr& e) {
+  const auto r = e.toDouble();
+  if (!r.ok() || !std::isfinite(r.value))
+    throw Failure{e.offset(), fmt::format("'{}' is not a finite number", e.text())};
+  return r.value;
+}
+
+int score(const sexp::Expr& e) {
+  const auto n = e.toInt();
+  if (!n.ok() || n.value < 0)
+    throw Failure{e.offset(), fmt::format("'{}' is not a score (0 or more)", e.text())};
+  return n.value;
+}
+
 TrainerCommand parseCommand(const sexp::Expr& cmd) {
   if (!cmd.isList() || cmd.size() == 0)
     throw Failure{cmd.offset(), "a command is a list like (playMode PlayOn)"};
@@ -128,6 +164,41 @@ TrainerCommand parseCommand(const sexp::Expr& cmd) {
     return b;
   }
   if (head == "agent") return parseAgent(cmd);
+  if (head == "select") return SelectCommand{parseAgentRef(cmd)};
+  if (head == "kill") return KillCommand{parseAgentRef(cmd)};
+  if (head == "repos") return ReposCommand{parseAgentRef(cmd)};
+  if (head == "time") {
+    requireSize(cmd, 2);
+    const auto arg = cmd[1];
+    double t = 0;
+    if (arg.isList()) {
+      if (arg.head() != "now" || arg.size() != 2) throw Failure{arg.offset(), "(time T) or (time (now T))"};
+      t = finiteNumber(arg[1]);
+    } else {
+      t = finiteNumber(arg);
+    }
+    if (t < 0) throw Failure{arg.offset(), "the game time cannot be negative"};
+    return TimeCommand{t};
+  }
+  if (head == "score") {
+    ScoreCommand c;
+    if (cmd.size() == 3 && !cmd[1].isList() && !cmd[2].isList()) {
+      c.left = score(cmd[1]);
+      c.right = score(cmd[2]);
+      return c;
+    }
+    for (auto it = cmd.first().next(); it; it = it.next()) {
+      if (it.isList() && it.size() == 2 && it.head() == "left") {
+        c.left = score(it[1]);
+      } else if (it.isList() && it.size() == 2 && it.head() == "right") {
+        c.right = score(it[1]);
+      } else {
+        throw Failure{it.offset(), "(score (left L) (right R)) or (score L R)"};
+      }
+    }
+    if (!c.left && !c.right) throw Failure{cmd.offset(), "(score (left L) (right R)) or (score L R)"};
+    return c;
+  }
   throw Failure{cmd.offset(), fmt::format("unknown or unsupported trainer command '{}'", head)};
 }
 

@@ -26,9 +26,16 @@ struct ServerOptions {
   unsigned threads = 1;  // ODE island threads (SimConfig::threads)
   int maxPlayersPerTeam = 11;
   bool printSummary = false;
-  // Kick off by itself after this many simulated seconds in BeforeKickOff (rcssserver3d waits for a
-  // monitor's (kickOff ...) unless its automatic kick-off is on). Unset: never.
-  std::optional<double> kickOffAfter;  // the match summary on standard output at the end
+  // Kick off by itself after this many simulated seconds in BeforeKickOff, at the start and at half
+  // time (rcssserver3d waits for a monitor's (kickOff ...) unless its automatic kick-off is on). Unset:
+  // never.
+  std::optional<double> kickOffAfter;
+  // Exit this many simulated seconds after GameOver (rcssserver3d's AutomaticQuit). Unset: keep serving.
+  std::optional<double> quitAfterGameOver;
+  // Sync mode without any robot: before the first robot arrives, wait this long (wall clock) without
+  // stepping, so that every run starts at cycle 0; after that (and whenever every robot has left) step in
+  // real time, so that nothing waits forever and --stop-after is reached.
+  std::chrono::milliseconds syncWait{60000};
 };
 
 }  // namespace roost::server

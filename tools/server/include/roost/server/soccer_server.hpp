@@ -55,6 +55,8 @@ class SoccerServer {
     std::string team;
     bool synced = false;
     std::chrono::steady_clock::time_point lastHeard;
+    // The referee's mode start cycle when a refused beam was last logged: one log event per play mode.
+    std::optional<std::uint64_t> beamRefusedInMode;
   };
 
   struct MonitorSession {
@@ -66,6 +68,9 @@ class SoccerServer {
   void handleMonitorFrame(net::ConnectionId id, const std::string& payload);
   void applyTrainerCommand(net::ConnectionId id, const TrainerCommand& command);
   Session* findPlayer(protocol::Side side, int unum);
+  // The agent a (select|kill|repos ...) command names, or the selected one; nullptr (and a warning) if none.
+  Session* trainerTarget(net::ConnectionId monitor, const AgentRef& ref, const char* command);
+  void selectNext();
   // The scene to every monitor, or only to a new one.
   void sendToMonitors(std::optional<net::ConnectionId> only = std::nullopt);
   void handleFrame(Session& session, const std::string& payload);
@@ -78,6 +83,7 @@ class SoccerServer {
   void stepAndSend();
   void recordCycle();  // the game log line and the match summary of the cycle just stepped
   bool stopTimeReached() const;
+  bool anyRobot() const;
   std::string describe(const Session& session) const;
 
   ServerOptions options_;
@@ -93,8 +99,11 @@ class SoccerServer {
   std::map<net::ConnectionId, Session> sessions_;
   std::map<net::ConnectionId, MonitorSession> monitors_;
   std::optional<net::ListenerId> monitorListener_;
+  std::optional<net::ConnectionId> selected_;  // the trainer's (select ...)
   MonitorFrame monitorFrame_;
   std::vector<std::string> pendingEvents_;
+  std::vector<std::string> beamEvents_;  // refused beams of this cycle, sorted into the log
+  bool gameOverQuit_ = false;
   std::chrono::steady_clock::time_point lastStep_;
   std::atomic<bool> stopRequested_{false};
 };

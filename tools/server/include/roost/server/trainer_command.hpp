@@ -2,6 +2,8 @@
 // rcssserver3d's trainer commands, as monitors send them on the monitor port (docs/monitor.md):
 //   (playMode MODE) (kickOff Left|Right|None) (dropBall) (ball (pos X Y Z) (vel X Y Z))
 //   (agent (unum N) (team Left|Right) (pos X Y Z) (move X Y Z ROT)) (reqfullstate) (killsim)
+//   (select) (select (unum N) (team Left|Right)) (kill) (kill (unum N) (team T)) (repos) (repos (unum N)
+//   (team T)) (time T) or (time (now T)) (score (left L) (right R)) or (score L R)
 // Several may come in one message. Unknown or malformed commands are reported with their byte offset and
 // skipped; the others in the message still count.
 
@@ -35,9 +37,31 @@ struct AgentCommand {
 };
 struct RequestFullStateCommand {};
 struct KillSimCommand {};
+// An agent named by (unum N) (team T); without them, the selected agent (select alone: the next one).
+struct AgentRef {
+  int unum = 0;  // 0: not named
+  protocol::Side side = protocol::Side::kUnknown;
+  bool named() const { return unum > 0; }
+};
+struct SelectCommand {
+  AgentRef agent;
+};
+struct KillCommand {  // the agent is disconnected and its robot removed
+  AgentRef agent;
+};
+struct ReposCommand {  // moved away from where it stands, towards its own goal, as the referee clears
+  AgentRef agent;
+};
+struct TimeCommand {  // sets the game time
+  double gameTime = 0;
+};
+struct ScoreCommand {
+  std::optional<int> left, right;
+};
 
 using TrainerCommand = std::variant<SetPlayModeCommand, KickOffCommand, DropBallCommand, BallCommand,
-                                    AgentCommand, RequestFullStateCommand, KillSimCommand>;
+                                    AgentCommand, RequestFullStateCommand, KillSimCommand, SelectCommand,
+                                    KillCommand, ReposCommand, TimeCommand, ScoreCommand>;
 
 struct TrainerMessage {
   std::vector<TrainerCommand> commands;
