@@ -24,8 +24,9 @@
           ball_x="0" ball_y="0" min_ball_distance="2.3"/>
     <leaf name="their_restart_wait" type="position" when="their_set_play" ball_x="0.4" max_x="-2"
           min_x="-13.5" min_ball_distance="2.3"/>
-    <!-- Our kick-off: the nearest player kicks off, everybody else stays in the own half. -->
-    <use ref="play_ball" when="our_kick_off and closest_to_ball"/>
+    <!-- Our kick-off: the nearest player kicks off (one kick: the taker may not touch the ball again
+         before somebody else does), everybody else stays in the own half. -->
+    <use ref="shoot" when="our_kick_off and closest_to_ball"/>
     <leaf name="kick_off_support" type="position" when="our_kick_off" max_x="-0.4" min_x="-13.5"
           ball_x="0" ball_y="0"/>
     <!-- PlayOn and our restarts: the nearest player plays the ball, the others support. -->

@@ -3,6 +3,9 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include <cstdio>
+
+#include "roost/agent/cycle_cpu.hpp"
 #include "roost/net/connection.hpp"
 
 namespace roost::agent {
@@ -30,6 +33,14 @@ int runAgent(const AgentOptions& options, const AgentConfig& config) {
   };
 
   Player player(options.player, config, sink);
+  CycleCpu cpu;
+  struct CpuReport {
+    const CycleCpu& cpu;
+    bool on;
+    ~CpuReport() {
+      if (on) std::fprintf(stderr, "%s\n", cpu.report().c_str());
+    }
+  } cpuReport{cpu, options.cpuReport};
   auto connection = net::Connection::connect(options.host, options.port, options.connectTimeout);
   if (!connection) {
     logger->error("cannot connect to the server: {}", connection.error());
@@ -51,7 +62,9 @@ int runAgent(const AgentOptions& options, const AgentConfig& config) {
       logger->error("lost the server: {} ({})", message.reason, net::statusName(message.status));
       return 1;
     }
+    const double before = options.cpuReport ? CycleCpu::threadSeconds() : 0.0;
     const std::string reply = player.onMessage(message.payload);
+    if (options.cpuReport) cpu.add(CycleCpu::threadSeconds() - before);
     if (reply.empty()) continue;
     if (auto sent = connection->sendFrame(reply); !sent.ok()) {
       if (sent.status == net::Status::kClosed) {

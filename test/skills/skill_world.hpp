@@ -21,7 +21,7 @@ namespace roost::skills::test {
 class SkillWorld {
  public:
   explicit SkillWorld(protocol::Side side = protocol::Side::kLeft, int unum = 7)
-      : field_(side), vision_(field_, 5, /*noise=*/false) {
+      : world(worldConfig()), field_(side), vision_(field_, 5, /*noise=*/false) {
     protocol::Perception p;
     p.time = 0;
     protocol::GameState gs;
@@ -70,8 +70,17 @@ class SkillWorld {
     return request;
   }
 
+  static constexpr const char* kTeam = "Roost";
+  static world::WorldModelConfig worldConfig() {
+    world::WorldModelConfig c;
+    c.teamName = kTeam;
+    return c;
+  }
+
   world::WorldModel world;
   motion::MotionRequest request;
+  // Other robots in view (team kTeam: teammates), own frame.
+  std::vector<world::test::TruePlayer> others;
   PlayerInfo player;
   behavior::Context context;
   world::test::TrueCamera cam;
@@ -102,7 +111,7 @@ class SkillWorld {
     if (cycles_ % 3 == 0) {
       std::optional<Eigen::Vector3d> b;
       if (ball) b = Eigen::Vector3d(ball->x(), ball->y(), field_.dims().ballRadius);
-      p.vision = vision_.see(cam, b);
+      p.vision = vision_.see(cam, b, others);
     }
     world.update(p);
   }

@@ -17,6 +17,8 @@ struct AgentOptions {
   std::chrono::milliseconds connectTimeout{5000};
   // A server that sends nothing for this long is taken to be gone.
   std::chrono::milliseconds serverTimeout{30000};
+  // At exit print CycleCpu::report() (the thread CPU time of each cycle) on standard error.
+  bool cpuReport = false;
 };
 
 // Returns the process exit status: 0 when the server closed the connection, 1 when it could not be

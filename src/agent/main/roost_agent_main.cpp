@@ -57,6 +57,8 @@ int main(int argc, char** argv) {
                  "write the world model's belief every cycle to this JSON Lines file (docs/agent-log.md)");
   app.add_flag("--trace", options.player.trace,
                "log the behavior trace of every tick (with --log-level debug)");
+  app.add_flag("--cpu-report", options.cpuReport,
+               "at exit print the median, 99th percentile and maximum CPU time of a cycle");
   app.add_option("--server-timeout", serverTimeout, "exit when the server is silent this long (s)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();

@@ -1,0 +1,132 @@
+// The soccer trees end to end, with real processes (roost-server in sync mode, real roost-agents playing
+// conf/agent.xml's classes): the kick-off until the first touch, a goal from a set position against an
+// empty goal, and a kick-in taken by us and kept clear of when it is theirs. The trainer (monitor port)
+// places ball and robots and sets the play mode. Few players and short simulated times keep them fast.
+#include <cmath>
+#include <optional>
+
+#include "match_fixture.hpp"
+#include "roost/net/connection.hpp"
+
+namespace roost::test {
+namespace {
+
+using namespace std::chrono_literals;
+
+class SoccerTest : public MatchFixture {
+ protected:
+  // Connects as a trainer and reads scene frames until every one of `robots` joined (the scene names each
+  // robot's material, e.g. "matNum9 matLeft") and 2 s more, then sends `commands` and closes. Needs the
+  // server's --monitor-interval 5.
+  void train(const std::vector<std::string>& robots, const std::string& commands) {
+    auto conn = net::Connection::connect("127.0.0.1", static_cast<std::uint16_t>(monitorPort_), 5s);
+    ASSERT_TRUE(conn) << conn.error();
+    const auto deadline = std::chrono::steady_clock::now() + 120s;
+    std::size_t seen = 0;
+    while (seen < robots.size() && std::chrono::steady_clock::now() < deadline) {
+      auto r = conn->receiveFrame(30s);
+      ASSERT_TRUE(r.ok()) << r.reason;
+      seen = 0;
+      for (const auto& robot : robots)
+        seen += r.payload.find(robot) != std::string::npos ? 1 : 0;
+    }
+    ASSERT_EQ(seen, robots.size()) << "not every robot joined";
+    // 2 s more (20 frames of 5 cycles): the agents have beamed before the trainer moves them.
+    for (int i = 0; i < 20; ++i)
+      ASSERT_TRUE(conn->receiveFrame(30s).ok());
+    ASSERT_TRUE(conn->sendFrame(commands).ok());
+    // One more frame: the commands were applied on the cycle before it.
+    ASSERT_TRUE(conn->receiveFrame(30s).ok());
+  }
+
+  static double ballDistanceFrom(const nlohmann::json& cycle, double x, double y) {
+    return std::hypot(cycle["ball"][0].get<double>() - x, cycle["ball"][1].get<double>() - y);
+  }
+};
+
+TEST_F(SoccerTest, KickOffUntilTheFirstTouch) {
+  // Left: the attacker #9 (home -0.7, 0) kicks off; right: the keeper #1 in its goal.
+  startServer({"--sync", "--stop-after", "40", "--seed", "3", "--kickoff-after", "1"});
+  startAgent("Roost", 9);
+  startAgent("Other", 1);
+  ASSERT_EQ(waitForServer(), 0);
+  const auto log = readLog();
+  ASSERT_FALSE(log.empty());
+  std::optional<double> kickOff, touch;
+  for (const auto& c : log) {
+    const std::string mode = c["mode"];
+    if (!kickOff && mode == "KickOff_Left") kickOff = c["t"].get<double>();
+    if (kickOff && !touch && ballDistanceFrom(c, 0, 0) > 0.1) touch = c["t"].get<double>();
+  }
+  ASSERT_TRUE(kickOff) << "no kick-off";
+  ASSERT_TRUE(touch) << "the ball never left the centre spot";
+  EXPECT_LT(*touch - *kickOff, 30.0);
+  bool playOn = false;
+  for (const auto& c : log)
+    playOn = playOn || c["mode"] == "PlayOn";
+  EXPECT_TRUE(playOn);
+}
+
+TEST_F(SoccerTest, AGoalFromASetPositionAgainstAnEmptyGoal) {
+  startServer({"--sync", "--stop-after", "60", "--seed", "4", "--monitor-interval", "5"});
+  startAgent("Roost", 9);
+  // The attacker 1.5 m behind the ball, 3.5 m before the right goal, facing it; play on.
+  train({"matNum9 matLeft"},
+        "(agent (unum 9) (team Left) (move 10.0 0.2 0.4 0))(ball (pos 11.5 0 0.042))(playMode PlayOn)");
+  ASSERT_EQ(waitForServer(), 0);
+  const auto log = readLog();
+  ASSERT_FALSE(log.empty());
+  std::optional<double> goal;
+  for (const auto& c : log) {
+    if (!goal && c["mode"] == "Goal_Left") goal = c["t"].get<double>();
+  }
+  ASSERT_TRUE(goal) << "no goal within 60 s; ball at the end (" << log.back()["ball"][0] << ", "
+                    << log.back()["ball"][1] << ")";
+  EXPECT_EQ(log.back()["score"][0], 1);
+}
+
+TEST_F(SoccerTest, KickInsAreTakenByUsAndKeptClearOfWhenTheirs) {
+  startServer({"--sync", "--stop-after", "40", "--seed", "6", "--monitor-interval", "5"});
+  startAgent("Roost", 6);  // midfielder, home (-6, 0)
+  // Their kick-in 1 m from our player: it must back off to 2 m.
+  train({"matNum6 matLeft"},
+        "(agent (unum 6) (team Left) (move -4 -8 0.4 -90))(ball (pos -4 -9.9 0.042))"
+        "(playMode KickIn_Right)");
+  ASSERT_EQ(waitForServer(), 0);
+  const auto log = readLog();
+  ASSERT_FALSE(log.empty());
+  std::optional<double> start;
+  double closestLate = 1e9;
+  for (const auto& c : log) {
+    if (!start && c["mode"] == "KickIn_Right") start = c["t"].get<double>();
+    if (!start || c["mode"] != "KickIn_Right" || c["agents"].empty()) continue;
+    const auto& a = c["agents"][0];
+    const double d = ballDistanceFrom(c, a["pos"][0].get<double>(), a["pos"][1].get<double>());
+    if (c["t"].get<double>() - *start > 10.0) closestLate = std::min(closestLate, d);
+  }
+  ASSERT_TRUE(start);
+  EXPECT_GT(closestLate, 1.8) << "still near the ball 10 s into their kick-in";
+}
+
+TEST_F(SoccerTest, OurKickInIsTaken) {
+  startServer({"--sync", "--stop-after", "40", "--seed", "8", "--monitor-interval", "5"});
+  startAgent("Roost", 6);
+  train({"matNum6 matLeft"},
+        "(agent (unum 6) (team Left) (move -5 -8.5 0.4 -90))(ball (pos -4 -9.9 0.042))"
+        "(playMode KickIn_Left)");
+  ASSERT_EQ(waitForServer(), 0);
+  const auto log = readLog();
+  std::optional<double> start, taken;
+  for (const auto& c : log) {
+    const std::string mode = c["mode"];
+    if (!start && mode == "KickIn_Left") start = c["t"].get<double>();
+    if (start && !taken && mode == "PlayOn") taken = c["t"].get<double>();
+  }
+  ASSERT_TRUE(start);
+  ASSERT_TRUE(taken) << "the kick-in never ended";
+  // The referee drops the ball after 15 s of a restart not taken; ours was taken before that.
+  EXPECT_LT(*taken - *start, 14.0);
+}
+
+}  // namespace
+}  // namespace roost::test

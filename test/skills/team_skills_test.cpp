@@ -1,0 +1,257 @@
+// The team-play skills: the tangent detour, the formation and keeper spots, dribbling decisions, the team
+// predicates, and the position, guard_goal and dribble leaves against synthetic worlds.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "roost/skills/avoidance.hpp"
+#include "roost/skills/dribble.hpp"
+#include "roost/skills/positioning.hpp"
+#include "roost/skills/team_predicates.hpp"
+#include "roost/skills/walk_leaves.hpp"
+#include "skill_world.hpp"
+
+namespace roost::skills {
+namespace {
+
+using behavior::Status;
+using Kind = motion::MotionRequest::Kind;
+using protocol::PlayMode;
+using protocol::Side;
+using world::degToRad;
+
+const motion::WalkRequest kMax{0.3, 0.12, 0.24};
+
+void settle(test::SkillWorld& w, Eigen::Vector2d position, double headingDeg,
+            std::optional<Eigen::Vector2d> ball = std::nullopt) {
+  w.place(position, headingDeg);
+  w.setBall(ball);
+  if (ball && (*ball - position).norm() < 0.6) w.cam.headPitch = degToRad(-40);
+  w.stand(150);
+  ASSERT_TRUE(w.world.self().initialized());
+  ASSERT_LT((w.world.pose().position - position).norm(), 0.05);
+}
+
+TEST(Detour, AFreeWayLeadsStraightToTheTarget) {
+  const Eigen::Vector2d from(0, 0), to(4, 0);
+  EXPECT_EQ(detour(from, to, {}), to);
+  EXPECT_EQ(detour(from, to, {{{2, 1.0}, true}}), to);     // beside the way, beyond the clearance
+  EXPECT_EQ(detour(from, to, {{{-1, 0.0}, false}}), to);   // behind the robot
+  EXPECT_EQ(detour(from, to, {{{4.2, 0.1}, false}}), to);  // at the target: nothing to walk round
+  EXPECT_EQ(detour(from, to, {{{6, 0.0}, false}}), to);    // beyond the target
+}
+
+TEST(Detour, ARobotOnTheWayIsPassedOnTheFreeSide) {
+  const Eigen::Vector2d from(0, 0), to(4, 0);
+  // Slightly left of the line: pass it on the right, clearance + margin from its centre.
+  const Eigen::Vector2d w = detour(from, to, {{{2, 0.1}, true}});
+  EXPECT_NEAR(w.x(), 2, 1e-9);
+  EXPECT_NEAR(w.y(), 0.1 - 0.6, 1e-9);
+  // Slightly right: pass on the left.
+  EXPECT_GT(detour(from, to, {{{2, -0.1}, true}}).y(), 0.4);
+  // The nearer of two robots on the way is walked round first.
+  EXPECT_NEAR(detour(from, to, {{{3, 0.0}, false}, {{1, 0.0}, true}}).x(), 1, 1e-9);
+  // A second robot where the waypoint would be: the other side.
+  EXPECT_GT(detour(from, to, {{{2, 0.1}, true}, {{2, -0.5}, false}}).y(), 0.5);
+}
+
+TEST(Detour, NonFiniteInputIsIgnored) {
+  const Eigen::Vector2d to(4, 0);
+  EXPECT_EQ(detour({0, 0}, to, {{{NAN, 0.0}, true}}), to);
+  const Eigen::Vector2d bad(NAN, 0);
+  EXPECT_TRUE(detour(bad, to, {{{2, 0.0}, true}}) == to);
+}
+
+TEST(Formation, TheSpotFollowsTheBallWithinItsLimits) {
+  FormationParams p;  // ball_x 0.5, ball_y 0.3
+  const Eigen::Vector2d home(-6, 4);
+  EXPECT_TRUE(formationSpot(home, {0, 0}, p).isApprox(home));
+  EXPECT_TRUE(formationSpot(home, {8, -5}, p).isApprox(Eigen::Vector2d(-2, 2.5)));
+  p.maxX = -4;
+  EXPECT_DOUBLE_EQ(formationSpot(home, {8, 0}, p).x(), -4);
+  p.minX = -7;
+  EXPECT_DOUBLE_EQ(formationSpot(home, {-14, 0}, p).x(), -7);
+}
+
+TEST(Formation, AMinimumBallDistancePushesTheSpotOutOfTheCircle) {
+  FormationParams p;
+  p.ballX = 0;
+  p.ballY = 0;
+  p.minBallDistance = 2.3;
+  const Eigen::Vector2d spot = formationSpot({-6, 0}, {-5, 0}, p);
+  EXPECT_NEAR((spot - Eigen::Vector2d(-5, 0)).norm(), 2.3, 1e-9);
+  EXPECT_LT(spot.x(), -5);  // pushed away along the line from the ball through home
+  // On the ball itself: towards the own goal.
+  EXPECT_TRUE(formationSpot({-5, 0}, {-5, 0}, p).isApprox(Eigen::Vector2d(-7.3, 0)));
+}
+
+TEST(Guard, TheKeeperStandsOnTheLineFromTheGoalToTheBallInsideThePenaltyArea) {
+  const world::Field field;
+  const GuardParams p;  // depth 0.8
+  const Eigen::Vector2d ahead = guardSpot(field, {0, 0}, p);
+  EXPECT_NEAR(ahead.x(), -15 + 0.8, 1e-9);
+  EXPECT_NEAR(ahead.y(), 0, 1e-9);
+  EXPECT_NEAR(guardSpot(field, {-13, 8}, p).norm(),
+              Eigen::Vector2d(-15 + 0.8 * 2 / std::hypot(2, 8), 0.8 * 8 / std::hypot(2, 8)).norm(), 1e-9);
+  const Eigen::Vector2d wide = guardSpot(field, {-13, 8}, {1.6, 0.2});
+  EXPECT_NEAR(wide.y(), 2.1 / 2 + 0.2, 1e-9);  // no further than the post plus the margin
+  EXPECT_GT(wide.x(), -15);
+  // A ball behind the goal line still gets a spot in front of it.
+  EXPECT_GT(guardSpot(field, {-15.5, 3}, p).x(), -15);
+  EXPECT_LE(guardSpot(field, {10, 0}, {1.7, 0.2}).x(), field.ownPenaltyMax().x());
+}
+
+TEST(DribbleDecision, TheBallAtTheFeetFacingTheGoalIsPushedForward) {
+  const world::Pose2 pose{{0, 0}, 0};
+  const auto d = decideDribble(pose, {0.2, 0.03}, {0.2, 0.03}, {15, 0}, kMax, {});
+  EXPECT_TRUE(d.inControl);
+  EXPECT_DOUBLE_EQ(d.walk.vx, kMax.vx);
+  EXPECT_GT(d.walk.vy, 0);  // keeps the ball centred
+  EXPECT_DOUBLE_EQ(d.seconds, 0);
+}
+
+TEST(DribbleDecision, OnTheFarSideOfTheBallItWalksRoundItFirst) {
+  // Between the ball and the goal, facing the own goal: the ball is ahead, but the push would go backwards.
+  const world::Pose2 pose{{1, 0}, world::kPi};
+  const auto d = decideDribble(pose, {0.8, 0}, {0.2, 0}, {15, 0}, kMax, {});
+  EXPECT_FALSE(d.inControl);
+  EXPECT_GT(d.seconds, 0);
+}
+
+TEST(DribbleDecision, BehindTheBallButOffTheLaneItApproachesTheSpotBehindIt) {
+  const world::Pose2 pose{{-1, 0.5}, 0};
+  const auto d = decideDribble(pose, {0, 0}, {1, -0.5}, {15, 0}, kMax, {});
+  EXPECT_FALSE(d.inControl);
+  EXPECT_GT(d.walk.vx, 0);
+  EXPECT_LT(d.walk.omega, 0);  // the spot behind the ball is to the right
+}
+
+TEST(TeamPredicates, SetPlaysAreOursOrTheirsBySide) {
+  for (Side side : {Side::kLeft, Side::kRight}) {
+    test::SkillWorld w(side);
+    const bool left = side == Side::kLeft;
+    w.mode = PlayMode::kKickInLeft;
+    w.stand(2);
+    EXPECT_EQ(isOurSetPlay(w.world), left);
+    EXPECT_EQ(isTheirSetPlay(w.world), !left);
+    w.mode = PlayMode::kOffsideLeft;  // the left team was offside: the right team's free kick
+    w.stand(2);
+    EXPECT_EQ(isOurSetPlay(w.world), !left);
+    w.mode = PlayMode::kKickOffRight;
+    w.stand(2);
+    EXPECT_EQ(isTheirKickOff(w.world), left);
+    EXPECT_FALSE(isOurSetPlay(w.world));  // a kick-off is not a set play
+    EXPECT_FALSE(isTheirSetPlay(w.world));
+    w.mode = PlayMode::kGoalRight;
+    w.stand(2);
+    EXPECT_TRUE(isGoalScored(w.world));
+    EXPECT_FALSE(isGameOver(w.world));
+    w.mode = PlayMode::kGameOver;
+    w.stand(2);
+    EXPECT_TRUE(isGameOver(w.world));
+  }
+}
+
+TEST(TeamPredicates, ClosestToBallComparesWithTheTeammatesInView) {
+  test::SkillWorld w;
+  settle(w, {-3, 0}, 0, Eigen::Vector2d(0, 0));
+  EXPECT_TRUE(isClosestToBall(w.world, 0.3));
+  // A teammate 1 m from the ball, this agent 3 m: not the one to go.
+  w.others = {{test::SkillWorld::kTeam, 9, {-1, 0.3}}};
+  w.stand(30);
+  ASSERT_FALSE(w.world.players().teammates().empty());
+  EXPECT_FALSE(isClosestToBall(w.world, 0.3));
+  // An opponent there does not count.
+  test::SkillWorld o;
+  o.others = {{"Other", 9, {-1, 0.3}}};
+  settle(o, {-3, 0}, 0, Eigen::Vector2d(0, 0));
+  EXPECT_TRUE(isClosestToBall(o.world, 0.3));
+  // The keeper counts only when asked to.
+  test::SkillWorld k;
+  k.others = {{test::SkillWorld::kTeam, 1, {-1, 0.3}}};
+  settle(k, {-3, 0}, 0, Eigen::Vector2d(0, 0));
+  EXPECT_TRUE(isClosestToBall(k.world, 0.3));
+  EXPECT_FALSE(isClosestToBall(k.world, 0.3, /*withKeeper=*/true));
+}
+
+TEST(TeamPredicates, BallAreas) {
+  test::SkillWorld w;
+  settle(w, {-12, 0}, 180, Eigen::Vector2d(-14, 1));
+  EXPECT_TRUE(isBallInOwnPenaltyArea(w.world, 0.3));
+  EXPECT_FALSE(isBallNearTheirGoal(w.world, 5));
+  test::SkillWorld f;
+  settle(f, {9, 0}, 0, Eigen::Vector2d(11, 1));
+  EXPECT_FALSE(isBallInOwnPenaltyArea(f.world, 0.3));
+  EXPECT_TRUE(isBallNearTheirGoal(f.world, 5));
+  EXPECT_FALSE(isBallNearTheirGoal(f.world, 3));
+}
+
+TEST(PositionLeaf, WalksToTheFormationSpotAndKeepsAwayFromTheBall) {
+  test::SkillWorld w;
+  w.player.home = {-6, 0};
+  settle(w, {-5.9, 0}, 0, Eigen::Vector2d(-4, 0));  // 1.9 m from the ball; the spot is 0.4 m behind
+  Position position;
+  position.ballX = 0;
+  position.ballY = 0;
+  position.minBallDistance = 2.3;
+  w.resetRequest();
+  position.onEnter(w.context);
+  EXPECT_EQ(position.tick(w.context, {}), Status::Running);
+  EXPECT_EQ(w.request.kind, Kind::kWalk);
+  EXPECT_LT(w.request.walk.vx, 0);  // the spot 2.3 m from the ball is behind: step back
+  EXPECT_GT(position.capability(w.context, {}).value, 0.3);
+  // At the spot, facing the ball: done.
+  test::SkillWorld there;
+  there.player.home = {-6, 0};
+  settle(there, {-6.3, 0}, 0, Eigen::Vector2d(-4, 0));
+  there.resetRequest();
+  EXPECT_EQ(position.tick(there.context, {}), Status::Success);
+}
+
+TEST(PositionLeaf, WalksRoundATeammateOnTheWay) {
+  test::SkillWorld w;
+  w.player.home = {0, 0};
+  w.others = {{test::SkillWorld::kTeam, 4, {-3, 0.05}}};
+  settle(w, {-5, 0}, 0, Eigen::Vector2d(0, 0));
+  Position position;
+  position.ballX = 0;
+  position.ballY = 0;
+  w.resetRequest();
+  EXPECT_EQ(position.tick(w.context, {}), Status::Running);
+  EXPECT_LT(w.request.walk.omega, 0);  // the teammate is a little left of the line: pass it on the right
+  position.avoid = false;
+  w.resetRequest();
+  position.tick(w.context, {});
+  EXPECT_NEAR(w.request.walk.omega, 0, 0.02);  // straight on without avoidance
+}
+
+TEST(GuardGoalLeaf, TheKeeperWalksBetweenBallAndGoal) {
+  test::SkillWorld w(Side::kLeft, 1);
+  settle(w, {-14.2, 0.2}, 0, Eigen::Vector2d(-8, -3));  // the spot is (-14.26, -0.32)
+  GuardGoal guard;
+  w.resetRequest();
+  EXPECT_EQ(guard.tick(w.context, {}), Status::Running);
+  EXPECT_EQ(w.request.kind, Kind::kWalk);
+  EXPECT_LT(w.request.walk.vy, 0);  // the spot is to the right (towards the ball's side)
+  EXPECT_GT(guard.capability(w.context, {}).value, 0.3);
+}
+
+TEST(DribbleLeaf, PushesTheBallAtTheFeetAndFailsWithoutABall) {
+  test::SkillWorld w;
+  settle(w, {-2, 0}, 0, Eigen::Vector2d(-1.8, 0.02));
+  Dribble dribble;
+  w.resetRequest();
+  EXPECT_EQ(dribble.tick(w.context, {}), Status::Running);
+  EXPECT_EQ(w.request.kind, Kind::kWalk);
+  EXPECT_NEAR(w.request.walk.vx, w.player.maxWalk.vx, 1e-9);
+  EXPECT_GT(dribble.capability(w.context, {}).value, 0.9);
+  test::SkillWorld none;
+  settle(none, {-2, 0}, 0);
+  none.resetRequest();
+  EXPECT_EQ(dribble.tick(none.context, {}), Status::Failure);
+  EXPECT_EQ(dribble.capability(none.context, {}).value, 0.0);
+  EXPECT_EQ(none.request.kind, Kind::kPosture);
+}
+
+}  // namespace
+}  // namespace roost::skills
