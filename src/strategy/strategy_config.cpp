@@ -1,0 +1,181 @@
+// GCC 12 reports a false -Wrestrict inside std::string operator+ (GCC bug 105329).
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wrestrict"
+#endif
+#include "roost/strategy/strategy_config.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "../behavior/read_file.hpp"
+#include "xml_reader.hpp"
+
+namespace roost::strategy {
+namespace {
+
+using detail::XmlReader;
+
+constexpr double kRowTolerance = 1e-6;
+
+// attack="..." stalemate="..." defense="..." summing to 1.
+Belief readBelief(XmlReader& r, xmlNodePtr node, std::initializer_list<std::string_view> allowed) {
+  r.allowOnly(node, allowed);
+  Belief b{};
+  for (int s = 0; s < kGameStates; ++s) {
+    const std::string name(gameStateName(static_cast<GameState>(s)));
+    b[static_cast<std::size_t>(s)] = r.number(node, name.c_str(), std::nullopt, 0, 1);
+  }
+  const double sum = b[0] + b[1] + b[2];
+  if (std::abs(sum - 1) > kRowTolerance)
+    r.error(node, "<" + XmlReader::name(node) + ">: probabilities sum to " + std::to_string(sum) + ", not 1");
+  return b;
+}
+
+void readTransition(XmlReader& r, xmlNodePtr node, GameStateConfig& c, std::array<bool, kGameStates>& seen) {
+  r.allowOnly(node, {"attribute"});
+  const auto attribute = gameStateFromName(r.required(node, "attribute"));
+  if (!attribute) {
+    r.error(node, "<transition>: attribute must be attack, stalemate or defense");
+    return;
+  }
+  if (seen[static_cast<std::size_t>(*attribute)])
+    r.error(node, "<transition attribute=\"" + std::string(gameStateName(*attribute)) + "\"> is given twice");
+  seen[static_cast<std::size_t>(*attribute)] = true;
+  std::array<bool, kGameStates> rows{};
+  for (xmlNodePtr from : XmlReader::elements(node)) {
+    if (!XmlReader::is(from, "from")) {
+      r.error(from, "unexpected <" + XmlReader::name(from) + "> in <transition>, expected <from>");
+      continue;
+    }
+    const auto state = gameStateFromName(XmlReader::attribute(from, "state").value_or(""));
+    if (!state) {
+      r.error(from, "<from>: state must be attack, stalemate or defense");
+      continue;
+    }
+    rows[static_cast<std::size_t>(*state)] = true;
+    c.transition[static_cast<std::size_t>(*attribute)][static_cast<std::size_t>(*state)] =
+        readBelief(r, from, {"state", "attack", "stalemate", "defense"});
+  }
+  for (int s = 0; s < kGameStates; ++s) {
+    if (!rows[static_cast<std::size_t>(s)])
+      r.error(node, "<transition>: no <from state=\"" +
+                        std::string(gameStateName(static_cast<GameState>(s))) + "\">");
+  }
+}
+
+void readLikelihood(XmlReader& r, xmlNodePtr node, GameStateConfig& c) {
+  r.allowOnly(node, {"observation"});
+  const std::string obs = r.required(node, "observation");
+  int feature = -1;
+  for (int f = 0; f < kFeatures; ++f) {
+    if (featureName(static_cast<Feature>(f)) == obs) feature = f;
+  }
+  if (feature < 0) {
+    r.error(node, "<likelihood>: unknown observation '" + obs +
+                      "' (observations: ball_zone, ball_motion, closer, possession)");
+    return;
+  }
+  const auto f = static_cast<Feature>(feature);
+  std::array<bool, kGameStates> rows{};
+  for (xmlNodePtr given : XmlReader::elements(node)) {
+    if (!XmlReader::is(given, "given")) {
+      r.error(given, "unexpected <" + XmlReader::name(given) + "> in <likelihood>, expected <given>");
+      continue;
+    }
+    const auto state = gameStateFromName(XmlReader::attribute(given, "state").value_or(""));
+    if (!state) {
+      r.error(given, "<given>: state must be attack, stalemate or defense");
+      continue;
+    }
+    rows[static_cast<std::size_t>(*state)] = true;
+    std::vector<std::string> names{"state"};
+    for (int v = 0; v < featureValueCount(f); ++v)
+      names.emplace_back(featureValueName(f, v));
+    for (xmlAttrPtr a = given->properties; a != nullptr; a = a->next) {
+      const std::string attr = reinterpret_cast<const char*>(a->name);
+      if (std::find(names.begin(), names.end(), attr) == names.end())
+        r.error(given, "<given>: unknown value '" + attr + "' of observation " + obs);
+    }
+    double sum = 0;
+    auto& row = c.likelihood[static_cast<std::size_t>(feature)][static_cast<std::size_t>(*state)];
+    row = {0, 0, 0};
+    for (int v = 0; v < featureValueCount(f); ++v) {
+      row[static_cast<std::size_t>(v)] =
+          r.number(given, names[static_cast<std::size_t>(v) + 1].c_str(), std::nullopt, 0, 1);
+      sum += row[static_cast<std::size_t>(v)];
+    }
+    if (std::abs(sum - 1) > kRowTolerance)
+      r.error(given, "<given>: P(" + obs + " | " + std::string(gameStateName(*state)) + ") sums to " +
+                         std::to_string(sum) + ", not 1");
+  }
+  for (int s = 0; s < kGameStates; ++s) {
+    if (!rows[static_cast<std::size_t>(s)])
+      r.error(node, "<likelihood observation=\"" + obs + "\">: no <given state=\"" +
+                        std::string(gameStateName(static_cast<GameState>(s))) + "\">");
+  }
+}
+
+void readGameState(XmlReader& r, xmlNodePtr node, GameStateConfig& c) {
+  r.allowOnly(node, {"floor", "zone-boundary", "moving-speed", "possession-radius"});
+  c.floor = r.number(node, "floor", c.floor, 0, 0.3);
+  c.zoneBoundary = r.number(node, "zone-boundary", c.zoneBoundary, 0, 15);
+  c.movingSpeed = r.number(node, "moving-speed", c.movingSpeed, 0, 10);
+  c.possessionRadius = r.number(node, "possession-radius", c.possessionRadius, 0, 5);
+  std::array<bool, kGameStates> transitions{};
+  for (xmlNodePtr e : XmlReader::elements(node)) {
+    if (XmlReader::is(e, "prior")) {
+      c.prior = readBelief(r, e, {"attack", "stalemate", "defense"});
+    } else if (XmlReader::is(e, "transition")) {
+      readTransition(r, e, c, transitions);
+    } else if (XmlReader::is(e, "likelihood")) {
+      readLikelihood(r, e, c);
+    } else {
+      r.error(e, "unexpected <" + XmlReader::name(e) +
+                     "> in <game-state>, expected <prior>, <transition> or "
+                     "<likelihood>");
+    }
+  }
+}
+
+}  // namespace
+
+StrategyConfigResult parseStrategyConfig(std::string_view xml, const std::string& sourceName,
+                                         const std::string& baseDir) {
+  StrategyConfigResult result;
+  XmlReader r(sourceName, result.diagnostics);
+  const auto doc = r.parse(xml);
+  if (!doc) return result;
+  xmlNodePtr top = xmlDocGetRootElement(doc.get());
+  if (!XmlReader::is(top, "strategy")) {
+    r.error(top, "the document element must be <strategy>, not <" + XmlReader::name(top) + ">");
+    return result;
+  }
+  StrategyConfig config;
+  r.allowOnly(top, {"plays", "goalie"});
+  if (auto plays = XmlReader::attribute(top, "plays")) {
+    std::filesystem::path p(*plays);
+    if (p.is_relative() && !baseDir.empty()) p = std::filesystem::path(baseDir) / p;
+    config.playsDir = p.lexically_normal().string();
+  }
+  const double goalie = r.number(top, "goalie", 1, 0, 11);
+  if (goalie != std::floor(goalie)) r.error(top, "<strategy>: goalie must be a uniform number 0-11");
+  config.goalie = static_cast<int>(goalie);
+  for (xmlNodePtr e : XmlReader::elements(top)) {
+    if (XmlReader::is(e, "game-state"))
+      readGameState(r, e, config.gameState);
+    else
+      r.error(e, "unexpected <" + XmlReader::name(e) + "> in <strategy>, expected <game-state>");
+  }
+  if (!r.failed()) result.config = std::move(config);
+  return result;
+}
+
+StrategyConfigResult loadStrategyConfig(const std::string& path) {
+  StrategyConfigResult result;
+  const auto text = behavior::detail::readWholeFile(path, result.diagnostics);
+  if (!text) return result;
+  return parseStrategyConfig(*text, path, std::filesystem::path(path).parent_path().string());
+}
+
+}  // namespace roost::strategy
