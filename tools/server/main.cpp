@@ -57,6 +57,9 @@ int main(int argc, char** argv) {
                  "sync mode: wait this long (s) for the first robot before stepping in real time")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  app.add_option("--half-time", options.halfTime, "game seconds per half (two halves)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   app.add_flag("--summary", options.printSummary,
                "print a summary of the match on standard output at the end");
   app.add_option("--threads", options.threads,

@@ -34,6 +34,13 @@ sim::SimConfig simConfig(const ServerOptions& options) {
   return config;
 }
 
+sim::RefereeConfig refereeConfig(const ServerOptions& options) {
+  sim::RefereeConfig config;
+  config.halfTime = options.halfTime;
+  config.seed = options.seed;
+  return config;
+}
+
 net::ServerOptions netOptions(const ServerOptions& options) {
   net::ServerOptions n;
   n.maxFrameSize = options.maxFrameSize;
@@ -47,7 +54,7 @@ SoccerServer::SoccerServer(ServerOptions options)
       log_(serverLogger()),
       net_(netOptions(options_)),
       sim_(simConfig(options_)),
-      referee_(sim_) {
+      referee_(sim_, refereeConfig(options_)) {
   auto listener = net_.listen(options_.host, options_.port);
   if (!listener) throw std::runtime_error("cannot listen for agents: " + listener.error());
   if (options_.monitorPort) {

@@ -36,6 +36,7 @@ struct ServerOptions {
   // stepping, so that every run starts at cycle 0; after that (and whenever every robot has left) step in
   // real time, so that nothing waits forever and --stop-after is reached.
   std::chrono::milliseconds syncWait{60000};
+  double halfTime = 300;  // s of game time per half (naosoccersim.rb's RuleHalfTime)
 };
 
 }  // namespace roost::server
