@@ -13,6 +13,17 @@ roost_test_suite(strategy LIBS roost_strategy)
 roost_test_suite(agent LIBS roost_agent)
 roost_test_suite(sim LIBS roost_sim)
 roost_test_suite(server LIBS roost_server nlohmann_json::nlohmann_json)
+roost_test_suite(train LIBS roost_train)
+# The trainer's end-to-end runs (in-process and under mpirun -np 2) find the binary and mpirun here.
+if(TARGET roost-train)
+  roost_test_suite(train_integration LABELS integration LIBS roost_train)
+  if(TARGET test_train_integration)
+    target_compile_definitions(test_train_integration PRIVATE ROOST_TRAIN_BIN="$<TARGET_FILE:roost-train>"
+                                                              ROOST_MPIEXEC="${ROOST_MPIEXEC}")
+    add_dependencies(test_train_integration roost-train)
+  endif()
+endif()
+roost_test_suite(view LIBS roost_view)
 
 # Integration tests start the real binaries on loopback; they find them through these definitions.
 if(TARGET roost-server AND TARGET roost-agent)

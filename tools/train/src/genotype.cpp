@@ -43,6 +43,10 @@ GeneLayout::GeneLayout(const GenotypeConfig& config)
       genes_.push_back({id, k, GeneKind::kOffset, j.minDeg / terms_, j.maxDeg / terms_});
     }
   }
+  // Harmonic: the highest term runs at N times the first one, so the first stays below freq_max / N.
+  if (frequency_ == GenotypeConfig::Frequency::kHarmonic && !genes_.empty()) {
+    genes_[1].hi = std::max(genes_[1].lo, config.freqMax / terms_);
+  }
 }
 
 void GeneLayout::repair(Genes& g) const {
@@ -133,7 +137,7 @@ std::vector<JointTerms> GeneLayout::expand(const Genes& g) const {
     for (auto& t : terms) {
       t.amp *= sign;
       t.offset *= sign;
-      t.phase = wrapDegrees(t.phase + (f1 > 0 ? 180.0 * t.freq / f1 : 180.0));
+      t.phase = wrapDegrees(t.phase - (f1 > 0 ? 180.0 * t.freq / f1 : 180.0));
     }
     out.push_back({id, std::move(terms)});
   }
