@@ -3,7 +3,8 @@
      the plays are, and the fixed goalie. Coordinates in the team's own frame (own goal at -x), metres.
      Every row of probabilities sums to 1. -->
 <strategy plays="plays" goalie="1">
-  <game-state floor="0.001" zone-boundary="5" moving-speed="0.3" possession-radius="0.6">
+  <game-state floor="0.001" zone-boundary="5" moving-speed="0.3" possession-radius="0.6"
+              switch-margin="0.1">
     <prior attack="0.25" stalemate="0.5" defense="0.25"/>
     <!-- P(next | previous) while a play of this attribute runs: the play's own state is the stickiest. -->
     <transition attribute="attack">

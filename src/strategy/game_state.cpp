@@ -153,11 +153,14 @@ void GameStateFilter::normalize() {
     for (double& p : belief_)
       p /= sum;
   }
-  state_ = static_cast<GameState>(argmax(belief_, static_cast<int>(state_)));
+  const int best = argmax(belief_, static_cast<int>(state_));
+  if (belief_[static_cast<std::size_t>(best)] - belief_[static_cast<std::size_t>(state_)] >
+      config_.switchMargin)
+    state_ = static_cast<GameState>(best);
 }
 
 GameState LatestObservationEvaluator::evaluate(const Observation& observation) const {
-  Belief b = config_.prior;
+  Belief b{1, 1, 1};
   for (int f = 0; f < kFeatures; ++f) {
     const auto& v = observation.value[static_cast<std::size_t>(f)];
     if (!v || *v < 0 || *v >= featureValueCount(static_cast<Feature>(f))) continue;

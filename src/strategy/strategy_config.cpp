@@ -117,11 +117,12 @@ void readLikelihood(XmlReader& r, xmlNodePtr node, GameStateConfig& c) {
 }
 
 void readGameState(XmlReader& r, xmlNodePtr node, GameStateConfig& c) {
-  r.allowOnly(node, {"floor", "zone-boundary", "moving-speed", "possession-radius"});
+  r.allowOnly(node, {"floor", "zone-boundary", "moving-speed", "possession-radius", "switch-margin"});
   c.floor = r.number(node, "floor", c.floor, 0, 0.3);
   c.zoneBoundary = r.number(node, "zone-boundary", c.zoneBoundary, 0, 15);
   c.movingSpeed = r.number(node, "moving-speed", c.movingSpeed, 0, 10);
   c.possessionRadius = r.number(node, "possession-radius", c.possessionRadius, 0, 5);
+  c.switchMargin = r.number(node, "switch-margin", c.switchMargin, 0, 1);
   std::array<bool, kGameStates> transitions{};
   for (xmlNodePtr e : XmlReader::elements(node)) {
     if (XmlReader::is(e, "prior")) {

@@ -46,6 +46,9 @@ struct GameStateConfig {
   double zoneBoundary = 5.0;      // m: |ball x| beyond this is the own or the opponent's third
   double movingSpeed = 0.3;       // m/s: ball vx beyond this is moving back or forward
   double possessionRadius = 0.6;  // m: a player this close to the ball, and closer than any opponent, has it
+  // The evaluated state changes only when another state is more probable than the current one by this much,
+  // so that a belief balanced between two states does not make the state flicker.
+  double switchMargin = 0.1;
 
   // A usable default (conf/strategy.xml holds the tuned one): sticky transitions, plain likelihoods.
   static GameStateConfig defaults();
@@ -66,7 +69,7 @@ class GameStateFilter {
 
   const Belief& belief() const { return belief_; }
   double probability(GameState s) const { return belief_[static_cast<int>(s)]; }
-  // The most probable state; on an exact tie the previous state stays.
+  // The most probable state, once it leads the previous one by switchMargin.
   GameState state() const { return state_; }
   const GameStateConfig& config() const { return config_; }
 
@@ -78,7 +81,8 @@ class GameStateFilter {
   GameState state_ = GameState::kStalemate;
 };
 
-// The state from the latest observation alone: argmax of prior x likelihood, no memory.
+// The state from the latest observation alone: the most likely one (argmax of the likelihood, equal
+// priors), no memory. With nothing observed it says stalemate.
 class LatestObservationEvaluator {
  public:
   explicit LatestObservationEvaluator(GameStateConfig config = GameStateConfig::defaults())
