@@ -122,7 +122,7 @@ void print(const char* name, const Counts& c) {
 TEST(Replay, TheFilterIsStableWhereTheLatestObservationFlips) {
   const auto config = loadStrategyConfig(std::string(ROOST_SOURCE_DIR) + "/conf/strategy.xml");
   ASSERT_TRUE(config.config);
-  const auto frames = readLog(std::string(ROOST_SOURCE_DIR) + "/test/strategy/data/match_4v4_seed3.tsv");
+  const auto frames = readLog(std::string(ROOST_SOURCE_DIR) + "/test/strategy/data/match_11v11_seed5.tsv");
   ASSERT_GT(frames.size(), 1000u);
   const Counts clean = replay(frames, config.config->gameState, false, 0);
   print("recorded match", clean);
