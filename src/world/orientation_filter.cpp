@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace roost::world {
 
@@ -34,28 +35,32 @@ void OrientationFilter::update(const std::optional<Eigen::Vector3d>& gyro,
 
   const Eigen::Vector3d angle = omega * dt;
   const double magnitude = angle.norm();
-  const Eigen::Quaterniond before = q_;
+  const double yawBefore = frameYaw();
   if (magnitude > 1e-12) q_ = q_ * Eigen::Quaterniond(Eigen::AngleAxisd(magnitude, angle / magnitude));
   q_.normalize();
   sinceReset_ += dt;
 
-  // Yaw change: the measured rotation about the vertical only (the accelerometer term has none by design).
-  const Eigen::Vector3d gyroWorld = before * (gyro.value_or(Eigen::Vector3d::Zero()));
-  lastYawDelta_ = gyroWorld.z() * dt;
+  // The change of the yaw that tilt() removes, not the gyro's rotation about the vertical: the egocentric
+  // frame turns by exactly this, also when tilt() switches from the forward axis to the head axis as the
+  // robot falls on its front or back (a jump of up to 180 degrees that the gyro never sees).
+  lastYawDelta_ = std::remainder(frameYaw() - yawBefore, 2 * std::numbers::pi);
 }
 
 double OrientationFilter::tiltAngle() const {
   return std::acos(std::clamp(upInTorso().z(), -1.0, 1.0));
 }
 
-Eigen::Matrix3d OrientationFilter::tilt() const {
+double OrientationFilter::frameYaw() const {
   const Eigen::Matrix3d r = q_.toRotationMatrix();
   // Heading of the torso: its forward (y) axis projected on the ground; when that is nearly vertical (lying
   // on the front or back) the head direction (z) stands in for it.
   Eigen::Vector3d forward = r.col(1);
   if (forward.head<2>().norm() < 0.3) forward = forward.z() < 0 ? r.col(2) : Eigen::Vector3d(-r.col(2));
-  const double yaw = std::atan2(-forward.x(), forward.y());
-  return Eigen::AngleAxisd(-yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() * r;
+  return std::atan2(-forward.x(), forward.y());
+}
+
+Eigen::Matrix3d OrientationFilter::tilt() const {
+  return Eigen::AngleAxisd(-frameYaw(), Eigen::Vector3d::UnitZ()).toRotationMatrix() * q_.toRotationMatrix();
 }
 
 }  // namespace roost::world

@@ -74,7 +74,8 @@ bool SelfLocalizer::updateLandmark(const Eigen::Vector3d& known, const Eigen::Ve
                                                            (std::atan2(d.y(), d.x()) - pose_.heading)));
   Eigen::Matrix<double, 2, 3> h;
   h << -d.x() / r, -d.y() / r, 0, d.y() / q, -d.x() / q, -1;
-  const double sr = params_.noise.rangeSigma(range), sb = params_.noise.bearingSigma(range);
+  const double sr = noiseScale_ * params_.noise.rangeSigma(range);
+  const double sb = noiseScale_ * params_.noise.bearingSigma(range);
   Eigen::Matrix2d s = h * cov_ * h.transpose();
   s(0, 0) += sr * sr;
   s(1, 1) += sb * sb;
@@ -144,17 +145,19 @@ int SelfLocalizer::updateLine(const LineSighting& line, const Field& field) {
     const double residual = -(w - best->a).dot(n);  // the measurement is "on the line": 0
     Eigen::RowVector3d h;
     h << n.x(), n.y(), n.dot(rotationDerivative(pose_.heading, *e));
-    const double sigma = params_.lineSigma + params_.lineRelSigma * e->norm();
+    const double sigma = noiseScale_ * (params_.lineSigma + params_.lineRelSigma * e->norm());
     accepted += scalarUpdate(residual, h, sigma * sigma, params_.lineGate) ? 1 : 0;
   }
   return accepted > 0 ? 1 : 0;
 }
 
 SelfLocalizer::VisionResult SelfLocalizer::update(const std::vector<LandmarkSighting>& landmarks,
-                                                  const std::vector<LineSighting>& lines,
-                                                  const Field& field) {
+                                                  const std::vector<LineSighting>& lines, const Field& field,
+                                                  double noiseScale) {
   VisionResult result;
+  noiseScale_ = std::isfinite(noiseScale) && noiseScale > 0 ? noiseScale : 1.0;
   triangulation_ = triangulate(landmarks, field, params_.noise);
+  if (triangulation_ && noiseScale_ != 1.0) triangulation_->covariance *= noiseScale_ * noiseScale_;
 
   if (!initialized_) {
     if (triangulation_) {

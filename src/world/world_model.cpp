@@ -151,10 +151,13 @@ void WorldModel::predict(double dt) {
   Odometry odometry = odometry_.value_or(Odometry{});
   odometry_.reset();
   localizer_.predict(odometry, dt);
-  if (body_.fall().state() != FallState::kUpright) {
-    // A fall moves the torso in ways no odometry reports.
-    constexpr double kPos = 0.03, kHeading = 0.03;
-    localizer_.inflate(Eigen::Vector3d(kPos * kPos, kPos * kPos, kHeading * kHeading).asDiagonal());
+  const FallState fall = body_.fall().state();
+  if (fall != FallState::kUpright) {
+    // A fall (and getting up) moves the torso in ways no odometry reports.
+    const double pos =
+        fall == FallState::kFalling ? config_.fallingPositionNoise : config_.fallenPositionNoise;
+    const double heading = config_.fallHeadingNoise;
+    localizer_.inflate(Eigen::Vector3d(pos * pos, pos * pos, heading * heading).asDiagonal());
   }
   ball_.predict(dt);
   players_.predict(dt);
@@ -210,13 +213,14 @@ void WorldModel::readVision(const protocol::Vision& vision) {
     lines_.push_back({camera.toEgo(l.begin).head<2>(), camera.toEgo(l.end).head<2>()});
   }
 
-  // While falling or lying the camera pose is too uncertain to correct the pose with.
-  if (body_.fall().state() == FallState::kUpright) {
-    report_.localization = localizer_.update(landmarks_, lines_, field_);
-    naive_.set(localizer_.lastTriangulation());  // the same triangulation, not computed twice
-  } else {
-    naive_.update(landmarks_, field_, config_.localizer.noise);
-  }
+  // While falling or lying the camera pose (tilt from the gyro, head from the joints) is still good enough to
+  // localize with, only less certain; without vision the torso's slide during a fall is never seen.
+  const FallState fall = body_.fall().state();
+  const double noiseScale = fall == FallState::kUpright   ? 1.0
+                            : fall == FallState::kFalling ? config_.fallingVisionNoiseScale
+                                                          : config_.fallenVisionNoiseScale;
+  report_.localization = localizer_.update(landmarks_, lines_, field_, noiseScale);
+  naive_.set(localizer_.lastTriangulation());  // the same triangulation, not computed twice
   readBall(vision);
   readPlayers(vision);
 }

@@ -155,7 +155,7 @@ TEST(WorldModel, LocalizesWhileTheTorsoSways) {
 
 // A fall with a pose change nobody reports (the robot slid and turned while down): fall detected by the
 // model, the estimate converges again within a few seconds after getting up.
-TEST(WorldModel, ConvergesAgainAfterAFall) {
+TEST(WorldModel, ConvergesAgainAfterAFallWhileStillLying) {
   const Field field;
   test::SyntheticVision vision(field, 77);
   WorldModel world;
@@ -173,6 +173,9 @@ TEST(WorldModel, ConvergesAgainAfterAFall) {
     std::optional<protocol::Vision> v;
     if (cycle % 3 == 0) v = vision.see(cam);
     Perception p = standingPerception(t, cam, v);
+    // The truth here keeps the torso where it is while the body turns, so the feet must not be anchored
+    // (FallOdometry would move the torso about the soles): they leave the ground once the torso leans.
+    if (q.angularDistance(Eigen::Quaterniond::Identity()) > 0.2) p.forces.clear();
     p.gyroDegPerSec = radToDeg(1.0) * d.axis() * d.angle() / 0.02;
     p.acceleration = q.conjugate() * Eigen::Vector3d(0, 0, 9.81);
     world.update(p);
@@ -194,20 +197,28 @@ TEST(WorldModel, ConvergesAgainAfterAFall) {
   cam.pose.position += Eigen::Vector2d(0.3, -0.25);
   cam.pose.heading = normalizeAngle(cam.pose.heading + degToRad(50));
   EXPECT_GT((world.pose().position - cam.pose.position).norm(), 0.3);  // the estimate is wrong now
-  // Standing up takes a second; vision corrects again once the torso is back below 30 deg of tilt.
+  auto close = [&](double metres, double degrees) {
+    return (world.pose().position - cam.pose.position).norm() < metres &&
+           std::abs(normalizeAngle(world.pose().heading - cam.pose.heading)) < degToRad(degrees);
+  };
+  // Still lying: the camera pose comes from the gyro-tracked torso and the head joints, so vision corrects
+  // the estimate before the robot is up (with wider measurement noise).
   int recovered = -1;
-  for (int i = 0; i < 300 && recovered < 0; ++i) {
+  for (int i = 0; i < 100 && recovered < 0; ++i) {
+    step(previous);
+    if (close(0.1, 3)) recovered = i;
+  }
+  EXPECT_TRUE(world.fallen());
+  ASSERT_GE(recovered, 0) << "no convergence within 2 s of lying";
+  std::printf("converged %.2f s after the slide, lying\n", recovered * 0.02);
+  // Standing up takes a second; the estimate stays with the truth meanwhile.
+  for (int i = 0; i < 100; ++i) {
     const double up = std::min(1.0, (i + 1) / 50.0);
     step(Eigen::Quaterniond(Eigen::AngleAxisd(kPi / 2 * (1 - up), Eigen::Vector3d::UnitX())));
-    if ((world.pose().position - cam.pose.position).norm() < 0.1 &&
-        std::abs(normalizeAngle(world.pose().heading - cam.pose.heading)) < degToRad(3)) {
-      recovered = i;
-    }
+    EXPECT_TRUE(close(0.2, 10)) << "cycle " << i << " of getting up";
   }
   EXPECT_FALSE(world.fallen());
-  ASSERT_GE(recovered, 0) << "no convergence within 6 s";
-  EXPECT_LE(recovered, 200);  // 4 s from the start of getting up
-  std::printf("converged %.2f s after the start of getting up\n", recovered * 0.02);
+  EXPECT_TRUE(close(0.05, 2));
 }
 
 TEST(WorldModel, BeamResetsThePose) {

@@ -1,6 +1,10 @@
-// roost-localization-report GAME.jsonl BELIEF.jsonl...: sets each agent's belief log (docs/agent-log.md)
-// beside the ground truth of the roost-server game log (docs/game-log.md) and prints the localization and
-// ball errors. Lines are joined on the time (2 decimals), the side and the uniform number.
+// roost-localization-report GAME.jsonl BELIEF.jsonl... [-- GAME.jsonl BELIEF.jsonl...]...: sets each agent's
+// belief log (docs/agent-log.md) beside the ground truth of the roost-server game log (docs/game-log.md) and
+// prints the localization and ball errors, of the filter and of the naive localizer, over all cycles and
+// split by whether the robot truly lies; several runs (each its game log and belief logs) give one report.
+// Lines are joined on the time (2 decimals), the side and the uniform number. For every trainer move of an
+// agent in the game log (a teleport the agent is not told of) it prints how many cycles both estimates take
+// to come back within 0.25 m of the truth for good (a second).
 
 #include <algorithm>
 #include <cmath>
@@ -12,6 +16,7 @@
 #include <stdexcept>
 #include <string>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -80,10 +85,27 @@ void forEachLine(const std::string& path, Fn fn) {
   }
 }
 
-std::map<Key, Truth> readGame(const std::string& path) {
+using Agent = std::pair<std::string, int>;  // side, unum
+using RunAgent = std::pair<int, Agent>;     // run (index of the game log), agent
+
+struct Game {
   std::map<Key, Truth> truth;
+  std::map<Agent, std::vector<long>> teleports;  // centiseconds of each trainer move of that agent
+};
+
+Game readGame(const std::string& path) {
+  Game game;
+  auto& truth = game.truth;
   forEachLine(path, [&](const json& j, const std::string& where) {
     const long t = centis(number(j, "t", where));
+    for (const auto& e : j.value("events", json::array())) {
+      // "trainer agent left 1 pos 2.00 3.00 0.40 rot 90.0"
+      char side[16] = {};
+      int unum = 0;
+      if (e.is_string() &&
+          std::sscanf(e.get<std::string>().c_str(), "trainer agent %15s %d", side, &unum) == 2)
+        game.teleports[{side, unum}].push_back(t);
+    }
     const auto ball = numbers(j.value("ball", json()), 2, where, "ball");
     if (!j.contains("agents") || !j["agents"].is_array()) throw Failure(where + ": no 'agents' array");
     for (const auto& a : j["agents"]) {
@@ -95,7 +117,7 @@ std::map<Key, Truth> readGame(const std::string& path) {
                                 ball[0], ball[1], a.value("fallen", false)};
     }
   });
-  return truth;
+  return game;
 }
 
 struct Stats {
@@ -125,48 +147,108 @@ void print(const char* what, Stats& s, const char* unit, double target, bool wit
   std::printf(", n %zu\n", s.values.size());
 }
 
-int run(int argc, char** argv) {
-  const auto truth = readGame(argv[1]);
-  Stats pos, heading, naivePos, naiveHeading, ball;
-  long lines = 0, joined = 0, noPose = 0, noNaive = 0, unmatched = 0, fallen = 0, ballNear = 0;
-  for (int f = 2; f < argc; ++f) {
-    forEachLine(argv[f], [&](const json& j, const std::string& where) {
-      ++lines;
-      const Key key{centis(number(j, "t", where)), j.value("side", ""),
-                    static_cast<int>(number(j, "unum", where))};
-      const auto it = truth.find(key);
-      if (it == truth.end()) {
-        ++unmatched;
-        return;
-      }
-      ++joined;
-      const Truth& tr = it->second;
-      if (tr.fallen) ++fallen;
-      if (j.value("pose", json()).is_null()) {
-        ++noPose;
-      } else {
-        const auto p = numbers(j["pose"], 3, where, "pose");
-        pos.add(std::hypot(p[0] - tr.x, p[1] - tr.y));
-        heading.add(std::abs(wrapDeg(p[2] - tr.headingDeg)));
-      }
-      if (j.value("naive", json()).is_null()) {
-        ++noNaive;
-      } else {
-        const auto p = numbers(j["naive"], 3, where, "naive");
-        naivePos.add(std::hypot(p[0] - tr.x, p[1] - tr.y));
-        naiveHeading.add(std::abs(wrapDeg(p[2] - tr.headingDeg)));
-      }
-      if (std::hypot(tr.ballX - tr.x, tr.ballY - tr.y) <= 5.0) {
-        ++ballNear;
-        const json age = j.value("ball_seen_age", json());
-        const json b = j.value("ball", json());
-        if (age.is_number() && age.get<double>() <= 1.0 && !b.is_null()) {
-          const auto p = numbers(b, 2, where, "ball");
-          ball.add(std::hypot(p[0] - tr.ballX, p[1] - tr.ballY));
-        }
-      }
-    });
+struct Sample {
+  long t;
+  double filter, naive;  // position errors, m (NaN: no estimate)
+};
+
+// Cycles after a teleport until the error falls below `threshold` and stays there for `hold` samples (or up
+// to the next teleport, if that comes first); -1 if that does not happen within `window` cycles.
+long recoveryCycles(const std::vector<Sample>& samples, long from, long until, double Sample::*error,
+                    double threshold, int hold, long window) {
+  const long end = std::min(until, from + 2 * window);
+  long candidate = -1;
+  int good = 0;
+  for (const auto& s : samples) {
+    if (s.t <= from) continue;
+    if (s.t >= end) break;
+    if (s.*error < threshold) {  // false for NaN (no estimate)
+      if (candidate < 0) candidate = s.t;
+      if (++good >= hold) break;
+    } else {
+      candidate = -1;
+      good = 0;
+    }
   }
+  if (candidate < 0 || candidate - from > 2 * window) return -1;
+  return (candidate - from) / 2;  // centiseconds to 20 ms cycles
+}
+
+void printRecovery(const char* what, std::vector<long> cycles) {
+  long failed = 0;
+  Stats s;
+  for (long c : cycles) {
+    if (c < 0) {
+      ++failed;
+    } else {
+      s.add(static_cast<double>(c));
+    }
+  }
+  std::printf("%-34s", what);
+  if (!s.values.empty()) {
+    std::printf(" median %.0f cycles, 95th %.0f, max %.0f", s.percentile(0.5), s.percentile(0.95),
+                s.percentile(1.0));
+  }
+  std::printf(" (%zu recovered, %ld not within 5 s)\n", s.values.size(), failed);
+}
+
+int run(const std::vector<std::vector<std::string>>& runs) {
+  std::map<RunAgent, std::vector<Sample>> series;
+  std::map<RunAgent, std::vector<long>> teleports;
+  Stats pos, heading, naivePos, naiveHeading, ball;
+  Stats posUpright, posFallen, naiveUpright, naiveFallen;
+  long lines = 0, joined = 0, noPose = 0, noNaive = 0, unmatched = 0, fallen = 0, ballNear = 0;
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    const Game game = readGame(runs[r][0]);
+    const auto& truth = game.truth;
+    for (const auto& [agent, moves] : game.teleports)
+      teleports[{static_cast<int>(r), agent}] = moves;
+    for (std::size_t f = 1; f < runs[r].size(); ++f) {
+      forEachLine(runs[r][f], [&](const json& j, const std::string& where) {
+        ++lines;
+        const Key key{centis(number(j, "t", where)), j.value("side", ""),
+                      static_cast<int>(number(j, "unum", where))};
+        const auto it = truth.find(key);
+        if (it == truth.end()) {
+          ++unmatched;
+          return;
+        }
+        ++joined;
+        const Truth& tr = it->second;
+        if (tr.fallen) ++fallen;
+        Sample sample{std::get<0>(key), std::nan(""), std::nan("")};
+        if (j.value("pose", json()).is_null()) {
+          ++noPose;
+        } else {
+          const auto p = numbers(j["pose"], 3, where, "pose");
+          sample.filter = std::hypot(p[0] - tr.x, p[1] - tr.y);
+          pos.add(sample.filter);
+          (tr.fallen ? posFallen : posUpright).add(sample.filter);
+          heading.add(std::abs(wrapDeg(p[2] - tr.headingDeg)));
+        }
+        if (j.value("naive", json()).is_null()) {
+          ++noNaive;
+        } else {
+          const auto p = numbers(j["naive"], 3, where, "naive");
+          sample.naive = std::hypot(p[0] - tr.x, p[1] - tr.y);
+          naivePos.add(sample.naive);
+          (tr.fallen ? naiveFallen : naiveUpright).add(sample.naive);
+          naiveHeading.add(std::abs(wrapDeg(p[2] - tr.headingDeg)));
+        }
+        series[{static_cast<int>(r), {std::get<1>(key), std::get<2>(key)}}].push_back(sample);
+        if (std::hypot(tr.ballX - tr.x, tr.ballY - tr.y) <= 5.0) {
+          ++ballNear;
+          const json age = j.value("ball_seen_age", json());
+          const json b = j.value("ball", json());
+          if (age.is_number() && age.get<double>() <= 1.0 && !b.is_null()) {
+            const auto p = numbers(b, 2, where, "ball");
+            ball.add(std::hypot(p[0] - tr.ballX, p[1] - tr.ballY));
+          }
+        }
+      });
+    }
+  }
+  std::printf("runs %zu, ", runs.size());
   std::printf("belief lines %ld, joined with the game log %ld, unmatched %ld, truly fallen %ld\n", lines,
               joined, unmatched, fallen);
   std::printf("cycles without a pose %ld, without a naive fix %ld, true ball within 5 m %ld\n", noPose,
@@ -176,18 +258,59 @@ int run(int argc, char** argv) {
   print("naive position error", naivePos, "m", 0);
   print("naive heading error", naiveHeading, "deg", 0);
   print("ball error (within 5 m, seen <1 s)", ball, "m", 0.15);
+  print("  upright: self position error", posUpright, "m", 0);
+  print("  upright: naive position error", naiveUpright, "m", 0);
+  print("  fallen: self position error", posFallen, "m", 0);
+  print("  fallen: naive position error", naiveFallen, "m", 0);
+
+  // Kidnapping: every trainer move of an agent, until the error is below 0.25 m for a second.
+  constexpr double kThreshold = 0.25;
+  constexpr int kHold = 50;
+  constexpr long kWindow = 250;
+  std::vector<long> filterRecovery, naiveRecovery;
+  for (auto& [agent, samples] : series) {
+    std::sort(samples.begin(), samples.end(), [](const Sample& a, const Sample& b) { return a.t < b.t; });
+    const auto moves = teleports.find(agent);
+    if (moves == teleports.end()) continue;
+    for (std::size_t m = 0; m < moves->second.size(); ++m) {
+      const long from = moves->second[m] - 2;  // the event is on the first line that shows the new place
+      const long until = m + 1 < moves->second.size() ? moves->second[m + 1] - 2 : from + 2 * kWindow + 2;
+      filterRecovery.push_back(
+          recoveryCycles(samples, from, until, &Sample::filter, kThreshold, kHold, kWindow));
+      naiveRecovery.push_back(
+          recoveryCycles(samples, from, until, &Sample::naive, kThreshold, kHold, kWindow));
+    }
+  }
+  if (!filterRecovery.empty()) {
+    std::printf("teleports %zu (trainer moves): cycles until the error stays < %.2f m for %d cycles\n",
+                filterRecovery.size(), kThreshold, kHold);
+    printRecovery("  filter recovery", filterRecovery);
+    printRecovery("  naive recovery", naiveRecovery);
+  }
   return 0;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 3) {
-    std::cerr << "usage: roost-localization-report GAME.jsonl BELIEF.jsonl...\n";
-    return 2;
+  // Runs separated by "--": GAME.jsonl BELIEF.jsonl... [-- GAME.jsonl BELIEF.jsonl...]...
+  std::vector<std::vector<std::string>> runs(1);
+  for (int i = 1; i < argc; ++i) {
+    if (std::string(argv[i]) == "--") {
+      runs.emplace_back();
+    } else {
+      runs.back().push_back(argv[i]);
+    }
+  }
+  for (const auto& r : runs) {
+    if (r.size() < 2) {
+      std::cerr << "usage: roost-localization-report GAME.jsonl BELIEF.jsonl... [-- GAME.jsonl "
+                   "BELIEF.jsonl...]...\n";
+      return 2;
+    }
   }
   try {
-    return run(argc, argv);
+    return run(runs);
   } catch (const std::exception& e) {
     std::cerr << "roost-localization-report: " << e.what() << "\n";
     return 1;

@@ -11,9 +11,10 @@ namespace roost::world {
 class BallTracker {
  public:
   struct Params {
-    // ODE linear drag 0.01 on a 0.026 kg ball gives 0.385 /s; rolling resistance in the contacts adds to it.
-    // To be fitted against roost-server / rcssserver3d logs.
-    double drag = 0.385;                // 1/s
+    // Fitted to roost-server's rolling ball (roost-ball-drag-fit, docs/world.md): 1.06 /s. It is what the
+    // rcssserver3d ball parameters give for a ball that rolls without slipping: (linear drag 0.01 +
+    // angular drag 0.00005 / r^2) / (7/5 m) = 1.05 /s with r 0.042 m, m 0.026 kg.
+    double drag = 1.06;                 // 1/s
     double accelerationNoise = 0.6;     // m/s^2 (white, continuous)
     double gate = 13.8;                 // chi-square 2 dof
     int gateMissesBeforeReset = 2;      // consecutive gated-out sightings that mean the ball was kicked

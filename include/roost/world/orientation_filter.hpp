@@ -38,7 +38,10 @@ class OrientationFilter {
   double tiltAngle() const;
   // Torso orientation with the yaw removed: torso frame -> level frame that shares the torso's heading.
   Eigen::Matrix3d tilt() const;
-  // Heading change (rotation about the vertical) during the last update, radians, counter-clockwise.
+  // The yaw that tilt() removes (radians, counter-clockwise, in the reference frame).
+  double frameYaw() const;
+  // Change of frameYaw() during the last update, radians, counter-clockwise: how far the egocentric frame
+  // turned, which is the heading change for the self localizer.
   double lastYawDelta() const { return lastYawDelta_; }
   bool initialized() const { return initialized_; }
 

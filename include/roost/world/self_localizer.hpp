@@ -56,8 +56,10 @@ class SelfLocalizer {
   void forget();
 
   void predict(const Odometry& odometry, double dt);
+  // noiseScale multiplies every measurement sigma of this frame (a camera pose less certain than usual, as
+  // while lying or getting up).
   VisionResult update(const std::vector<LandmarkSighting>& landmarks, const std::vector<LineSighting>& lines,
-                      const Field& field);
+                      const Field& field, double noiseScale = 1.0);
   // Extra process noise (a fall, a collision).
   void inflate(const Eigen::Matrix3d& extra);
   // A position fix from elsewhere (e.g. a beam confirmation), as a plain linear update.
@@ -83,6 +85,7 @@ class SelfLocalizer {
   int disagreement_ = 0;
   std::optional<PoseEstimate> triangulation_;
   double lineAngleGateDeg_ = -1, lineAngleGateSin_ = 0;  // sin of the gate, cached
+  double noiseScale_ = 1;                                // of the frame being read
 };
 
 }  // namespace roost::world

@@ -41,6 +41,10 @@ struct WorldModelConfig {
   double torsoHeight = 0.385;          // m, standing; for heights of seen things above the ground
   double heardBallWhenOwnOlder = 1.0;  // s: a teammate's ball is fused only when ours is older than this
   double fallenHeadHeight = 0.25;      // m: a seen head below this belongs to a fallen player
+  // While the fall detector says falling or fallen: measurement sigmas times these, and extra process noise
+  // per cycle (m, rad) for the torso's motion that no odometry reports.
+  double fallingVisionNoiseScale = 3.0, fallenVisionNoiseScale = 2.0;
+  double fallingPositionNoise = 0.03, fallenPositionNoise = 0.01, fallHeadingNoise = 0.03;
 };
 
 struct UpdateReport {
