@@ -1,0 +1,306 @@
+// Walking trials of conf/gaits/omni.xml in the in-process simulation, driven exactly as the agent drives
+// the robot: MotionSystem::fromConf("conf"), fed the simulator's perception (joint angles, gyro, acc)
+// every 20 ms cycle, its velocities sent with setJointVelocities. Outcomes, not costs: the counters are
+// the figures of docs/motion.md; the CPU time only says what a trial costs.
+//
+// Every run: a type-0 Nao beamed at (-3, 0) (yaw varied by the seed, +-0.05 m of beam noise), 2 s in the
+// walk_ready stance, then the requests. A run has fallen when the torso's centre drops below 0.22 m.
+//
+// BM_WalkRuns/runs:N: N runs (seeds 1..N) of 10 s at vx 0.3. Counters: falls, mean/min forward speed
+// along the robot's initial heading.
+// BM_Curve/seconds:S: vx 0.3, omega 0.15 (a 2 m radius asked) for S s; a circle fitted to the torso path
+// (least squares): radius_m and rms_m (the path's distance from that circle).
+// BM_Push/balance:B/speed_dm_s:V/runs:N: walking at vx 0.3 (or in place when ROOST_PUSH_INPLACE is set),
+// after 3-4 s the robot is shoved from a random direction (front, back, left or right): the ball hits its
+// torso, 0.30 m above the ground, at V/10 m/s on 5 consecutive cycles (the simulator has no push command;
+// this is a trainer's ball, put just outside the torso each cycle); falls in N runs with the gait's
+// balance feedback on (B=1) or off (B=0). ROOST_TRIAL_TRACE=1 prints every run.
+// BM_AbruptChange/balance:B/runs:N: the request jumps every 1.0 s between random extremes (full forward,
+// backward, sideways, turning, forward + turning) for 12 s; falls in N runs.
+//
+// Environment: ROOST_TRIAL_CONF=DIR reads DIR/gaits and DIR/motions instead of the repository's conf.
+
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "roost/motion/motion_system.hpp"
+#include "roost/sim/simulation.hpp"
+
+namespace {
+
+using namespace roost;
+using motion::MotionInput;
+using motion::MotionRequest;
+using motion::MotionSystem;
+using motion::WalkRequest;
+
+constexpr double kCycle = 0.02;
+
+MotionSystem makeSystem(bool balance) {
+  std::vector<std::string> errors;
+  motion::MotionConfig config;
+  config.autoGetUp = false;  // a fall ends the run's interest; getting up is bench_motion_trials' part
+  config.balance = balance;
+  const char* dir = std::getenv("ROOST_TRIAL_CONF");
+  const auto conf =
+      dir != nullptr ? std::filesystem::path(dir) : std::filesystem::path(ROOST_SOURCE_DIR) / "conf";
+  auto m = MotionSystem::fromConf(conf, config, errors);
+  for (const auto& e : errors)
+    std::fprintf(stderr, "conf: %s\n", e.c_str());
+  return m;
+}
+
+MotionInput inputFrom(const protocol::Perception& p, double fallbackTime) {
+  MotionInput in;
+  in.time = p.time.value_or(fallbackTime);
+  for (std::size_t i = 0; i < robot::kHingeCount; ++i)
+    in.angles[i] = robot::degToRad(p.jointAnglesDeg[i].value_or(0));
+  if (p.gyroDegPerSec) in.gyroDegPerSec = *p.gyroDegPerSec;
+  if (p.acceleration) in.acc = *p.acceleration;
+  return in;
+}
+
+double yawOf(const sim::AgentTruth& t) {
+  const Eigen::Vector3d forward = t.torsoOrientation * Eigen::Vector3d::UnitY();
+  return std::atan2(forward.y(), forward.x());
+}
+
+struct Lcg {
+  std::uint64_t s;
+  double uniform(double lo, double hi) {
+    s = s * 6364136223846793005ULL + 1442695040888963407ULL;
+    return lo + (hi - lo) * static_cast<double>(s >> 11) / 9007199254740992.0;
+  }
+};
+
+struct RunResult {
+  bool fell = false;
+  Eigen::Vector2d moved = Eigen::Vector2d::Zero();  // in the robot's initial frame (x forward, y left)
+  double turnDeg = 0;
+  std::vector<Eigen::Vector2d> path;  // torso centre, field frame, every cycle of the walk
+};
+
+// request(t) gives the walk request t s after the walk started; event(sim, agent, t) may disturb the run.
+using RequestFn = std::function<WalkRequest(double)>;
+using EventFn = std::function<void(sim::Simulation&, sim::AgentId, double)>;
+
+RunResult walkRun(std::uint64_t seed, bool balance, double seconds, const RequestFn& request,
+                  const EventFn& event = {}) {
+  Lcg rng{seed * 104729 + 17};
+  sim::Simulation sim(sim::SimConfig{.seed = seed});
+  const auto a = sim.addAgent(0);
+  sim.setTeam(a, 1, protocol::Side::kLeft, "Roost");
+  sim.beam(a, -3, 0, rng.uniform(-20, 20));
+  auto motion = makeSystem(balance);
+  MotionRequest req;
+  RunResult r;
+  constexpr int kStandCycles = 100;
+  const int walkCycles = static_cast<int>(std::lround(seconds / kCycle));
+  Eigen::Vector3d start = Eigen::Vector3d::Zero();
+  double yaw0 = 0, lastYaw = 0, turn = 0;
+  for (int c = 0; c < kStandCycles + walkCycles; ++c) {
+    const auto in = inputFrom(sim.perceive(a), c * kCycle);
+    const double t = (c - kStandCycles) * kCycle;
+    if (c == kStandCycles) {
+      start = sim.truth(a).torsoPosition;
+      yaw0 = lastYaw = yawOf(sim.truth(a));
+      req.kind = MotionRequest::Kind::kWalk;
+    }
+    if (c >= kStandCycles) {
+      req.walk = request(t);
+      if (event) event(sim, a, t);
+    }
+    const auto& out = motion.step(in, req);
+    protocol::Action action;
+    for (std::size_t i = 0; i < robot::kHingeCount; ++i)
+      action.jointVelocities[i] = out.velocity[i];
+    sim.setJointVelocities(a, action);
+    sim.step();
+    if (c < kStandCycles) continue;
+    const auto truth = sim.truth(a);
+    if (truth.torsoPosition.z() < 0.22) r.fell = true;
+    const double y = yawOf(truth);
+    turn += std::remainder(y - lastYaw, 2 * robot::kPi);
+    lastYaw = y;
+    r.path.emplace_back(truth.torsoPosition.x(), truth.torsoPosition.y());
+  }
+  const Eigen::Vector3d d = sim.truth(a).torsoPosition - start;
+  const Eigen::Rotation2Dd toLocal(-yaw0);
+  r.moved = toLocal * Eigen::Vector2d(d.x(), d.y());
+  r.turnDeg = robot::radToDeg(turn);
+  return r;
+}
+
+void BM_WalkRuns(benchmark::State& state) {
+  const int runs = static_cast<int>(state.range(0));
+  constexpr double kSeconds = 10;
+  int falls = 0;
+  double sum = 0, slowest = 1e9;
+  for (auto _ : state) {
+    falls = 0;
+    sum = 0;
+    slowest = 1e9;
+    for (int i = 0; i < runs; ++i) {
+      const auto r = walkRun(static_cast<std::uint64_t>(i + 1), true, kSeconds, [](double) {
+        return WalkRequest{0.3, 0, 0};
+      });
+      if (r.fell) ++falls;
+      const double v = r.moved.x() / kSeconds;
+      sum += v;
+      slowest = std::min(slowest, v);
+    }
+  }
+  state.counters["falls"] = falls;
+  state.counters["runs"] = runs;
+  state.counters["mean_vx_m_s"] = sum / runs;
+  state.counters["min_vx_m_s"] = slowest;
+}
+BENCHMARK(BM_WalkRuns)->ArgNames({"runs"})->Arg(20)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+// Least-squares circle through the points (Kasa's algebraic fit): x^2 + y^2 + D x + E y + F = 0.
+struct Circle {
+  Eigen::Vector2d centre;
+  double radius;
+  double rms;
+};
+Circle fitCircle(const std::vector<Eigen::Vector2d>& pts) {
+  Eigen::MatrixXd A(static_cast<Eigen::Index>(pts.size()), 3);
+  Eigen::VectorXd b(static_cast<Eigen::Index>(pts.size()));
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const auto k = static_cast<Eigen::Index>(i);
+    A(k, 0) = pts[i].x();
+    A(k, 1) = pts[i].y();
+    A(k, 2) = 1;
+    b(k) = -pts[i].squaredNorm();
+  }
+  const Eigen::Vector3d s = A.colPivHouseholderQr().solve(b);
+  Circle c;
+  c.centre = {-s(0) / 2, -s(1) / 2};
+  c.radius = std::sqrt(std::max(0.0, c.centre.squaredNorm() - s(2)));
+  double sq = 0;
+  for (const auto& p : pts)
+    sq += std::pow((p - c.centre).norm() - c.radius, 2);
+  c.rms = std::sqrt(sq / static_cast<double>(pts.size()));
+  return c;
+}
+
+void BM_Curve(benchmark::State& state) {
+  const double seconds = static_cast<double>(state.range(0));
+  Circle c{};
+  RunResult r;
+  for (auto _ : state) {
+    r = walkRun(1, true, seconds, [](double) { return WalkRequest{0.3, 0, 0.15}; });
+    // The first second is the start (amplitude ramp, request rate limit): leave it out of the fit.
+    const std::vector<Eigen::Vector2d> steady(r.path.begin() + 50, r.path.end());
+    c = fitCircle(steady);
+  }
+  state.counters["radius_m"] = c.radius;
+  state.counters["rms_m"] = c.rms;
+  state.counters["turned_deg"] = r.turnDeg;
+  state.counters["fell"] = r.fell;
+}
+BENCHMARK(BM_Curve)->ArgNames({"seconds"})->Arg(20)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+bool traceOn() {
+  static const bool on = std::getenv("ROOST_TRIAL_TRACE") != nullptr;
+  return on;
+}
+
+// A push: the ball hits the torso on this many consecutive cycles. In a check, 5 hits at 10 m/s from the
+// side changed the walking torso's sideways speed by about 0.25 m/s.
+constexpr int kPushCycles = 5;
+
+void BM_Push(benchmark::State& state) {
+  const bool balance = state.range(0) != 0;
+  const double speed = static_cast<double>(state.range(1)) / 10.0;
+  const int runs = static_cast<int>(state.range(2));
+  const bool inPlace = std::getenv("ROOST_PUSH_INPLACE") != nullptr;
+  int falls = 0, hits = 0;
+  for (auto _ : state) {
+    falls = hits = 0;
+    for (int i = 0; i < runs; ++i) {
+      Lcg rng{static_cast<std::uint64_t>(i + 1) * 7717};
+      const double when = rng.uniform(3, 4);
+      const int from = static_cast<int>(rng.uniform(0, 4));  // 0 front, 1 back, 2 left, 3 right
+      int thrown = 0;
+      const auto push = [&](sim::Simulation& sim, sim::AgentId a, double t) {
+        if (thrown >= kPushCycles || t < when) return;
+        ++thrown;
+        const auto truth = sim.truth(a);
+        const double yaw = yawOf(truth);
+        const double dir = yaw + std::array{0.0, robot::kPi, robot::kPi / 2, -robot::kPi / 2}[from];
+        // Just outside the torso in that direction, flying at it: it hits within this cycle.
+        const Eigen::Vector3d aim(truth.torsoPosition.x(), truth.torsoPosition.y(), 0.30);
+        const Eigen::Vector3d offset(std::cos(dir), std::sin(dir), 0);
+        sim.setBall(aim + 0.13 * offset, -speed * offset);
+      };
+      const auto r = walkRun(
+          static_cast<std::uint64_t>(i + 1), balance, 8,
+          [&](double) {
+            return WalkRequest{inPlace ? 0.0 : 0.3, 0, 0};
+          },
+          push);
+      if (r.fell) ++falls;
+      ++hits;
+      if (traceOn())
+        std::fprintf(stderr, "push run %d from %d at %.2f s: %s\n", i + 1, from, when,
+                     r.fell ? "FELL" : "up");
+    }
+  }
+  state.counters["falls"] = falls;
+  state.counters["runs"] = hits;
+}
+BENCHMARK(BM_Push)
+    ->ArgNames({"balance", "speed_dm_s", "runs"})
+    ->ArgsProduct({{0, 1}, {200, 300, 400, 500}, {20}})
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
+
+void BM_AbruptChange(benchmark::State& state) {
+  const bool balance = state.range(0) != 0;
+  const int runs = static_cast<int>(state.range(1));
+  const std::array<WalkRequest, 8> extremes{{{0.3, 0, 0},
+                                             {-0.3, 0, 0},
+                                             {0, 0.16, 0},
+                                             {0, -0.16, 0},
+                                             {0, 0, 0.9},
+                                             {0, 0, -0.9},
+                                             {0.3, 0, 0.3},
+                                             {0.3, 0, -0.3}}};
+  int falls = 0;
+  for (auto _ : state) {
+    falls = 0;
+    for (int i = 0; i < runs; ++i) {
+      Lcg rng{static_cast<std::uint64_t>(i + 1) * 31337};
+      std::vector<WalkRequest> sequence;
+      for (int k = 0; k < 12; ++k)
+        sequence.push_back(extremes[static_cast<std::size_t>(rng.uniform(0, 8)) % extremes.size()]);
+      const auto r = walkRun(static_cast<std::uint64_t>(i + 1), balance, 12, [&](double t) {
+        return sequence[std::min(sequence.size() - 1, static_cast<std::size_t>(t))];
+      });
+      if (r.fell) ++falls;
+    }
+  }
+  state.counters["falls"] = falls;
+  state.counters["runs"] = runs;
+}
+BENCHMARK(BM_AbruptChange)
+    ->ArgNames({"balance", "runs"})
+    ->ArgsProduct({{0, 1}, {20}})
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
