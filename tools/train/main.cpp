@@ -120,7 +120,7 @@ int main(int argc, char** argv) {
     options.timeLimit = timeLimit;
     options.progress = quiet ? nullptr : &std::cout;
     const auto result = runTraining(problem, options, *cluster);
-    if (cluster->rank() == 0) {
+    if (cluster->rank() == 0 && !quiet) {
       std::cout << fmt::format("best gait: {}/{}.xml (fitness {:.4f})\n", outDir, config.output.gaitName,
                                result.state.best.evaluation.fitness);
     }
