@@ -24,6 +24,17 @@ if(TARGET roost-train)
   endif()
 endif()
 roost_test_suite(view LIBS roost_view)
+# The viewer page in headless Chromium, driven by node (label browser); exit 77 = skipped, with the reason.
+if(TARGET roost-view)
+  find_program(ROOST_NODE node)
+  if(ROOST_NODE)
+    add_test(NAME view_browser COMMAND ${ROOST_NODE} ${CMAKE_SOURCE_DIR}/test/view/browser/view.test.mjs)
+  else()
+    add_test(NAME view_browser COMMAND sh -c "echo 'view_browser: SKIPPED: node is not installed'; exit 77")
+  endif()
+  set_tests_properties(view_browser PROPERTIES LABELS browser SKIP_RETURN_CODE 77 TIMEOUT 900 ENVIRONMENT
+    "ROOST_VIEW_BIN=$<TARGET_FILE:roost-view>;ROOST_VIEW_ARTEFACTS=${CMAKE_BINARY_DIR}/view-artefacts")
+endif()
 
 # Integration tests start the real binaries on loopback; they find them through these definitions.
 if(TARGET roost-server AND TARGET roost-agent)
