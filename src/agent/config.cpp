@@ -51,6 +51,10 @@ AgentConfig loadAgentConfig(const std::string& path) {
         }
         config.players[player.unum] = player;
       }
+    } else if (isElement(node, "strategy")) {
+      config.strategyFile = (std::filesystem::path(config.confDir) / xml.requiredAttribute(node, "file"))
+                                .lexically_normal()
+                                .string();
     } else if (isElement(node, "player-classes")) {
       // Read by the behavior module (docs/behavior.md): which tree each player class plays.
     } else {

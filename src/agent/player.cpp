@@ -74,6 +74,11 @@ void Player::loadTree() {
   for (const auto& d : classes.diagnostics)
     log(LogLevel::kWarn, d.str());
   if (!classes.classes) return;
+  if (!config_.strategyFile.empty()) {
+    strategy_ = TeamStrategyHook::create(
+        config_.strategyFile, *classes.classes, registry_,
+        [this](bool warn, const std::string& line) { log(warn ? LogLevel::kWarn : LogLevel::kInfo, line); });
+  }
   const behavior::PlayerClass* cls = classes.classes->byName(player_.playerClass);
   if (!cls) cls = classes.classes->forUniform(player_.unum);
   if (!cls) {
@@ -117,11 +122,16 @@ bool Player::mySayTurn() const {
 
 void Player::think() {
   request_ = motion::MotionRequest{};
-  if (!tree_) return;
-  tree_->reloadIfChanged();  // logs what changed, or why the new file was refused
-  if (!tree_->tree()) return;
+  behavior::LiveTree* tree = tree_ ? &*tree_ : nullptr;
+  // With a team strategy the role's task tree plays, PlayerInfo carrying the role's target as home.
+  if (strategy_) {
+    if (behavior::LiveTree* role = strategy_->think(world_, perception_.heard, info_)) tree = role;
+  }
+  if (!tree) return;
+  tree->reloadIfChanged();  // logs what changed, or why the new file was refused
+  if (!tree->tree()) return;
   trace_.clear();
-  tree_->tick(context_, world_.time(), options_.trace ? &trace_ : nullptr);
+  tree->tick(context_, world_.time(), options_.trace ? &trace_ : nullptr);
   if (options_.trace) {
     log(LogLevel::kDebug, "tree: " + trace_.compact());
     if (const auto changes = trace_.changes(); !changes.empty()) log(LogLevel::kInfo, "tree: " + changes);

@@ -25,6 +25,7 @@ struct AgentConfig {
   std::string confDir;          // the folder of sourceFile: motions/ and gaits/ are read from here
   double controllerGain = 8.0;  // gamma of v = gamma * (target - angle), 1/s
   std::map<int, PlayerConfig> players;
+  std::string strategyFile;  // <strategy file="...">, resolved; empty: no team strategy (docs/strategy.md)
 
   // The player entry for a uniform number; a default player (type 0, beamed apart on the own half) when the
   // file has none for it.

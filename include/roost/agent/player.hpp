@@ -11,6 +11,7 @@
 
 #include "roost/agent/belief_log.hpp"
 #include "roost/agent/config.hpp"
+#include "roost/agent/team_strategy.hpp"
 #include "roost/behavior/live_tree.hpp"
 #include "roost/behavior/registry.hpp"
 #include "roost/behavior/trace.hpp"
@@ -85,6 +86,7 @@ class Player {
   std::uint64_t cycles_ = 0;
   std::uint64_t badMessages_ = 0;
   std::unique_ptr<BeliefLog> beliefLog_;
+  std::unique_ptr<TeamStrategyHook> strategy_;  // only when conf/agent.xml has <strategy>
 };
 
 }  // namespace roost::agent
