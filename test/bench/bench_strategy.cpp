@@ -8,6 +8,9 @@
 #include <Eigen/Core>
 
 #include "roost/strategy/hungarian.hpp"
+#include "roost/strategy/play_loader.hpp"
+#include "roost/strategy/strategy_config.hpp"
+#include "roost/strategy/team_strategy.hpp"
 
 namespace {
 
@@ -47,6 +50,34 @@ void BM_AssignRoles(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_AssignRoles)->Arg(10)->Arg(5)->Arg(11);
+
+// One whole strategy cycle for 11 robots with the shipped conf/strategy.xml and conf/plays: observation,
+// Bayes step, play FSM and the role match of 10 field roles in their priority groups.
+void BM_StrategyCycle(benchmark::State& state) {
+  auto config = roost::strategy::loadStrategyConfig(std::string(ROOST_SOURCE_DIR) + "/conf/strategy.xml");
+  auto plays = roost::strategy::loadPlayDirectory(config.config->playsDir);
+  roost::strategy::TeamStrategy strategy(*config.config, std::move(plays.plays));
+  const auto all = scenes(11, 64);
+  std::vector<roost::strategy::Situation> situations;
+  for (const auto& s : all) {
+    roost::strategy::Situation sit;
+    sit.mode = roost::protocol::PlayMode::kPlayOn;
+    sit.ball = roost::strategy::BallInfo{s.targets[0], {0.5, 0}};
+    for (int u = 1; u <= 11; ++u)
+      sit.teammates.push_back({u, s.robots[static_cast<std::size_t>(u - 1)], false});
+    for (int u = 1; u <= 11; ++u)
+      sit.opponents.push_back(s.targets[static_cast<std::size_t>(u - 1)]);
+    situations.push_back(sit);
+  }
+  std::size_t k = 0;
+  double t = 0;
+  for (auto _ : state) {
+    auto& sit = situations[k++ % situations.size()];
+    sit.time = t += 0.02;
+    benchmark::DoNotOptimize(strategy.step(sit).roles.entries.size());
+  }
+}
+BENCHMARK(BM_StrategyCycle);
 
 }  // namespace
 
