@@ -140,11 +140,31 @@ void WorldModel::readBody(const protocol::Perception& p, double dt) {
     }
   }
   body_.update(gyro, acc, dt);
+  readFallOdometry();
   // The gyro's turn replaces the motion layer's guess whenever there is a gyro reading.
   if (gyro) {
     if (!odometry_) odometry_ = Odometry{};
     odometry_->delta.z() = body_.orientation().lastYawDelta();
   }
+}
+
+void WorldModel::readFallOdometry() {
+  const auto moved = fallOdometry_.update(body_);
+  const FallState fall = body_.fall().state();
+  if (fall == FallState::kUpright) {
+    // Leaning but not yet "falling": kept aside, it becomes part of the fall if one follows.
+    if (moved && body_.orientation().tiltAngle() > degToRad(config_.leanOdometryFromDeg)) {
+      lean_ += *moved;
+    } else {
+      lean_.setZero();
+    }
+    return;
+  }
+  // Falling, lying, getting up: the gait reports nothing useful; the soles on the ground tell the motion.
+  Eigen::Vector2d delta = moved.value_or(Eigen::Vector2d::Zero()) + lean_;
+  lean_.setZero();
+  if (!odometry_) odometry_ = Odometry{};
+  odometry_->delta.head<2>() = delta;
 }
 
 void WorldModel::predict(double dt) {

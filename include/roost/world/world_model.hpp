@@ -17,6 +17,7 @@
 #include "roost/protocol/perception.hpp"
 #include "roost/world/ball_tracker.hpp"
 #include "roost/world/body_state.hpp"
+#include "roost/world/fall_odometry.hpp"
 #include "roost/world/field.hpp"
 #include "roost/world/naive_localizer.hpp"
 #include "roost/world/odometry.hpp"
@@ -45,6 +46,7 @@ struct WorldModelConfig {
   // per cycle (m, rad) for the torso's motion that no odometry reports.
   double fallingVisionNoiseScale = 3.0, fallenVisionNoiseScale = 2.0;
   double fallingPositionNoise = 0.03, fallenPositionNoise = 0.01, fallHeadingNoise = 0.03;
+  double leanOdometryFromDeg = 10;  // upright but leaning more: FallOdometry is kept for a fall to come
 };
 
 struct UpdateReport {
@@ -103,6 +105,7 @@ class WorldModel {
   double advanceTime(const protocol::Perception& p);
   void readGameState(const protocol::GameState& gs);
   void readBody(const protocol::Perception& p, double dt);
+  void readFallOdometry();
   void predict(double dt);
   void readVision(const protocol::Vision& vision);
   void readBall(const protocol::Vision& vision);
@@ -116,6 +119,8 @@ class WorldModel {
   int unum_ = 0;
   Field field_;
   BodyState body_;
+  FallOdometry fallOdometry_;
+  Eigen::Vector2d lean_ = Eigen::Vector2d::Zero();  // FallOdometry while upright and leaning
   SelfLocalizer localizer_;
   NaiveLocalizer naive_;
   BallTracker ball_;
