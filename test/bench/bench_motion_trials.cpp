@@ -10,9 +10,10 @@
 // at most 4 s after the request. Seeds vary yaw, position and how hard the robot was toppled.
 // Counters: successes, attempts, worst and mean time to upright of the successes.
 //
-// BM_Kick/leg:0 (left) | 1 (right)/dx_mm: the standing robot, ball dx ahead of the kicking foot; the ball
-// is measured when it has stopped (6 s). Counters: distance (m), direction off straight ahead (deg,
-// positive = left), whether the kicker fell.
+// BM_Kick/leg:0 (left) | 1 (right)/dx_mm: the standing robot, the ball's centre dx ahead of the kicking
+// foot's centre (the toe is 0.08 m ahead of it; skills' kick spot, 0.17 m ahead of the torso, is about
+// 0.137 m ahead of the foot); the ball is measured when it has stopped (7 s). Counters: distance (m),
+// direction off straight ahead (deg, positive = left), whether the kicker fell.
 //
 // Environment: ROOST_TRIAL_TRACE=1 prints each attempt (and a line every 0.2 s of it) to stderr;
 // ROOST_TRIAL_CONF=DIR reads the scripts from DIR/motions (and DIR/gaits) instead of the repository's conf;
@@ -249,8 +250,10 @@ void BM_Kick(benchmark::State& state) {
 }
 BENCHMARK(BM_Kick)
     ->ArgNames({"leg", "dx_mm", "seed"})
-    ->Args({0, 80, 1})
-    ->Args({1, 80, 1})
+    ->Args({0, 130, 1})
+    ->Args({1, 130, 1})
+    ->Args({0, 110, 1})
+    ->Args({0, 150, 1})
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
 

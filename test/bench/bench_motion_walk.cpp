@@ -6,15 +6,14 @@
 // Every run: a type-0 Nao beamed at (-3, 0) (yaw varied by the seed, +-0.05 m of beam noise), 2 s in the
 // walk_ready stance, then the requests. A run has fallen when the torso's centre drops below 0.22 m.
 //
-// BM_WalkRuns/runs:N: N runs (seeds 1..N) of 10 s at vx 0.3. Counters: falls, mean/min forward speed
-// along the robot's initial heading.
-// BM_Curve/seconds:S: vx 0.3, omega 0.15 (a 2 m radius asked) for S s; a circle fitted to the torso path
-// (least squares): radius_m and rms_m (the path's distance from that circle).
-// BM_Push/balance:B/speed_dm_s:V/runs:N: walking at vx 0.3 (or in place when ROOST_PUSH_INPLACE is set),
-// after 3-4 s the robot is shoved from a random direction (front, back, left or right): the ball hits its
-// torso, 0.30 m above the ground, at V/10 m/s on 5 consecutive cycles (the simulator has no push command;
-// this is a trainer's ball, put just outside the torso each cycle); falls in N runs with the gait's
-// balance feedback on (B=1) or off (B=0). ROOST_TRIAL_TRACE=1 prints every run.
+// BM_WalkRuns/runs:N: N runs (seeds 1..N) of 10 s at vx 0.3 (omni's full forward amplitude). Counters: falls,
+// mean/min forward speed along the robot's initial heading. BM_Curve/seconds:S: vx 0.3, omega 0.15 (a 2 m
+// radius asked) for S s; a circle fitted to the torso path (least squares): radius_m and rms_m (the path's
+// distance from that circle). BM_Push/balance:B/speed_dm_s:V/runs:N: walking at vx 0.3 (or in place when
+// ROOST_PUSH_INPLACE is set), after 3-4 s the robot is shoved from a random direction (front, back, left or
+// right): the ball hits its torso, 0.30 m above the ground, at V/10 m/s on 5 consecutive cycles (the
+// simulator has no push command; this is a trainer's ball, put just outside the torso each cycle); falls in N
+// runs with the gait's balance feedback on (B=1) or off (B=0). ROOST_TRIAL_TRACE=1 prints every run.
 // BM_AbruptChange/balance:B/runs:N: the request jumps every 1.0 s between random extremes (full forward,
 // backward, sideways, turning, forward + turning) for 12 s; falls in N runs.
 //

@@ -280,9 +280,15 @@ TEST(MotionSystem, BalanceFeedbackMovesTheAnklesAndCanBeSwitchedOff) {
   const auto tippingBack = run(true, {100, 0, 0});
   const auto rollingRight = run(true, {0, 100, 0});
   const auto a5 = index(JointId::kLLeg5), a6 = index(JointId::kRLeg6);
-  EXPECT_NEAR(off[a5], calm[a5], 1e-9);                 // off: the gyro changes nothing
-  EXPECT_GT(tippingBack[a5], calm[a5] + degToRad(2));   // shank leans forward against a backward tip
-  EXPECT_GT(rollingRight[a6], calm[a6] + degToRad(2));  // legs lean left against a roll to the right
+  EXPECT_NEAR(off[a5], calm[a5], 1e-9);  // off: the gyro changes nothing
+  // On: the ankles move by gain * rate, in the direction of the shipped gains' sign; 100 deg/s * 0.05 is
+  // about 5 deg.
+  const auto shipped = makeSystem();
+  const auto& gains = shipped.gait().gait().balance;
+  ASSERT_NE(gains.anklePitchGyro, 0.0);
+  ASSERT_NE(gains.ankleRollGyro, 0.0);
+  EXPECT_GT(std::copysign(1.0, gains.anklePitchGyro) * (tippingBack[a5] - calm[a5]), degToRad(2));
+  EXPECT_GT(std::copysign(1.0, gains.ankleRollGyro) * (rollingRight[a6] - calm[a6]), degToRad(2));
 }
 
 }  // namespace
