@@ -31,12 +31,14 @@
           ball_x="0" ball_y="0"/>
     <!-- PlayOn and our restarts: the nearest player plays the ball, the others support. -->
     <use ref="play_ball" when="closest_to_ball"/>
-    <leaf name="support" type="position" ball_x="0.7" max_x="12" min_x="-8"/>
+    <leaf name="support" type="position" ball_x="0.7" max_x="12" min_x="-8"
+          min_ball_distance="1.2"/>
   </priority>
 
-  <!-- Near their goal: shoot (walk to the kick spot, kick). Elsewhere: dribble towards the goal. -->
+  <!-- Near their goal: shoot whenever a kick towards the goal is possible from where the robot stands;
+       otherwise (and elsewhere) dribble towards the goal: walking the ball on needs no exact spot. -->
   <priority name="play_ball">
-    <use ref="shoot" when="ball_near_their_goal"/>
+    <leaf name="shoot_now" type="kick" when="ball_near_their_goal and kickable" commit="true"/>
     <leaf name="dribble_ball" type="dribble" when="ball_seen_recently"/>
     <!-- The ball not seen for 2 s: turn on the spot while the head looks around. -->
     <leaf name="find_ball" type="walk" omega="0.8"/>
@@ -46,8 +48,8 @@
     <behavior name="approach_and_kick">
       <step>
         <slot goal="kickable">
-          <arg name="min" value="0.7"/>
-          <leaf name="approach_ball" type="go_to_ball"/>
+          <arg name="min" value="0.4"/>
+          <leaf name="approach_ball" type="go_to_ball" ready="0.45"/>
           <leaf name="search_ball" type="walk" omega="0.8" capability="0.05"/>
         </slot>
       </step>

@@ -21,8 +21,8 @@
     <behavior name="approach_and_kick">
       <step>
         <slot goal="kickable">
-          <arg name="min" value="0.7"/>
-          <leaf name="approach_ball" type="go_to_ball" avoid="false"/>
+          <arg name="min" value="0.4"/>
+          <leaf name="approach_ball" type="go_to_ball" ready="0.45" avoid="false"/>
           <leaf name="search_ball" type="walk" omega="0.8" capability="0.05"/>
         </slot>
       </step>

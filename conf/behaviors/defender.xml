@@ -20,23 +20,25 @@
     <leaf name="wait_for_kick_off" type="stand" when="before_kick_off or goal_scored or game_over"/>
     <!-- Their kick-off: own half, outside the centre circle. Their kick-in, corner, goal kick, free kick:
          the formation spot, but at least 2.3 m from the ball (the rule's 2 m and a margin). -->
-    <leaf name="their_kick_off_wait" type="position" when="their_kick_off" max_x="-0.4" min_x="-13.5"
+    <leaf name="their_kick_off_wait" type="position" when="their_kick_off" max_x="-0.4" min_x="-12.8"
           ball_x="0" ball_y="0" min_ball_distance="2.3"/>
     <leaf name="their_restart_wait" type="position" when="their_set_play" ball_x="0.4" max_x="-2"
-          min_x="-13.5" min_ball_distance="2.3"/>
+          min_x="-12.8" min_ball_distance="2.3"/>
     <!-- Our kick-off: the nearest player kicks off (one kick: the taker may not touch the ball again
          before somebody else does), everybody else stays in the own half. -->
     <use ref="shoot" when="our_kick_off and closest_to_ball"/>
-    <leaf name="kick_off_support" type="position" when="our_kick_off" max_x="-0.4" min_x="-13.5"
+    <leaf name="kick_off_support" type="position" when="our_kick_off" max_x="-0.4" min_x="-12.8"
           ball_x="0" ball_y="0"/>
     <!-- PlayOn and our restarts: the nearest player plays the ball, the others support. -->
     <use ref="play_ball" when="closest_to_ball"/>
-    <leaf name="support" type="position" ball_x="0.4" max_x="-2" min_x="-13.5"/>
+    <leaf name="support" type="position" ball_x="0.4" max_x="-2" min_x="-12.8"
+          min_ball_distance="1.2"/>
   </priority>
 
-  <!-- Near their goal: shoot (walk to the kick spot, kick). Elsewhere: dribble towards the goal. -->
+  <!-- Near their goal: shoot whenever a kick towards the goal is possible from where the robot stands;
+       otherwise (and elsewhere) dribble towards the goal: walking the ball on needs no exact spot. -->
   <priority name="play_ball">
-    <use ref="shoot" when="ball_near_their_goal"/>
+    <leaf name="shoot_now" type="kick" when="ball_near_their_goal and kickable" commit="true"/>
     <leaf name="dribble_ball" type="dribble" when="ball_seen_recently"/>
     <!-- The ball not seen for 2 s: turn on the spot while the head looks around. -->
     <leaf name="find_ball" type="walk" omega="0.8"/>
@@ -46,8 +48,8 @@
     <behavior name="approach_and_kick">
       <step>
         <slot goal="kickable">
-          <arg name="min" value="0.7"/>
-          <leaf name="approach_ball" type="go_to_ball"/>
+          <arg name="min" value="0.4"/>
+          <leaf name="approach_ball" type="go_to_ball" ready="0.45"/>
           <leaf name="search_ball" type="walk" omega="0.8" capability="0.05"/>
         </slot>
       </step>

@@ -25,8 +25,8 @@
     <behavior name="approach_and_clear">
       <step>
         <slot goal="kickable">
-          <arg name="min" value="0.6"/>
-          <leaf name="approach_ball" type="go_to_ball" avoid="false"/>
+          <arg name="min" value="0.4"/>
+          <leaf name="approach_ball" type="go_to_ball" ready="0.45" avoid="false"/>
         </slot>
       </step>
       <step>

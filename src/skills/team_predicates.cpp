@@ -99,7 +99,10 @@ bool isClosestToBall(const world::WorldModel& world, double margin, bool withKee
   for (const auto& p : world.players().teammates()) {
     if (p.id == world.unum() || p.fallen || world.time() - p.lastSeen > 2.0) continue;
     if (p.id == 1 && !withKeeper) continue;
-    if (chaseCost(p.position, ball) < mine - margin) return false;
+    // Clearly nearer, or about as near with a lower number: that teammate goes, so that two players of
+    // nearly the same cost do not both go (two of a team near the ball is the crowding foul).
+    const double theirs = chaseCost(p.position, ball);
+    if (theirs < mine - margin || (theirs <= mine + margin && p.id > 0 && p.id < world.unum())) return false;
   }
   return true;
 }
@@ -136,7 +139,8 @@ void registerTeamPredicates(behavior::Registry& registry) {
         return isClosestToBall(worldOf(c), g.arg("margin", 0.3), g.arg("with_keeper", 0.0) > 0.5);
       },
       "no upright teammate heard or seen within 2 s is closer to the ball by more than goal arg margin "
-      "(0.3 m; walking round the ball costs 1 m); the keeper counts only with goal arg with_keeper=1");
+      "(0.3 m; walking round the ball costs 1 m), nor within the margin with a lower number; the keeper "
+      "counts only with goal arg with_keeper=1");
   registry.predicate(
       "ball_in_own_penalty_area",
       [](const Context& c, const Goal& g) {

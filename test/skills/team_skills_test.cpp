@@ -161,6 +161,14 @@ TEST(TeamPredicates, ClosestToBallComparesWithTheTeammatesInView) {
   w.stand(30);
   ASSERT_FALSE(w.world.players().teammates().empty());
   EXPECT_FALSE(isClosestToBall(w.world, 0.3));
+  // About as near (within the margin): the lower number goes.
+  for (int unum : {3, 9}) {
+    test::SkillWorld t;
+    t.others = {{test::SkillWorld::kTeam, unum, {0, -2.9}}};  // 2.9 m from the ball, this agent (#7) 3 m
+    settle(t, {-3, 0}, 0, Eigen::Vector2d(0, 0));
+    ASSERT_FALSE(t.world.players().teammates().empty());
+    EXPECT_EQ(isClosestToBall(t.world, 0.3), unum > 7) << unum;
+  }
   // An opponent there does not count.
   test::SkillWorld o;
   o.others = {{"Other", 9, {-1, 0.3}}};

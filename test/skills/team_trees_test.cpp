@@ -85,7 +85,7 @@ TEST_F(TeamTrees, NearTheirGoalTheAttackerShoots) {
   test::SkillWorld w;
   settle(w, {11.0, 0}, 0, {11.17, 0.055});  // the ball at the left foot's kick spot
   run(*tree, w);
-  EXPECT_TRUE(tree->ranLastTick("shoot")) << trace.compact();
+  EXPECT_TRUE(tree->ranLastTick("shoot_now")) << trace.compact();
   EXPECT_EQ(w.request.kind, Kind::kScript) << trace.compact();
   EXPECT_EQ(w.request.script, "kick_left");
 }

@@ -22,7 +22,8 @@ bool isGameOver(const world::WorldModel& world);
 // walk round the ball first).
 double chaseCost(const Eigen::Vector2d& position, const Eigen::Vector2d& ball, double wrongSidePenalty = 1.0);
 // True when no teammate the world model knows of (news within 2 s, upright; the keeper #1 left out unless
-// `withKeeper`) has a chaseCost more than `margin` below this agent's own. False when the ball is unknown.
+// `withKeeper`) has a chaseCost more than `margin` below this agent's own, or one within `margin` of it
+// and a lower uniform number. False when the ball is unknown.
 bool isClosestToBall(const world::WorldModel& world, double margin, bool withKeeper = false);
 // The ball estimate lies in the own penalty area grown by `margin` m.
 bool isBallInOwnPenaltyArea(const world::WorldModel& world, double margin);
