@@ -30,8 +30,9 @@ int measure(const TrainConfig& config, const std::string& gaitPath, int trials, 
   for (std::size_t i = 0; i < results.size(); ++i) {
     const auto& r = results[i];
     const double speed = r.progress / secs;
-    std::cout << fmt::format("trial {:>2} (seed {:>2}): {:.3f} {}  drift {:.3f}  {}\n", i + 1, i + 1, speed,
-                             unit, r.drift, r.fell ? "FELL" : "up");
+    std::cout << fmt::format(
+        "trial {:>2} (seed {:>2}): {:.3f} {}  drift {:.3f}  self-collision cycles {:>3}  {}\n", i + 1, i + 1,
+        speed, unit, r.drift, r.selfCollisionCycles, r.fell ? "FELL" : "up");
     falls += r.fell ? 1 : 0;
     sum += speed;
     lo = std::min(lo, speed);

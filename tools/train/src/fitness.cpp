@@ -45,7 +45,8 @@ motion::WalkRequest fullRequest(const motion::Gait& gait, Task task) {
 
 }  // namespace
 
-TrialResult runTrial(const FitnessConfig& config, const motion::Gait& gait, std::uint64_t seed) {
+TrialResult runTrial(const FitnessConfig& config, const motion::Gait& gait, std::uint64_t seed,
+                     bool countSelfCollisions) {
   sim::SimConfig sc;
   sc.seed = seed;
   sc.beamNoise = config.noise;
@@ -101,6 +102,7 @@ TrialResult runTrial(const FitnessConfig& config, const motion::Gait& gait, std:
       const double y = yawOf(t);
       turned += std::remainder(y - yaw, 2 * robot::kPi);
       yaw = y;
+      if (countSelfCollisions && !sim.selfCollisions(a).empty()) ++r.selfCollisionCycles;
     }
     if (t.torsoPosition.z() < config.fallHeight) {
       r.fell = true;

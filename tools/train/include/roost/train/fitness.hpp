@@ -29,7 +29,8 @@ struct TrialResult {
   double progress = 0;
   double drift = 0;
   bool fell = false;
-  double simSeconds = 0;  // simulated, settle included (a fall ends the trial early)
+  double simSeconds = 0;        // simulated, settle included (a fall ends the trial early)
+  int selfCollisionCycles = 0;  // walking cycles with two non-neighbour parts touching (when counted)
 };
 
 struct Evaluation {
@@ -40,7 +41,10 @@ struct Evaluation {
   double simSeconds = 0;
 };
 
-TrialResult runTrial(const FitnessConfig& config, const motion::Gait& gait, std::uint64_t seed);
+// countSelfCollisions: also count the cycles in which the robot touches itself (the self-collision foul);
+// off in training, where it would only cost time.
+TrialResult runTrial(const FitnessConfig& config, const motion::Gait& gait, std::uint64_t seed,
+                     bool countSelfCollisions = false);
 
 // The mean over one trial per seed.
 Evaluation evaluateGait(const FitnessConfig& config, const motion::Gait& gait,
