@@ -6,6 +6,7 @@
 
 #include <vector>
 
+#include "roost/sim/referee.hpp"
 #include "roost/sim/simulation.hpp"
 
 namespace {
@@ -80,6 +81,25 @@ BENCHMARK(BM_SimCycle)
     ->Args({22, 2})
     ->MeasureProcessCPUTime()
     ->Unit(benchmark::kMillisecond);
+
+// The referee's share of a server cycle with 22 robots in PlayOn: fouls (FoulJudge) and self-collision
+// checks of every robot, clearing, ball rules. Arg: 1 with the self-collision check, 0 without.
+void BM_RefereeUpdate22(benchmark::State& state) {
+  Simulation sim;
+  standingRobots(sim, 22);
+  roost::sim::RefereeConfig config;
+  config.foulOnSelfCollision = state.range(0) != 0;
+  roost::sim::Referee referee(sim, config);
+  referee.setPlayMode(roost::protocol::PlayMode::kPlayOn);
+  for (auto _ : state)
+    referee.update();
+}
+BENCHMARK(BM_RefereeUpdate22)
+    ->ArgNames({"self_collisions"})
+    ->Arg(0)
+    ->Arg(1)
+    ->MeasureProcessCPUTime()
+    ->Unit(benchmark::kMicrosecond);
 
 // The floor: only collision detection and dWorldStep on the same world.
 void BM_OdeFloor(benchmark::State& state) {
