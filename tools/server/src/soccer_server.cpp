@@ -195,6 +195,7 @@ void SoccerServer::handleFrame(Session& s, const std::string& payload) {
   if (!net_.isOpen(s.connection)) return;
   if (s.agent) {
     sim_.setJointVelocities(*s.agent, action_);
+    if (action_.say) sim_.say(*s.agent, *action_.say);  // heard by everyone in range after the next step
     if (action_.beam && s.stage == Stage::kPlaying) {
       const auto& b = *action_.beam;
       if (!std::isfinite(b.x) || !std::isfinite(b.y) || !std::isfinite(b.rotDeg)) {
