@@ -8,7 +8,8 @@
 <train>
   <ga seed="1" population="200" generations="100" tournament="2" elitism="0" crossover="0"
       mutation_rate="0.1" mutation_sigma="0.05"/>
-  <genotype joints="llj3 llj4 llj5 rlj3 rlj4 rlj5" terms="2" symmetric="false" freq_min="0.25" freq_max="4"
+  <!-- freq_max 8 instead of the default 4: the seed's second harmonic (2 x 2.3 Hz) must fit. -->
+  <genotype joints="llj3 llj4 llj5 rlj3 rlj4 rlj5" terms="2" symmetric="false" freq_min="0.25" freq_max="8"
             frequency="free" speed_factor="2"/>
   <!-- Seeded from the hand-set gait (not a default: without <init gait> generation 0 is random). -->
   <init gait="gaits/omni.xml" sigma="0.05" keep_other_joints="true"/>
