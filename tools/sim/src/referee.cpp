@@ -329,10 +329,11 @@ void Referee::update() {
       case PlayMode::kBeforeKickOff:
         if (!sim_.agents().empty()) {
           moveBall({0, 0, physics::kBallRadius});
-          clearBox({0, -field::kHalfWidth - kBig}, {field::kHalfLength + kBig, field::kHalfWidth + kBig},
-                   Side::kLeft);
-          clearBox({-field::kHalfLength - kBig, -field::kHalfWidth - kBig}, {0, field::kHalfWidth + kBig},
-                   Side::kRight);
+          // Robots still at their spawn points beside the field (before their first beam) are left
+          // alone: moving them could pile them up (rcssserver3d spawns everyone at one point instead).
+          const double w = field::kHalfWidth + 1;
+          clearBox({0, -w}, {field::kHalfLength + kBig, w}, Side::kLeft);
+          clearBox({-field::kHalfLength - kBig, -w}, {0, w}, Side::kRight);
         }
         break;
       case PlayMode::kGameOver:
