@@ -45,6 +45,13 @@ class MotionTest : public MatchFixture {
     return (conf / "agent.xml").string();
   }
 
+  // startAgent always names the repository's agent.xml; this one plays the test's conf instead.
+  void startProbeAgent(const std::string& conf) {
+    agents_.push_back(std::make_unique<ChildProcess>(
+        std::vector<std::string>{ROOST_AGENT_BIN, "--host", "127.0.0.1", "--port", std::to_string(port_),
+                                 "--team", "Roost", "--unum", "1", "--sync", "--conf", conf}));
+  }
+
   struct Sample {
     double t;
     Eigen::Vector3d pos;
@@ -73,7 +80,7 @@ bool upright(const auto& s) {
 TEST_F(MotionTest, StandsOnTheStandPostureWithoutDrifting) {
   const auto conf = writeConf(R"(  <leaf name="body" type="stand"/>)");
   startServer({"--sync", "--stop-after", "8", "--seed", "3"});
-  startAgent("Roost", 1, {"--conf", conf});
+  startProbeAgent(conf);
   ASSERT_EQ(waitForServer(), 0);
   const auto path = trajectory();
   ASSERT_GT(path.size(), 350u);
@@ -89,7 +96,7 @@ TEST_F(MotionTest, StandsOnTheStandPostureWithoutDrifting) {
 TEST_F(MotionTest, WalksForwardAFewMetresWithoutFalling) {
   const auto conf = writeConf(R"(  <leaf name="body" type="walk" vx="1"/>)");
   startServer({"--sync", "--stop-after", "14", "--seed", "4"});
-  startAgent("Roost", 1, {"--conf", conf});
+  startProbeAgent(conf);
   ASSERT_EQ(waitForServer(), 0);
   const auto path = trajectory();
   ASSERT_GT(path.size(), 600u);
@@ -116,7 +123,7 @@ TEST_F(MotionTest, GetsUpAfterBeingDroppedWhileWalking) {
   startServer({"--sync", "--stop-after", "25", "--seed", "5"});
   auto conn = net::Connection::connect("127.0.0.1", static_cast<std::uint16_t>(monitorPort_), 5s);
   ASSERT_TRUE(conn) << conn.error();
-  startAgent("Roost", 1, {"--conf", conf});
+  startProbeAgent(conf);
   // Once the robot has walked for a while, the trainer lifts it 0.9 m (upright, as it is) and lets go: a
   // walking robot lands badly and falls (in the in-process check it always did from 0.8 m).
   const std::regex timeField(R"(\(time ([0-9.]+)\))");
