@@ -51,7 +51,7 @@ monitor.on('data', (d) => {
     buffer = buffer.subarray(4 + buffer.readUInt32BE(0));
     const t = /\(time ([0-9.]+)\)/.exec(msg);
     if (!sent && t && Number(t[1]) >= kGoalAt) {
-      const cmd = Buffer.from('(ball (pos 13.6 0.4 0.042) (vel 4.5 0 0))');
+      const cmd = Buffer.from('(playMode PlayOn)(ball (pos 13.6 0.4 0.042) (vel 4.5 0 0))');
       const len = Buffer.alloc(4);
       len.writeUInt32BE(cmd.length);
       monitor.write(Buffer.concat([len, cmd]));

@@ -86,10 +86,11 @@ int run(const Options& o) {
   const nlohmann::json data = encoder.finish();
   if (!o.heatmap.empty() && o.heatmap != "left" && o.heatmap != "right") {
     bool known = false;
-    for (const auto& [side, name] : data["teams"].items()) known = known || name == o.heatmap;
+    for (const auto& [side, name] : data["teams"].items())
+      known = known || name == o.heatmap;
     if (!known) {
-      std::cerr << "roost-view: --heatmap: no team '" << o.heatmap << "' in " << o.game << " (teams: "
-                << data["teams"].dump() << "; or say left or right)\n";
+      std::cerr << "roost-view: --heatmap: no team '" << o.heatmap << "' in " << o.game
+                << " (teams: " << data["teams"].dump() << "; or say left or right)\n";
       return 2;
     }
   }
