@@ -3,8 +3,8 @@
 // prints the localization and ball errors, of the filter and of the naive localizer, over all cycles and
 // split by whether the robot truly lies; several runs (each its game log and belief logs) give one report.
 // Lines are joined on the time (2 decimals), the side and the uniform number. For every trainer move of an
-// agent in the game log (a teleport the agent is not told of) it prints how many cycles both estimates take
-// to come back within 0.25 m of the truth for good (a second).
+// agent in the game log and every referee reposition (teleports the agent is not told of) it prints how many
+// cycles both estimates take to come back within 0.25 m of the truth for good (a second).
 
 #include <algorithm>
 #include <cmath>
@@ -102,9 +102,13 @@ Game readGame(const std::string& path) {
       // "trainer agent left 1 pos 2.00 3.00 0.40 rot 90.0"
       char side[16] = {};
       int unum = 0;
-      if (e.is_string() &&
-          std::sscanf(e.get<std::string>().c_str(), "trainer agent %15s %d", side, &unum) == 2)
-        game.teleports[{side, unum}].push_back(t);
+      if (!e.is_string()) continue;
+      const std::string text = e.get<std::string>();
+      // ... and the referee's "foul left 2 incapable (repositioned)": a teleport as well.
+      const bool moved = std::sscanf(text.c_str(), "trainer agent %15s %d", side, &unum) == 2 ||
+                         (std::sscanf(text.c_str(), "foul %15s %d", side, &unum) == 2 &&
+                          text.find("(repositioned)") != std::string::npos);
+      if (moved) game.teleports[{side, unum}].push_back(t);
     }
     const auto ball = numbers(j.value("ball", json()), 2, where, "ball");
     if (!j.contains("agents") || !j["agents"].is_array()) throw Failure(where + ": no 'agents' array");
@@ -195,7 +199,7 @@ void printRecovery(const char* what, std::vector<long> cycles) {
 int run(const std::vector<std::vector<std::string>>& runs) {
   std::map<RunAgent, std::vector<Sample>> series;
   std::map<RunAgent, std::vector<long>> teleports;
-  Stats pos, heading, naivePos, naiveHeading, ball;
+  Stats pos, heading, naivePos, naiveHeading, ball, ballSettled;
   Stats posUpright, posFallen, naiveUpright, naiveFallen;
   long lines = 0, joined = 0, noPose = 0, noNaive = 0, unmatched = 0, fallen = 0, ballNear = 0;
   for (std::size_t r = 0; r < runs.size(); ++r) {
@@ -242,7 +246,16 @@ int run(const std::vector<std::vector<std::string>>& runs) {
           const json b = j.value("ball", json());
           if (age.is_number() && age.get<double>() <= 1.0 && !b.is_null()) {
             const auto p = numbers(b, 2, where, "ball");
-            ball.add(std::hypot(p[0] - tr.ballX, p[1] - tr.ballY));
+            const double error = std::hypot(p[0] - tr.ballX, p[1] - tr.ballY);
+            ball.add(error);
+            // A trainer move puts the agent and the ball elsewhere: until the pose has recovered the ball
+            // is seen from the wrong place.
+            const auto moves = game.teleports.find({std::get<1>(key), std::get<2>(key)});
+            const bool afterMove = moves != game.teleports.end() &&
+                                   std::any_of(moves->second.begin(), moves->second.end(), [&](long m) {
+                                     return std::get<0>(key) >= m - 2 && std::get<0>(key) < m + 200;
+                                   });
+            if (!afterMove) ballSettled.add(error);
           }
         }
       });
@@ -258,6 +271,7 @@ int run(const std::vector<std::vector<std::string>>& runs) {
   print("naive position error", naivePos, "m", 0);
   print("naive heading error", naiveHeading, "deg", 0);
   print("ball error (within 5 m, seen <1 s)", ball, "m", 0.15);
+  if (!teleports.empty()) print("  ball, not within 2 s of a teleport", ballSettled, "m", 0.15);
   print("  upright: self position error", posUpright, "m", 0);
   print("  upright: naive position error", naiveUpright, "m", 0);
   print("  fallen: self position error", posFallen, "m", 0);
@@ -282,8 +296,10 @@ int run(const std::vector<std::vector<std::string>>& runs) {
     }
   }
   if (!filterRecovery.empty()) {
-    std::printf("teleports %zu (trainer moves): cycles until the error stays < %.2f m for %d cycles\n",
-                filterRecovery.size(), kThreshold, kHold);
+    std::printf(
+        "teleports %zu (trainer moves, referee repositions): cycles until the error stays < %.2f m for %d "
+        "cycles\n",
+        filterRecovery.size(), kThreshold, kHold);
     printRecovery("  filter recovery", filterRecovery);
     printRecovery("  naive recovery", naiveRecovery);
   }
