@@ -61,6 +61,14 @@ async function open(file, fragment) {
 }
 const text = (id) => page.evaluate(`document.getElementById(${JSON.stringify(id)}).textContent`);
 const dataset = () => page.evaluate('({...document.body.dataset})');
+// Waits until the page shows `value` in document.body.dataset[key] (and fails with what it shows instead).
+async function shown(key, value) {
+  try {
+    await page.waitUntil(`document.body.dataset[${JSON.stringify(key)}] === ${JSON.stringify(value)}`, 5000);
+  } catch (e) {
+    assert.equal((await dataset())[key], value);
+  }
+}
 
 // Where the page must draw field point (x, y): the canvas shows 33 x 23 m, the field's 30 x 20 m with 1.5 m
 // around it, x to the right and y up.
@@ -158,20 +166,20 @@ describe('roost-view page', () => {
     assert.equal((await dataset()).time, paused.time);
 
     await page.key('ArrowRight');
-    assert.equal(Number((await dataset()).frame), Number(paused.frame) + 1);
+    await shown('frame', String(Number(paused.frame) + 1));
     await page.click(...Object.values(await page.evaluate(`(() => { const b = document.getElementById('step-back')
       .getBoundingClientRect(); return [b.left + b.width / 2, b.top + b.height / 2]; })()`)));
-    assert.equal(Number((await dataset()).frame), Number(paused.frame));
+    await shown('frame', paused.frame);
 
     await page.key('+');
     await page.key('+');
-    assert.equal((await dataset()).speed, '4');
+    await shown('speed', '4');
     assert.equal(await page.evaluate('document.getElementById("speed").value'), '4');
     await page.key('-');
     await page.key('-');
     await page.key('-');
     await page.key('-');
-    assert.equal((await dataset()).speed, '0.25');
+    await shown('speed', '0.25');
 
     // A click three quarters along the timeline goes three quarters into the match.
     const bar = await page.evaluate(`(() => { const b = document.getElementById('scrub').getBoundingClientRect();

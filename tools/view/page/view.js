@@ -542,6 +542,7 @@
   }
 
   function robotAt(cx, cy) {
+    if (!view.match || view.match.frames === 0 || view.heat) return null;
     const x = fieldX(cx), y = fieldY(cy);
     let best = null, bestD = Math.max(ROBOT_RADIUS * 1.6, 8 / view.ppm);
     view.match.slots.forEach((_, s) => {
@@ -556,18 +557,30 @@
     return best;
   }
 
+  function flush() {
+    if (!view.dirty || !view.match || view.match.frames === 0) return;
+    view.dirty = false;
+    draw();
+    updateText();
+  }
+  const act = (fn) => (...args) => {
+    fn(...args);
+    flush();
+  };
+
   function wire() {
     // Buttons take no focus from the mouse, so that space after a click toggles play once, not twice.
     for (const b of document.querySelectorAll('button')) b.addEventListener('mousedown', (e) => e.preventDefault());
-    $('play').addEventListener('click', togglePlay);
-    $('step-back').addEventListener('click', () => step(-1));
-    $('step-forward').addEventListener('click', () => step(1));
-    $('speed').addEventListener('change', (e) => setSpeed(Number(e.target.value)));
-    $('show-beliefs').addEventListener('change', (e) => {
+    const ready = (fn) => () => view.match && view.match.frames && fn();
+    $('play').addEventListener('click', act(ready(togglePlay)));
+    $('step-back').addEventListener('click', act(ready(() => step(-1))));
+    $('step-forward').addEventListener('click', act(ready(() => step(1))));
+    $('speed').addEventListener('change', act((e) => setSpeed(Number(e.target.value))));
+    $('show-beliefs').addEventListener('change', act((e) => {
       view.showBeliefs = e.target.checked;
       view.dirty = true;
-    });
-    scrub.addEventListener('input', () => seek(view.match.t[Number(scrub.value)] / 100));
+    }));
+    scrub.addEventListener('input', act(() => view.match && view.match.frames && seek(view.match.t[Number(scrub.value)] / 100)));
     canvas.addEventListener('mousemove', (e) => {
       const r = canvas.getBoundingClientRect();
       const s = robotAt(e.clientX - r.left, e.clientY - r.top);
@@ -588,13 +601,13 @@
       view.hover = null;
       view.dirty = true;
     });
-    canvas.addEventListener('click', (e) => {
+    canvas.addEventListener('click', act((e) => {
       const r = canvas.getBoundingClientRect();
       view.selected = robotAt(e.clientX - r.left, e.clientY - r.top);
       view.dirty = true;
-    });
+    }));
     document.addEventListener('keydown', (e) => {
-      if (e.ctrlKey || e.metaKey || e.altKey) return;
+      if (e.ctrlKey || e.metaKey || e.altKey || !view.match || view.match.frames === 0) return;
       const m = view.match;
       const keys = {
         ' ': togglePlay, 'k': togglePlay,
@@ -619,6 +632,7 @@
       if (!action) return;
       e.preventDefault();
       action();
+      flush();
     });
     window.addEventListener('resize', resize);
   }
