@@ -11,6 +11,8 @@ namespace roost::world {
 
 namespace {
 
+constexpr double kGrossMetres = 1.5;  // a disagreeing triangulation this far off counts double
+
 Eigen::Matrix2d rotation(double a) {
   Eigen::Matrix2d r;
   r << std::cos(a), -std::sin(a), std::sin(a), std::cos(a);
@@ -167,13 +169,17 @@ SelfLocalizer::VisionResult SelfLocalizer::update(const std::vector<LandmarkSigh
     return result;  // the triangulation used every landmark already
   }
 
-  bool disagrees = false;
+  bool disagrees = false, grossly = false;
   if (triangulation_) {
     Eigen::Vector3d diff;
     diff << triangulation_->pose.position - pose_.position,
         normalizeAngle(triangulation_->pose.heading - pose_.heading);
     const Eigen::Matrix3d s = cov_ + triangulation_->covariance;
     disagrees = diff.dot(s.ldlt().solve(diff)) > params_.kidnapMahalanobis;
+    // Metres away and itself sure: counts double, so that a robot that sees landmarks only now and then
+    // (lying, after a referee moved it) restarts after two such frames instead of four.
+    const double sure = std::sqrt(triangulation_->covariance.topLeftCorner<2, 2>().trace());
+    grossly = disagrees && diff.head<2>().norm() > kGrossMetres && sure < kGrossMetres / 4;
   }
 
   for (const auto& l : landmarks) {
@@ -186,7 +192,7 @@ SelfLocalizer::VisionResult SelfLocalizer::update(const std::vector<LandmarkSigh
   if (result.landmarksRejected > 0 && result.landmarksAccepted == 0) disagrees = true;
 
   if (disagrees) {
-    ++disagreement_;
+    disagreement_ += grossly ? 2 : 1;
   } else if (result.landmarksAccepted > 0) {
     disagreement_ = 0;
   }
