@@ -13,15 +13,21 @@ struct OdeLibrary {
   OdeLibrary& operator=(const OdeLibrary&) = delete;
 };
 
+// ODE's per-thread data (collision and stepper caches) for one thread, released when the thread ends.
+// A thread_local is destroyed before the process's statics, so the main thread's data goes before
+// dCloseODE.
+struct OdeThreadData {
+  OdeThreadData() { dAllocateODEDataForThread(dAllocateMaskAll); }
+  ~OdeThreadData() { dCleanupODEAllDataForThread(); }
+  OdeThreadData(const OdeThreadData&) = delete;
+  OdeThreadData& operator=(const OdeThreadData&) = delete;
+};
+
 }  // namespace
 
 void ensureOde() {
   static OdeLibrary library;  // initialised once, thread-safe; closed at process exit
-  thread_local bool threadReady = false;
-  if (!threadReady) {
-    dAllocateODEDataForThread(dAllocateMaskAll);
-    threadReady = true;
-  }
+  thread_local OdeThreadData threadData;
 }
 
 }  // namespace roost::sim

@@ -240,6 +240,7 @@ robot::JointArray Simulation::jointAngles(AgentId id) const {
 }
 
 std::vector<std::pair<BodyPartId, BodyPartId>> Simulation::selfCollisions(AgentId id) const {
+  ensureOde();  // dSpaceCollide needs the calling thread's ODE data
   return impl_->agent(id).body->selfCollisions();
 }
 

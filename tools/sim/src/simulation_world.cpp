@@ -56,22 +56,27 @@ Simulation::Impl::Impl(const SimConfig& c) : config(c) {
   addGoal(1);
   contacts = std::make_unique<ContactStep>(world, space);
 
+  // Every world gets a threading implementation of its own: without one ODE falls back to a single
+  // process-wide self-threaded implementation whose job list is not locked, and two worlds stepped in two
+  // threads at once corrupt it ("ODE INTERNAL ERROR 1: ... ReleaseAJob()").
   if (config.threads > 1) {
     threading = dThreadingAllocateMultiThreadedImplementation();
     pool = dThreadingAllocateThreadPool(config.threads, 0, dAllocateFlagBasicData, nullptr);
     dThreadingThreadPoolServeMultiThreadedImplementation(pool, threading);
     dWorldSetStepIslandsProcessingMaxThreadCount(world, config.threads);
-    dWorldSetStepThreadingImplementation(world, dThreadingImplementationGetFunctions(threading), threading);
+  } else {
+    threading = dThreadingAllocateSelfThreadedImplementation();
   }
+  dWorldSetStepThreadingImplementation(world, dThreadingImplementationGetFunctions(threading), threading);
 }
 
 Simulation::Impl::~Impl() {
-  if (threading != nullptr) {
+  if (pool != nullptr) {
     dThreadingImplementationShutdownProcessing(threading);
     dThreadingFreeThreadPool(pool);
-    dWorldSetStepThreadingImplementation(world, nullptr, nullptr);
-    dThreadingFreeImplementation(threading);
   }
+  dWorldSetStepThreadingImplementation(world, nullptr, nullptr);
+  dThreadingFreeImplementation(threading);
   agents.clear();
   contacts.reset();
   for (dGeomID g : goalGeoms)
