@@ -112,7 +112,8 @@ describe('roost-view page', () => {
 
   it('shows the score, play mode and game time of a chosen moment', async () => {
     assert.ok(goalLine, 'the fixture has a Goal_Left');
-    const atGoal = gameLines.find((l) => l.t >= goalLine.t + 1 && l.mode === 'Goal_Left');
+    // A frame (roost-view keeps every second cycle) one second into the goal.
+    const atGoal = gameLines.find((l, i) => i % 2 === 0 && l.t >= goalLine.t + 1 && l.mode === 'Goal_Left');
     await open(goalPage, 't=' + atGoal.t);
     assert.equal(await text('score'), atGoal.score[0] + ' : ' + atGoal.score[1]);
     assert.equal(await text('mode'), 'Goal_Left');
@@ -188,9 +189,9 @@ describe('roost-view page', () => {
     const first = gameLines[0].t, last = gameLines.at(-1).t;
     const t = Number((await dataset()).time);
     assert.ok(Math.abs((t - first) / (last - first) - 0.75) < 0.05, `time ${t} after the click at 3/4`);
-    const shown = gameLines.filter((l) => l.t <= t + 1e-6).at(-1);
-    assert.equal(await text('mode'), shown.mode);
-    assert.equal(await text('score'), shown.score[0] + ' : ' + shown.score[1]);
+    const atClick = gameLines.filter((l) => l.t <= t + 1e-6).at(-1);
+    assert.equal(await text('mode'), atClick.mode);
+    assert.equal(await text('score'), atClick.score[0] + ' : ' + atClick.score[1]);
     await page.key('Home');
     assert.equal(Number((await dataset()).time), first);
     await page.key('g');
