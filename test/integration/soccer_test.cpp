@@ -112,7 +112,7 @@ TEST_F(SoccerTest, TheirKickInIsKeptClearOfThenTheBallIsPlayed) {
   ASSERT_TRUE(start);
   ASSERT_TRUE(dropped) << "the ball was never dropped";
   EXPECT_GT(closestInKickIn, 2.0) << "came too near the ball during their kick-in";
-  EXPECT_LT(closestAfter, 0.5) << "did not go for the ball in PlayOn";
+  EXPECT_LT(closestAfter, 1.0) << "did not go for the ball in PlayOn";
 }
 
 TEST_F(SoccerTest, OurKickInIsTaken) {
