@@ -7,6 +7,7 @@ import { spawnSync } from 'node:child_process';
 import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
+import zlib from 'node:zlib';
 import { Browser, findChromium } from './cdp.mjs';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
@@ -36,6 +37,29 @@ function makePage(name, args) {
   const out = path.join(artefacts, name);
   const r = roostView([...args, '-o', out]);
   return { out, ...r };
+}
+// The pixel (r, g, b) at (x, y) of an 8-bit RGB or RGBA PNG, decoded here (zlib and the five row filters).
+function pngPixel(png, x, y) {
+  const w = png.readUInt32BE(16), h = png.readUInt32BE(20), type = png[25], bpp = type === 6 ? 4 : 3;
+  assert.ok(png[24] === 8 && (type === 6 || type === 2) && png[28] === 0, 'an 8-bit RGB(A) PNG without interlace');
+  const idat = [];
+  for (let o = 8; o < png.length;) {
+    const len = png.readUInt32BE(o), kind = png.toString('ascii', o + 4, o + 8);
+    if (kind === 'IDAT') idat.push(png.subarray(o + 8, o + 8 + len));
+    o += 12 + len;
+  }
+  const raw = zlib.inflateSync(Buffer.concat(idat)), stride = w * bpp, out = Buffer.alloc(stride * h);
+  for (let r = 0; r < h; ++r) {
+    const f = raw[r * (stride + 1)], line = raw.subarray(r * (stride + 1) + 1, (r + 1) * (stride + 1));
+    for (let i = 0; i < stride; ++i) {
+      const a = i >= bpp ? out[r * stride + i - bpp] : 0, b = r > 0 ? out[(r - 1) * stride + i] : 0;
+      const c = i >= bpp && r > 0 ? out[(r - 1) * stride + i - bpp] : 0;
+      const p = a + b - c, pa = Math.abs(p - a), pb = Math.abs(p - b), pc = Math.abs(p - c);
+      const pred = [0, a, b, (a + b) >> 1, pa <= pb && pa <= pc ? a : pb <= pc ? b : c][f];
+      out[r * stride + i] = (line[i] + pred) & 255;
+    }
+  }
+  return Array.from(out.subarray(y * stride + x * bpp, y * stride + x * bpp + 3));
 }
 const url = (file, fragment = '') => 'file://' + file + (fragment ? '#' + fragment : '');
 const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
@@ -275,6 +299,9 @@ describe('roost-view page', () => {
       assert.equal(png.subarray(1, 4).toString(), 'PNG');
       assert.equal(png.readUInt32BE(16), 900);  // IHDR width
       assert.equal(png.readUInt32BE(20), 640);
+      // The field is in the picture: grass a quarter of the way across, below the scoreboard.
+      const [red, green, blue] = pngPixel(png, 225, 450);
+      assert.ok(green > 90 && green > red + 40 && green > blue + 40, `no grass in ${name} at (225, 450): ${[red, green, blue]}`);
     }
     const bad = roostView([path.join(data, 'goal.jsonl'), '--heatmap', 'nobody', '-o', path.join(artefacts, 'x.png')]);
     assert.notEqual(bad.status, 0);

@@ -723,6 +723,7 @@
     if (params.has('heatmap')) {
       try {
         view.heat = buildHeatmap(params.get('heatmap'));
+        seek(m.t[m.frames - 1] / 100);  // the final score above the picture
       } catch (e) {
         showMessage('error', e.message);
       }
@@ -732,7 +733,7 @@
     draw();
     updateText();
     document.body.dataset.ready = 'yes';
-    if (!view.shot) requestAnimationFrame(tick);  // a still picture needs no animation
+    requestAnimationFrame(tick);  // also for a still picture: headless Chromium shows the canvas once a frame ran
   }
 
   window.roostView = {
