@@ -51,6 +51,12 @@ ChildProcess& MatchFixture::startAgent(const std::string& team, int unum,
   return *agents_.back();
 }
 
+void MatchFixture::waitForJoin(const std::string& team, int unum) {
+  const std::string needle = "roost-server: " + team + " #" + std::to_string(unum) + " joined";
+  ASSERT_TRUE(server_->waitForLine(needle, std::chrono::seconds(30)))
+      << "no '" << needle << "' from the server";
+}
+
 int MatchFixture::waitForServer(std::chrono::seconds timeout) {
   const auto status = server_->wait(timeout);
   return status ? *status : -1;

@@ -24,6 +24,8 @@ class MatchFixture : public ::testing::Test {
   void startServer(std::vector<std::string> extraArgs);
   ChildProcess& startAgent(const std::string& team, int unum, std::vector<std::string> extraArgs = {});
   // Waits for the server to exit by itself (e.g. --stop-after) and returns its exit status.
+  // Waits until the server says the player has joined its team (so the next team to join plays right).
+  void waitForJoin(const std::string& team, int unum);
   int waitForServer(std::chrono::seconds timeout = std::chrono::seconds(120));
   std::vector<nlohmann::json> readLog() const;
 

@@ -48,6 +48,7 @@ TEST_F(SoccerTest, KickOffUntilTheFirstTouch) {
   // Left: the attacker #9 (home -0.7, 0) kicks off; right: the keeper #1 in its goal.
   startServer({"--sync", "--stop-after", "40", "--seed", "3", "--kickoff-after", "1"});
   startAgent("Roost", 9);
+  waitForJoin("Roost", 9);  // the first team to join plays left and kicks off
   startAgent("Other", 1);
   ASSERT_EQ(waitForServer(), 0);
   const auto log = readLog();
@@ -77,12 +78,17 @@ TEST_F(SoccerTest, AGoalFromASetPositionAgainstAnEmptyGoal) {
   const auto log = readLog();
   ASSERT_FALSE(log.empty());
   std::optional<double> goal;
+  int scoreAtGoal = -1;
   for (const auto& c : log) {
-    if (!goal && c["mode"] == "Goal_Left") goal = c["t"].get<double>();
+    if (!goal && c["mode"] == "Goal_Left") {
+      goal = c["t"].get<double>();
+      scoreAtGoal = c["score"][0].get<int>();
+    }
   }
   ASSERT_TRUE(goal) << "no goal within 100 s; ball at the end (" << log.back()["ball"][0] << ", "
                     << log.back()["ball"][1] << ")";
-  EXPECT_EQ(log.back()["score"][0], 1);
+  EXPECT_EQ(scoreAtGoal, 1);  // the first goal counts once (the player may score again after the kick-off)
+  EXPECT_EQ(log.back()["score"][1], 0);
 }
 
 TEST_F(SoccerTest, TheirKickInIsKeptClearOfThenTheBallIsPlayed) {

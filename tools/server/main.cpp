@@ -57,6 +57,9 @@ int main(int argc, char** argv) {
                  "sync mode: wait this long (s) for the first robot before stepping in real time")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  app.add_option("--wait-for-players", options.waitForPlayers,
+                 "sync mode: do not step until this many players have joined (at most --sync-wait)")
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--half-time", options.halfTime, "game seconds per half (two halves)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();

@@ -171,6 +171,10 @@ void SoccerServer::handleInit(Session& s, const protocol::InitRequest& init) {
   pendingEvents_.push_back("join " + std::string(protocol::sideName(side)) + " " + std::to_string(unum) +
                            " " + init.teamName + " type " + std::to_string(s.robotType));
   log_->info("{} joined the {} team", describe(s), protocol::sideName(side));
+  // On stdout too, so that launch scripts and tests can wait for a player to be in the match.
+  fmt::print(stdout, "roost-server: {} #{} joined the {} team\n", init.teamName, unum,
+             protocol::sideName(side));
+  std::fflush(stdout);
 }
 
 void SoccerServer::handleFrame(Session& s, const std::string& payload) {
@@ -363,6 +367,16 @@ bool SoccerServer::anyRobot() const {
                      [](const auto& s) { return s.second.agent.has_value(); });
 }
 
+int SoccerServer::playersJoined() const {
+  return static_cast<int>(std::count_if(sessions_.begin(), sessions_.end(),
+                                        [](const auto& s) { return s.second.stage == Stage::kPlaying; }));
+}
+
+bool SoccerServer::anyRobotAwaitingInit() const {
+  return std::any_of(sessions_.begin(), sessions_.end(),
+                     [](const auto& s) { return s.second.agent && s.second.stage != Stage::kPlaying; });
+}
+
 int SoccerServer::run() {
   log_->info("listening for agents on port {} ({} mode)", port(), options_.sync ? "sync" : "real-time");
   const auto started = Clock::now();
@@ -373,7 +387,15 @@ int SoccerServer::run() {
     // Sync mode without robots: wait for the first one (up to --sync-wait), else step in real time.
     const bool lockstep =
         options_.sync && (anyRobot() || (!hadRobot && Clock::now() - started < options_.syncWait));
-    if (lockstep) {
+    // Robots that still have to send their init are stepped (they wait for a perception first); once
+    // every robot present has joined, nothing is stepped until the rest of the players are in.
+    const bool awaitingPlayers = options_.sync && playersJoined() < options_.waitForPlayers &&
+                                 !anyRobotAwaitingInit() && Clock::now() - started < options_.syncWait;
+    if (awaitingPlayers) {
+      handleNetwork(std::chrono::milliseconds(20));
+      lastStep_ = Clock::now();  // the sync timeout counts from when the match starts stepping
+      nextCycle = Clock::now() + kCycle;
+    } else if (lockstep) {
       handleNetwork(everyAgentSynced() ? std::chrono::milliseconds(0) : std::chrono::milliseconds(20));
       if (everyAgentSynced()) {
         stepAndSend();

@@ -36,6 +36,9 @@ struct ServerOptions {
   // stepping, so that every run starts at cycle 0; after that (and whenever every robot has left) step in
   // real time, so that nothing waits forever and --stop-after is reached.
   std::chrono::milliseconds syncWait{60000};
+  // Sync mode: do not step until this many players have joined (or syncWait has passed since the start),
+  // so that a match does not begin before the last team has connected.
+  int waitForPlayers = 0;
   double halfTime = 300;  // s of game time per half (naosoccersim.rb's RuleHalfTime)
 };
 

@@ -84,6 +84,8 @@ class SoccerServer {
   void recordCycle();  // the game log line and the match summary of the cycle just stepped
   bool stopTimeReached() const;
   bool anyRobot() const;
+  int playersJoined() const;
+  bool anyRobotAwaitingInit() const;
   std::string describe(const Session& session) const;
 
   ServerOptions options_;
