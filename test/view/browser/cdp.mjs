@@ -102,8 +102,17 @@ export class Browser {
     } catch (e) {
       // already gone
     }
-    if (this.proc.exitCode === null) this.proc.kill('SIGKILL');
-    fs.rmSync(this.profile, { recursive: true, force: true });
+    // Chromium goes on writing its profile for a moment after Browser.close: wait until it has exited.
+    const exited = () =>
+      this.proc.exitCode !== null || this.proc.signalCode !== null
+        ? Promise.resolve()
+        : new Promise((r) => this.proc.once('exit', r));
+    await Promise.race([exited(), new Promise((r) => setTimeout(r, 5000))]);
+    if (this.proc.exitCode === null && this.proc.signalCode === null) {
+      this.proc.kill('SIGKILL');
+      await exited();
+    }
+    fs.rmSync(this.profile, { recursive: true, force: true, maxRetries: 10, retryDelay: 100 });
   }
 }
 
