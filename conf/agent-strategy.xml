@@ -2,7 +2,7 @@
 <!-- Roost agent configuration with the team strategy on (the same players as agent.xml): docs/config.md. Positions are in the team's own frame
      (own goal at -x), in metres and degrees, used for the beam before kick-off and after goals. -->
 <agent>
-  <controller gain="10"/>
+  <controller gain="8"/>
   <players>
     <player unum="1"  type="0" class="keeper"     x="-14.0" y="0.0"/>
     <player unum="2"  type="1" class="defender"   x="-10.0" y="-4.0"/>
