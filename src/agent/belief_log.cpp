@@ -36,7 +36,7 @@ void pose(std::string& out, const world::Field& field, const world::Pose2& own) 
 
 }  // namespace
 
-std::string beliefLine(const world::WorldModel& world) {
+std::string beliefLine(const world::WorldModel& world, const std::vector<std::string>& behaviorPath) {
   const world::Field& field = world.field();
   std::string out;
   out.reserve(256);
@@ -86,7 +86,9 @@ std::string beliefLine(const world::WorldModel& world) {
     number(out, world.time() - *seen, 2);
   else
     out += "null";
-  out += world.fallen() ? ",\"fallen\":true}" : ",\"fallen\":false}";
+  out += world.fallen() ? ",\"fallen\":true" : ",\"fallen\":false";
+  if (!behaviorPath.empty()) out += ",\"behavior\":" + nlohmann::json(behaviorPath).dump();
+  out += '}';
   return out;
 }
 
@@ -94,8 +96,8 @@ BeliefLog::BeliefLog(const std::string& path) : path_(path), out_(path, std::ios
   if (!out_) throw std::runtime_error("belief log " + path + ": cannot open for writing");
 }
 
-void BeliefLog::write(const world::WorldModel& world) {
-  out_ << beliefLine(world) << '\n';
+void BeliefLog::write(const world::WorldModel& world, const std::vector<std::string>& behaviorPath) {
+  out_ << beliefLine(world, behaviorPath) << '\n';
   out_.flush();
 }
 

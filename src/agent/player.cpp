@@ -127,15 +127,23 @@ void Player::think() {
   if (strategy_) {
     if (behavior::LiveTree* role = strategy_->think(world_, perception_.heard, info_)) tree = role;
   }
+  trace_.clear();
   if (!tree) return;
   tree->reloadIfChanged();  // logs what changed, or why the new file was refused
   if (!tree->tree()) return;
-  trace_.clear();
-  tree->tick(context_, world_.time(), options_.trace ? &trace_ : nullptr);
+  // The belief log records the active path, so the tick is traced for it too.
+  tree->tick(context_, world_.time(), options_.trace || beliefLog_ ? &trace_ : nullptr);
   if (options_.trace) {
     log(LogLevel::kDebug, "tree: " + trace_.compact());
     if (const auto changes = trace_.changes(); !changes.empty()) log(LogLevel::kInfo, "tree: " + changes);
   }
+}
+
+std::vector<std::string> Player::activeBehaviorPath() const {
+  std::vector<std::string> path;
+  for (const auto& e : trace_.entries)
+    if (e.kind == behavior::TraceEntry::Kind::Node) path.push_back(e.name);
+  return path;
 }
 
 std::string Player::onMessage(std::string_view message) {
@@ -160,7 +168,6 @@ std::string Player::onMessage(std::string_view message) {
   pendingOdometry_.reset();
   const auto& report = world_.update(perception_);
   if (!report.rejected.empty()) log(LogLevel::kWarn, "perception: " + joined(report.rejected));
-  if (beliefLog_) beliefLog_->write(world_);
   if (world_.playMode() && !beamAllowedIn(*world_.playMode())) beamedInMode_.reset();
 
   if (shouldBeam()) {
@@ -172,6 +179,7 @@ std::string Player::onMessage(std::string_view message) {
   }
 
   think();
+  if (beliefLog_) beliefLog_->write(world_, activeBehaviorPath());
 
   motion::MotionInput input;
   input.time = world_.time();

@@ -99,6 +99,14 @@ TEST(BeliefLog, BeforeAnyVisionPoseAndBallAreNull) {
   EXPECT_TRUE(j["ball_seen_age"].is_null());
 }
 
+TEST(BeliefLog, ActiveBehaviorPathIsLoggedWhenGivenAndLeftOutOtherwise) {
+  world::WorldModel world;
+  const auto with = nlohmann::json::parse(beliefLine(world, {"attacker", "body", "dribble \"x\""}));
+  ASSERT_TRUE(with["behavior"].is_array());
+  EXPECT_EQ(with["behavior"], nlohmann::json::array({"attacker", "body", "dribble \"x\""}));
+  EXPECT_FALSE(nlohmann::json::parse(beliefLine(world)).contains("behavior"));
+}
+
 TEST(BeliefLog, WritesOneParsableLinePerCycle) {
   const auto path = std::filesystem::temp_directory_path() / "roost_belief_log_test.jsonl";
   const auto messages = recordedMessages();

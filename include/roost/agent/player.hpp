@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "roost/agent/belief_log.hpp"
 #include "roost/agent/config.hpp"
@@ -63,6 +64,8 @@ class Player {
   void loadTree();
   motion::MotionSystem makeMotionSystem();
   void think();
+  // The behaviors that ran in this cycle's tick, in pre-order (root first); empty when the tick was untraced.
+  std::vector<std::string> activeBehaviorPath() const;
   bool mySayTurn() const;
 
   PlayerOptions options_;
