@@ -389,8 +389,9 @@ int SoccerServer::run() {
         options_.sync && (anyRobot() || (!hadRobot && Clock::now() - started < options_.syncWait));
     // Robots that still have to send their init are stepped (they wait for a perception first); once
     // every robot present has joined, nothing is stepped until the rest of the players are in.
-    const bool awaitingPlayers = options_.sync && playersJoined() < options_.waitForPlayers &&
-                                 !anyRobotAwaitingInit() && Clock::now() - started < options_.syncWait;
+    const bool awaitingPlayers = options_.sync && options_.waitForPlayers > 0 &&
+                                 playersJoined() < options_.waitForPlayers && !anyRobotAwaitingInit() &&
+                                 Clock::now() - started < options_.syncWait;
     if (awaitingPlayers) {
       handleNetwork(std::chrono::milliseconds(20));
       lastStep_ = Clock::now();  // the sync timeout counts from when the match starts stepping
