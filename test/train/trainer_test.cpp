@@ -69,6 +69,33 @@ TEST(Fitness, SeedGaitWalksForwardAndAFallIsPenalised) {
   EXPECT_EQ(runTrial(tiny().fitness, gait, 7).progress, runTrial(tiny().fitness, gait, 7).progress);
 }
 
+double keptFrequency(const Problem& p, const Genes& genes, roost::robot::JointId id) {
+  for (const auto& jt : p.describe(genes).joints) {
+    if (jt.joint == id) return jt.terms.front().freq;
+  }
+  return -1;
+}
+
+TEST(Problem, KeptJointsFollowTheEvolvedBaseFrequencyWhenFrequenciesAreTied) {
+  using roost::robot::JointId;
+  auto c = tiny();
+  c.genotype.freqMax = 8;
+  c.genotype.frequency = GenotypeConfig::Frequency::kHarmonic;
+  const Problem tied(c);
+  auto genes = *tied.seedGenes();
+  EXPECT_DOUBLE_EQ(genes[1], 2.3);                                     // omni's step frequency
+  EXPECT_DOUBLE_EQ(keptFrequency(tied, genes, JointId::kLLeg2), 2.3);  // the seed: the hip roll sway as it is
+  genes[1] = 2.3 * 1.5;
+  tied.layout().repair(genes);
+  EXPECT_DOUBLE_EQ(keptFrequency(tied, genes, JointId::kLLeg2), 2.3 * 1.5);
+  EXPECT_DOUBLE_EQ(keptFrequency(tied, genes, JointId::kRLeg6), 2.3 * 1.5);
+  EXPECT_NO_THROW(tied.gait(genes));  // and the agent's loader takes it
+
+  c.genotype.frequency = GenotypeConfig::Frequency::kFree;  // free frequencies: nothing to follow
+  const Problem free(c);
+  EXPECT_DOUBLE_EQ(keptFrequency(free, genes, JointId::kLLeg2), 2.3);
+}
+
 TEST(Trainer, ResumeContinuesExactlyAsTheUninterruptedRun) {
   const Problem p(tiny());
   const auto whole = scratch("whole");

@@ -13,6 +13,8 @@ Problem::Problem(TrainConfig config) : config_(std::move(config)), layout_(confi
   const auto terms = collapseGait(seed, taskInput(config_.fitness.task));
   seedGenes_ = layout_.fromTerms(terms);
   if (!config_.init.keepOtherJoints) return;
+  if (config_.genotype.frequency != GenotypeConfig::Frequency::kFree && !seedGenes_->empty())
+    seedBaseFreq_ = (*seedGenes_)[1];
   const auto& joints = config_.genotype.joints;
   for (const auto& jt : terms) {
     if (std::find(joints.begin(), joints.end(), jt.joint) == joints.end()) fixed_.push_back(jt);
@@ -28,6 +30,15 @@ GaitDescription Problem::describe(const Genes& genes) const {
   d.startTime = config_.fitness.startTime;
   d.joints = layout_.expand(genes);
   d.joints.insert(d.joints.end(), fixed_.begin(), fixed_.end());
+  // With tied frequencies the kept joints (the seed's sway, ...) follow the evolved base frequency, so they
+  // stay in step with the legs instead of beating against them.
+  if (seedBaseFreq_ > 0 && genes.size() > 1 && genes[1] > 0) {
+    const double ratio = genes[1] / seedBaseFreq_;
+    for (auto it = d.joints.end() - static_cast<std::ptrdiff_t>(fixed_.size()); it != d.joints.end(); ++it) {
+      for (auto& t : it->terms)
+        t.freq *= ratio;
+    }
+  }
   return d;
 }
 

@@ -39,6 +39,7 @@ class Problem {
   GeneLayout layout_;
   std::optional<Genes> seedGenes_;
   std::vector<JointTerms> fixed_;  // the seed's joints outside the genotype
+  double seedBaseFreq_ = 0;        // the seed's first term frequency when frequencies are tied, else 0
 };
 
 }  // namespace roost::train
