@@ -39,16 +39,17 @@ include(cmake/RoostModule.cmake)
 # Layers as in docs/architecture.md: a module may only link modules of a lower layer.
 roost_module(sexp)
 roost_module(net DEPS Threads::Threads)
+roost_module(xml DEPS LibXml2::LibXml2)
 roost_module(robot DEPS Eigen3::Eigen)
 roost_module(protocol DEPS roost_sexp roost_robot nlohmann_json::nlohmann_json)
 roost_module(world DEPS roost_protocol roost_robot Eigen3::Eigen)
 roost_module(motion DEPS roost_robot Eigen3::Eigen LibXml2::LibXml2)
 roost_module(behavior DEPS LibXml2::LibXml2)
 roost_module(skills DEPS roost_behavior roost_world roost_motion)
-roost_module(strategy DEPS roost_world roost_behavior LibXml2::LibXml2)
+roost_module(strategy DEPS roost_world roost_behavior roost_xml)
 roost_module(agent DEPS roost_net roost_protocol roost_world roost_motion roost_behavior roost_skills
                         roost_strategy spdlog::spdlog fmt::fmt nlohmann_json::nlohmann_json
-                        LibXml2::LibXml2)
+                        roost_xml)
 
 if(EXISTS ${CMAKE_SOURCE_DIR}/src/agent/main/roost_agent_main.cpp)
   add_executable(roost-agent src/agent/main/roost_agent_main.cpp)

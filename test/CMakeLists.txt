@@ -3,6 +3,7 @@ include(GoogleTest)
 
 roost_test_suite(sexp LIBS roost_sexp)
 roost_test_suite(net LIBS roost_net)
+roost_test_suite(xml LIBS roost_xml)
 roost_test_suite(robot LIBS roost_robot)
 roost_test_suite(protocol LIBS roost_protocol)
 roost_test_suite(world LIBS roost_world)

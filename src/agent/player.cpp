@@ -125,7 +125,7 @@ void Player::think() {
   behavior::LiveTree* tree = tree_ ? &*tree_ : nullptr;
   // With a team strategy the role's task tree plays, PlayerInfo carrying the role's target as home.
   if (strategy_) {
-    if (behavior::LiveTree* role = strategy_->think(world_, perception_.heard, info_)) tree = role;
+    if (behavior::LiveTree* role = strategy_->think(world_, info_)) tree = role;
   }
   trace_.clear();
   if (!tree) return;

@@ -1,7 +1,5 @@
 #include "roost/agent/team_strategy.hpp"
 
-#include "roost/world/team_message.hpp"
-
 namespace roost::agent {
 
 std::unique_ptr<TeamStrategyHook> TeamStrategyHook::create(const std::string& strategyFile,
@@ -49,16 +47,12 @@ behavior::LiveTree* TeamStrategyHook::treeFor(const std::string& task) {
   return it->second->tree() ? it->second.get() : nullptr;
 }
 
-behavior::LiveTree* TeamStrategyHook::think(const world::WorldModel& world,
-                                            const std::vector<protocol::HeardMessage>& heard,
-                                            skills::PlayerInfo& info) {
+behavior::LiveTree* TeamStrategyHook::think(const world::WorldModel& world, skills::PlayerInfo& info) {
   if (!own_) own_ = info;
   info.playerClass = own_->playerClass;
   info.home = own_->home;
-  for (const auto& h : heard) {
-    if (h.team != world.teamName()) continue;
-    if (auto message = world::decodeTeamMessage(h.message)) board_.hear(*message, world.time());
-  }
+  for (const auto& heard : world.teamMessages())
+    board_.hear(heard.message, heard.time);
   playbook_->reloadIfChanged(*strategy_);
   const auto mode = world.playMode().value_or(protocol::PlayMode::kBeforeKickOff);
   const auto& decision = strategy_->step(board_.situation(world.time(), mode, world.side()));

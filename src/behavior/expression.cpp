@@ -1,8 +1,8 @@
-#include "expression.hpp"
+#include "roost/behavior/expression.hpp"
 
 #include <cctype>
 
-namespace roost::behavior::detail {
+namespace roost::behavior {
 
 bool Expression::evalAt(int index, const Context& context, const Goal& goal) const {
   const Op& op = ops_[static_cast<std::size_t>(index)];
@@ -22,6 +22,8 @@ bool Expression::evalAt(int index, const Context& context, const Goal& goal) con
   }
   return false;
 }
+
+namespace detail {
 
 class ExpressionParser {
  public:
@@ -158,14 +160,16 @@ class ExpressionParser {
   bool tooLong_ = false;
 };
 
+}  // namespace detail
+
 std::optional<Expression> Expression::parse(std::string_view text, const Registry& registry,
                                             std::string& error) {
   Expression expression;
   expression.text_ = std::string(text);
-  ExpressionParser parser(text, registry, expression);
+  detail::ExpressionParser parser(text, registry, expression);
   error.clear();
   if (!parser.parse(error)) return std::nullopt;
   return expression;
 }
 
-}  // namespace roost::behavior::detail
+}  // namespace roost::behavior

@@ -24,7 +24,6 @@ namespace {
 
 using detail::BehaviorNode;
 using detail::Edge;
-using detail::Expression;
 using detail::LeafNode;
 using detail::LoopNode;
 using detail::Node;

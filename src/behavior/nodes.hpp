@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "expression.hpp"
+#include "roost/behavior/expression.hpp"
 #include "roost/behavior/leaf.hpp"
 #include "roost/behavior/registry.hpp"
 #include "roost/behavior/trace.hpp"

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <limits>
 
-#include "../behavior/expression.hpp"
 #include "roost/behavior/context.hpp"
+#include "roost/behavior/expression.hpp"
 #include "roost/behavior/goal.hpp"
 
 namespace roost::strategy {
@@ -117,7 +117,7 @@ const behavior::Registry& strategyPredicates() {
 }
 
 struct Condition::Impl {
-  behavior::detail::Expression expression;
+  behavior::Expression expression;
 };
 
 Condition::Condition() = default;
@@ -132,7 +132,7 @@ Condition& Condition::operator=(const Condition& other) {
 }
 
 std::optional<Condition> Condition::parse(std::string_view text, std::string& error) {
-  auto expression = behavior::detail::Expression::parse(text, strategyPredicates(), error);
+  auto expression = behavior::Expression::parse(text, strategyPredicates(), error);
   if (!expression) return std::nullopt;
   Condition c;
   c.impl_ = std::make_unique<Impl>(Impl{std::move(*expression)});

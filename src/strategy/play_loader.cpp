@@ -9,7 +9,6 @@
 #include <map>
 #include <regex>
 
-#include "../behavior/read_file.hpp"
 #include "xml_reader.hpp"
 
 namespace roost::strategy {
@@ -28,7 +27,7 @@ class PlayReader {
  public:
   PlayReader(XmlReader& r, const PlayLoadOptions& options) : r_(r), options_(options) {}
 
-  std::optional<Play> read(xmlNodePtr top) {
+  std::optional<Play> read(const xmlNode* top) {
     Play play;
     play.file = r_.file();
     r_.allowOnly(top, {"name", "attribute", "applicable", "abort", "score", "timeout"});
@@ -44,7 +43,7 @@ class PlayReader {
     if (XmlReader::attribute(top, "abort")) play.abort = condition(top, "abort");
     play.score = r_.number(top, "score", 1, -1e6, 1e6);
     play.timeout = r_.number(top, "timeout", 30, 0.02, 3600);
-    for (xmlNodePtr e : XmlReader::elements(top)) {
+    for (const xmlNode* e : XmlReader::elements(top)) {
       if (!XmlReader::is(e, "state")) {
         r_.error(e, "unexpected <" + XmlReader::name(e) + "> in <play>, expected <state>");
         continue;
@@ -56,8 +55,8 @@ class PlayReader {
     std::map<std::string, int> seen;
     for (const PlayState& s : play.states) {
       if (!seen.emplace(s.name, s.line).second)
-        r_.error(nodeAt(s.line), "state '" + s.name + "' is defined twice (first at line " +
-                                     std::to_string(seen[s.name]) + ")");
+        r_.errorAt(s.line, "state '" + s.name + "' is defined twice (first at line " +
+                               std::to_string(seen[s.name]) + ")");
     }
     for (const PlayState& s : play.states) {
       for (const SwitchRule& rule : s.switches) {
@@ -65,8 +64,8 @@ class PlayReader {
           std::string states;
           for (const auto& [name, line] : seen)
             states += (states.empty() ? "" : ", ") + name;
-          r_.error(nodeAt(rule.line), "state '" + s.name + "': switch to unknown state '" + rule.to +
-                                          "' (states: " + states + "; or succeed, fail)");
+          r_.errorAt(rule.line, "state '" + s.name + "': switch to unknown state '" + rule.to +
+                                    "' (states: " + states + "; or succeed, fail)");
         }
       }
     }
@@ -75,17 +74,7 @@ class PlayReader {
   }
 
  private:
-  // A stand-in node that carries only a line for errors found after the walk.
-  xmlNodePtr nodeAt(int line) {
-    fake_.type = XML_ELEMENT_NODE;
-    fake_.line = static_cast<unsigned short>(std::min(line, 65535));
-    fake_.extra = 0;
-    fake_.psvi = nullptr;
-    fake_.name = reinterpret_cast<const xmlChar*>("state");
-    return &fake_;
-  }
-
-  Condition condition(xmlNodePtr node, const char* attr) {
+  Condition condition(const xmlNode* node, const char* attr) {
     const auto text = XmlReader::attribute(node, attr);
     if (!text) return {};
     std::string error;
@@ -97,7 +86,7 @@ class PlayReader {
     return std::move(*c);
   }
 
-  PlayState state(xmlNodePtr node) {
+  PlayState state(const xmlNode* node) {
     PlayState s;
     s.line = XmlReader::line(node);
     r_.allowOnly(node, {"name"});
@@ -106,7 +95,7 @@ class PlayReader {
       r_.error(node, "<state>: name '" + s.name + "' is not [A-Za-z_][A-Za-z0-9_.-]*");
     if (s.name == "succeed" || s.name == "fail") r_.error(node, "<state>: '" + s.name + "' is reserved");
     bool haveMatch = false;
-    for (xmlNodePtr e : XmlReader::elements(node)) {
+    for (const xmlNode* e : XmlReader::elements(node)) {
       if (XmlReader::is(e, "match")) {
         if (haveMatch) r_.error(e, "state '" + s.name + "' has a second <match>");
         haveMatch = true;
@@ -127,7 +116,7 @@ class PlayReader {
     return s;
   }
 
-  RoleMatchItem match(xmlNodePtr node) {
+  RoleMatchItem match(const xmlNode* node) {
     RoleMatchItem item;
     r_.allowOnly(node, {"mode"});
     const std::string mode = XmlReader::attribute(node, "mode").value_or("always");
@@ -140,14 +129,14 @@ class PlayReader {
     else
       r_.error(node, "<match>: mode must be none, once or always, got \"" + mode + "\"");
     std::set<std::string, std::less<>> names;
-    for (xmlNodePtr e : XmlReader::elements(node)) {
+    for (const xmlNode* e : XmlReader::elements(node)) {
       if (XmlReader::is(e, "goalie")) {
         item.goalie = role(e, "goalie", names);
       } else if (XmlReader::is(e, "group")) {
         RoleGroup g;
         r_.allowOnly(e, {"priority"});
         g.priority = static_cast<int>(r_.number(e, "priority", 1, 0, 100));
-        for (xmlNodePtr c : XmlReader::elements(e)) {
+        for (const xmlNode* c : XmlReader::elements(e)) {
           if (!XmlReader::is(c, "role")) {
             r_.error(c, "unexpected <" + XmlReader::name(c) + "> in <group>, expected <role>");
             continue;
@@ -165,7 +154,7 @@ class PlayReader {
     return item;
   }
 
-  RoleSpec role(xmlNodePtr node, const char* fixedName, std::set<std::string, std::less<>>& names) {
+  RoleSpec role(const xmlNode* node, const char* fixedName, std::set<std::string, std::less<>>& names) {
     RoleSpec spec;
     spec.line = XmlReader::line(node);
     r_.allowOnly(node, {"name", "task", "x", "y", "relative", "min-x", "max-x", "min-y", "max-y"});
@@ -208,7 +197,6 @@ class PlayReader {
 
   XmlReader& r_;
   const PlayLoadOptions& options_;
-  xmlNode fake_{};
 };
 
 }  // namespace
@@ -218,7 +206,7 @@ PlayResult parsePlay(std::string_view xml, const std::string& sourceName, const 
   XmlReader r(sourceName, result.diagnostics);
   const auto doc = r.parse(xml);
   if (!doc) return result;
-  xmlNodePtr top = xmlDocGetRootElement(doc.get());
+  const xmlNode* top = doc->root();
   if (!XmlReader::is(top, "play")) {
     r.error(top, "the document element must be <play>, not <" + XmlReader::name(top) + ">");
     return result;
@@ -230,7 +218,7 @@ PlayResult parsePlay(std::string_view xml, const std::string& sourceName, const 
 
 PlayResult loadPlayFile(const std::string& path, const PlayLoadOptions& options) {
   PlayResult result;
-  const auto text = behavior::detail::readWholeFile(path, result.diagnostics);
+  const auto text = XmlReader(path, result.diagnostics).readFile();
   if (!text) return result;
   return parsePlay(*text, path, options);
 }

@@ -8,7 +8,6 @@
 #include <cmath>
 #include <filesystem>
 
-#include "../behavior/read_file.hpp"
 #include "xml_reader.hpp"
 
 namespace roost::strategy {
@@ -19,7 +18,7 @@ using detail::XmlReader;
 constexpr double kRowTolerance = 1e-6;
 
 // attack="..." stalemate="..." defense="..." summing to 1.
-Belief readBelief(XmlReader& r, xmlNodePtr node, std::initializer_list<std::string_view> allowed) {
+Belief readBelief(XmlReader& r, const xmlNode* node, std::initializer_list<std::string_view> allowed) {
   r.allowOnly(node, allowed);
   Belief b{};
   for (int s = 0; s < kGameStates; ++s) {
@@ -32,7 +31,8 @@ Belief readBelief(XmlReader& r, xmlNodePtr node, std::initializer_list<std::stri
   return b;
 }
 
-void readTransition(XmlReader& r, xmlNodePtr node, GameStateConfig& c, std::array<bool, kGameStates>& seen) {
+void readTransition(XmlReader& r, const xmlNode* node, GameStateConfig& c,
+                    std::array<bool, kGameStates>& seen) {
   r.allowOnly(node, {"attribute"});
   const auto attribute = gameStateFromName(r.required(node, "attribute"));
   if (!attribute) {
@@ -43,7 +43,7 @@ void readTransition(XmlReader& r, xmlNodePtr node, GameStateConfig& c, std::arra
     r.error(node, "<transition attribute=\"" + std::string(gameStateName(*attribute)) + "\"> is given twice");
   seen[static_cast<std::size_t>(*attribute)] = true;
   std::array<bool, kGameStates> rows{};
-  for (xmlNodePtr from : XmlReader::elements(node)) {
+  for (const xmlNode* from : XmlReader::elements(node)) {
     if (!XmlReader::is(from, "from")) {
       r.error(from, "unexpected <" + XmlReader::name(from) + "> in <transition>, expected <from>");
       continue;
@@ -64,7 +64,7 @@ void readTransition(XmlReader& r, xmlNodePtr node, GameStateConfig& c, std::arra
   }
 }
 
-void readLikelihood(XmlReader& r, xmlNodePtr node, GameStateConfig& c) {
+void readLikelihood(XmlReader& r, const xmlNode* node, GameStateConfig& c) {
   r.allowOnly(node, {"observation"});
   const std::string obs = r.required(node, "observation");
   int feature = -1;
@@ -78,7 +78,7 @@ void readLikelihood(XmlReader& r, xmlNodePtr node, GameStateConfig& c) {
   }
   const auto f = static_cast<Feature>(feature);
   std::array<bool, kGameStates> rows{};
-  for (xmlNodePtr given : XmlReader::elements(node)) {
+  for (const xmlNode* given : XmlReader::elements(node)) {
     if (!XmlReader::is(given, "given")) {
       r.error(given, "unexpected <" + XmlReader::name(given) + "> in <likelihood>, expected <given>");
       continue;
@@ -92,7 +92,7 @@ void readLikelihood(XmlReader& r, xmlNodePtr node, GameStateConfig& c) {
     std::vector<std::string> names{"state"};
     for (int v = 0; v < featureValueCount(f); ++v)
       names.emplace_back(featureValueName(f, v));
-    for (xmlAttrPtr a = given->properties; a != nullptr; a = a->next) {
+    for (const xmlAttr* a = given->properties; a != nullptr; a = a->next) {
       const std::string attr = reinterpret_cast<const char*>(a->name);
       if (std::find(names.begin(), names.end(), attr) == names.end())
         r.error(given, "<given>: unknown value '" + attr + "' of observation " + obs);
@@ -116,7 +116,7 @@ void readLikelihood(XmlReader& r, xmlNodePtr node, GameStateConfig& c) {
   }
 }
 
-void readGameState(XmlReader& r, xmlNodePtr node, GameStateConfig& c) {
+void readGameState(XmlReader& r, const xmlNode* node, GameStateConfig& c) {
   r.allowOnly(node, {"floor", "zone-boundary", "moving-speed", "possession-radius", "switch-margin"});
   c.floor = r.number(node, "floor", c.floor, 0, 0.3);
   c.zoneBoundary = r.number(node, "zone-boundary", c.zoneBoundary, 0, 15);
@@ -124,7 +124,7 @@ void readGameState(XmlReader& r, xmlNodePtr node, GameStateConfig& c) {
   c.possessionRadius = r.number(node, "possession-radius", c.possessionRadius, 0, 5);
   c.switchMargin = r.number(node, "switch-margin", c.switchMargin, 0, 1);
   std::array<bool, kGameStates> transitions{};
-  for (xmlNodePtr e : XmlReader::elements(node)) {
+  for (const xmlNode* e : XmlReader::elements(node)) {
     if (XmlReader::is(e, "prior")) {
       c.prior = readBelief(r, e, {"attack", "stalemate", "defense"});
     } else if (XmlReader::is(e, "transition")) {
@@ -147,7 +147,7 @@ StrategyConfigResult parseStrategyConfig(std::string_view xml, const std::string
   XmlReader r(sourceName, result.diagnostics);
   const auto doc = r.parse(xml);
   if (!doc) return result;
-  xmlNodePtr top = xmlDocGetRootElement(doc.get());
+  const xmlNode* top = doc->root();
   if (!XmlReader::is(top, "strategy")) {
     r.error(top, "the document element must be <strategy>, not <" + XmlReader::name(top) + ">");
     return result;
@@ -162,7 +162,7 @@ StrategyConfigResult parseStrategyConfig(std::string_view xml, const std::string
   const double goalie = r.number(top, "goalie", 1, 0, 11);
   if (goalie != std::floor(goalie)) r.error(top, "<strategy>: goalie must be a uniform number 0-11");
   config.goalie = static_cast<int>(goalie);
-  for (xmlNodePtr e : XmlReader::elements(top)) {
+  for (const xmlNode* e : XmlReader::elements(top)) {
     if (XmlReader::is(e, "game-state"))
       readGameState(r, e, config.gameState);
     else
@@ -174,7 +174,7 @@ StrategyConfigResult parseStrategyConfig(std::string_view xml, const std::string
 
 StrategyConfigResult loadStrategyConfig(const std::string& path) {
   StrategyConfigResult result;
-  const auto text = behavior::detail::readWholeFile(path, result.diagnostics);
+  const auto text = XmlReader(path, result.diagnostics).readFile();
   if (!text) return result;
   return parseStrategyConfig(*text, path, std::filesystem::path(path).parent_path().string());
 }

@@ -1,60 +1,65 @@
 #pragma once
-// Reading the strategy's XML files (conf/strategy.xml, conf/plays/*.xml) with libxml2 and the behavior
-// engine's error collector, so that every problem becomes a Diagnostic with file and line like a tree's.
-
-#include <libxml/parser.h>
-#include <libxml/tree.h>
+// The strategy's XML files (conf/strategy.xml, conf/plays/*.xml) read with the shared xml helper in the
+// collect style: every problem becomes a behavior::Diagnostic with file and line, like a tree's, and
+// reading goes on so that one load reports them all.
 
 #include <initializer_list>
-#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "roost/behavior/diagnostic.hpp"
+#include "roost/xml/document.hpp"
+#include "roost/xml/node.hpp"
+#include "roost/xml/reader.hpp"
 
 namespace roost::strategy::detail {
 
 using behavior::Diagnostic;
 
-struct DocFree {
-  void operator()(xmlDoc* d) const { xmlFreeDoc(d); }
-};
-using XmlDocument = std::unique_ptr<xmlDoc, DocFree>;
-
 class XmlReader {
  public:
-  XmlReader(std::string file, std::vector<Diagnostic>& out) : file_(std::move(file)), out_(&out) {}
+  XmlReader(std::string file, std::vector<Diagnostic>& out);
 
-  // Parses the text (no network, no entities); nullptr after reporting why.
-  XmlDocument parse(std::string_view text);
+  // Parses the text; nullopt after reporting why.
+  std::optional<xml::Document> parse(std::string_view text) const;
   // Reads the file and parses it.
-  XmlDocument load();
+  std::optional<xml::Document> load() const;
+  // The file's text, or nullopt after reporting why.
+  std::optional<std::string> readFile() const;
 
-  const std::string& file() const { return file_; }
-  void error(xmlNodePtr node, const std::string& message);
-  void warning(xmlNodePtr node, const std::string& message);
+  const std::string& file() const { return reader_.file(); }
+  void error(const xmlNode* node, const std::string& message) const { reader_.error(node, message); }
+  void warning(const xmlNode* node, const std::string& message) const { reader_.warning(node, message); }
+  void errorAt(int line, const std::string& message) const { reader_.errorAt(line, message); }
   bool failed() const { return behavior::hasErrors(*out_); }
 
-  static bool is(xmlNodePtr node, const char* name);
-  static std::string name(xmlNodePtr node);
-  static int line(xmlNodePtr node);
-  static std::vector<xmlNodePtr> elements(xmlNodePtr parent);
-  static std::optional<std::string> attribute(xmlNodePtr node, const char* name);
+  static bool is(const xmlNode* node, std::string_view name) { return xml::is(node, name); }
+  static std::string name(const xmlNode* node) { return std::string(xml::name(node)); }
+  static int line(const xmlNode* node) { return xml::line(node); }
+  static std::vector<const xmlNode*> elements(const xmlNode* parent) { return xml::elements(parent); }
+  static std::optional<std::string> attribute(const xmlNode* node, const char* name) {
+    return xml::attribute(node, name);
+  }
 
-  // An error for every attribute not in `allowed`, naming the allowed ones.
-  void allowOnly(xmlNodePtr node, std::initializer_list<std::string_view> allowed);
+  void allowOnly(const xmlNode* node, std::initializer_list<std::string_view> allowed) const {
+    reader_.allowOnly(node, allowed);
+  }
   // A required text attribute; an error when missing or empty.
-  std::string required(xmlNodePtr node, const char* attr);
-  // A finite number in [lo, hi]; `fallback` when the attribute is absent (nullopt: required).
-  double number(xmlNodePtr node, const char* attr, std::optional<double> fallback, double lo, double hi);
+  std::string required(const xmlNode* node, const char* attr) const { return reader_.required(node, attr); }
+  // A finite number in [lo, hi]; `fallback` when the attribute is absent (nullopt: required), and after an
+  // error (then `lo` without a fallback).
+  double number(const xmlNode* node, const char* attr, std::optional<double> fallback, double lo,
+                double hi) const;
   // "true"/"false".
-  bool flag(xmlNodePtr node, const char* attr, bool fallback);
+  bool flag(const xmlNode* node, const char* attr, bool fallback) const {
+    return reader_.boolean(node, attr).value_or(fallback);
+  }
 
  private:
-  std::string file_;
   std::vector<Diagnostic>* out_;
+  xml::Reader reader_;
 };
 
 }  // namespace roost::strategy::detail

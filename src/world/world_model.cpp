@@ -42,6 +42,7 @@ const UpdateReport& WorldModel::update(const protocol::Perception& p) {
   report_.rejected.clear();
   report_.vision = false;
   report_.localization = {};
+  teamMessages_.clear();
 
   const double dt = advanceTime(p);
   if (p.gameState) readGameState(*p.gameState);
@@ -321,9 +322,18 @@ void WorldModel::readPlayers(const protocol::Vision& vision) {
   }
 }
 
+const HeardTeamMessage* WorldModel::lastHeardFrom(int unum) const {
+  if (unum < 1 || unum > PlayerTracker::kMaxId) return nullptr;
+  const auto& heard = lastHeard_[static_cast<std::size_t>(unum)];
+  return heard ? &*heard : nullptr;
+}
+
 void WorldModel::readHear(const protocol::HeardMessage& heard) {
   if (heard.self) {
     if (teamName_.empty()) teamName_ = heard.team;
+    // Our own words are only kept for teamMessages(): the filters already know what they say.
+    if (heard.team != teamName_) return;
+    if (auto own = decodeTeamMessage(heard.message)) teamMessages_.push_back({*own, time_, true});
     return;
   }
   if (heard.team != teamName_) return;  // the other team's talk is not ours to decode
@@ -333,7 +343,9 @@ void WorldModel::readHear(const protocol::HeardMessage& heard) {
     reject("hear " + heard.team + " " + std::to_string(heard.time) + ": " + error);
     return;
   }
+  teamMessages_.push_back({*message, time_, false});
   if (message->unum == unum_ || message->unum < 1 || message->unum > PlayerTracker::kMaxId) return;
+  lastHeard_[static_cast<std::size_t>(message->unum)] = teamMessages_.back();
 
   const double poseVar = message->poseSigma * message->poseSigma;
   players_.observe(true, message->unum, message->pose.position, Eigen::Matrix2d::Identity() * poseVar, time_,

@@ -140,7 +140,7 @@ TEST(StrategyConfig, ErrorsNameFileAndLine) {
   EXPECT_NE(errorsOf("<strategy>\n<game-state>\n<likelihood observation=\"ball_zone\">\n"
                      "<given state=\"attack\" own=\"x\" middle=\"0.5\" opponent=\"0.5\"/>\n"
                      "</likelihood></game-state></strategy>")
-                .find("s.xml:4: error: <given>: own expects a finite number, got \"x\""),
+                .find("s.xml:4: error: <given>: 'own' expects a finite number, got \"x\""),
             std::string::npos);
   EXPECT_NE(
       errorsOf("<strategy>\n<game-state>\n<likelihood observation=\"weather\"/></game-state></strategy>")
@@ -152,10 +152,10 @@ TEST(StrategyConfig, ErrorsNameFileAndLine) {
                 .find("s.xml:3: error: <transition>: no <from state=\"stalemate\">"),
             std::string::npos);
   EXPECT_NE(
-      errorsOf("<strategy goalie=\"12\"/>").find("s.xml:1: error: <strategy>: goalie = 12 is out of range"),
+      errorsOf("<strategy goalie=\"12\"/>").find("s.xml:1: error: <strategy>: 'goalie' = 12 is outside"),
       std::string::npos);
   EXPECT_NE(errorsOf("<strategy>\n<game-state floor=\"nan\"/></strategy>")
-                .find("s.xml:2: error: <game-state>: floor expects a finite number"),
+                .find("s.xml:2: error: <game-state>: 'floor' expects a finite number"),
             std::string::npos);
   EXPECT_NE(errorsOf("<strategy>\n <oops/>\n</strategy>").find("s.xml:2: error: unexpected <oops>"),
             std::string::npos);

@@ -108,11 +108,11 @@ TEST(PlayLoader, ErrorsWithFileAndLine) {
   expectError(kHead +
                   "<state name=\"a\"><match><group>\n<role name=\"r\" task=\"t\" y=\"0\"/>\n</group></match>"
                   "</state></play>",
-              "plays/x.xml:3: error: <role> needs x=\"NUMBER\"");
+              "plays/x.xml:3: error: <role> needs the attribute 'x'");
   expectError(kHead +
                   "<state name=\"a\"><match><group>\n<role name=\"r\" task=\"t\" x=\"40\" y=\"0\"/>\n</group>"
                   "</match></state></play>",
-              "plays/x.xml:3: error: <role>: x = 40 is out of range [-30, 30]");
+              "plays/x.xml:3: error: <role>: 'x' = 40 is outside [-30, 30]");
   expectError(kHead +
                   "<state name=\"a\"><match><group><role name=\"r\" task=\"t\" x=\"0\" y=\"0\"/>\n"
                   "<role name=\"r\" task=\"t\" x=\"1\" y=\"0\"/></group></match></state></play>",
@@ -125,7 +125,7 @@ TEST(PlayLoader, ErrorsWithFileAndLine) {
               "plays/x.xml:1: error: <play>: attribute must be attack, stalemate or defense, got \"hope\"");
   expectError(
       "<play name=\"p\" attribute=\"attack\" timeout=\"-1\"><state name=\"a\"><match/></state></play>",
-      "plays/x.xml:1: error: <play>: timeout = -1 is out of range");
+      "plays/x.xml:1: error: <play>: 'timeout' = -1 is outside");
   expectError(
       "<play name=\"p\" attribute=\"attack\" colour=\"red\"><state name=\"a\"><match/></state></play>",
       "plays/x.xml:1: error: <play>: unknown attribute 'colour'");
@@ -147,7 +147,7 @@ TEST(PlayLoader, DirectoryNamesEveryBadFileAndRefusesDuplicates) {
   EXPECT_TRUE(r.plays.empty());
   const auto text = behavior::format(r.diagnostics);
   EXPECT_NE(text.find("b.xml:1: error: play 'same' is also defined in"), std::string::npos) << text;
-  EXPECT_NE(text.find("c.xml:2: error: <state> needs name"), std::string::npos) << text;
+  EXPECT_NE(text.find("c.xml:2: error: <state> needs the attribute 'name'"), std::string::npos) << text;
   std::filesystem::remove_all(dir);
   EXPECT_FALSE(loadPlayDirectory(dir.string()).ok());
 }

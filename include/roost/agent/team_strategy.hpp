@@ -11,12 +11,10 @@
 #include <memory>
 #include <optional>
 #include <string>
-#include <vector>
 
 #include "roost/behavior/live_tree.hpp"
 #include "roost/behavior/player_classes.hpp"
 #include "roost/behavior/registry.hpp"
-#include "roost/protocol/perception.hpp"
 #include "roost/skills/player_info.hpp"
 #include "roost/strategy/live_playbook.hpp"
 #include "roost/strategy/shared_board.hpp"
@@ -35,12 +33,12 @@ class TeamStrategyHook {
                                                   const behavior::PlayerClasses& classes,
                                                   const behavior::Registry& registry, Logger logger);
 
-  // One cycle, after world.update(): hears the team's messages, steps the strategy, and returns the tree
+  // One cycle, after world.update(): puts the team's messages the world heard on the board, steps the
+  // strategy, and returns the tree
   // of this player's role with `info` updated (class = task, home = target), or nullptr when the player
   // has no role (no play applies, or the role's tree did not load): then `info` is the player's own again
   // and it plays its own class.
-  behavior::LiveTree* think(const world::WorldModel& world, const std::vector<protocol::HeardMessage>& heard,
-                            skills::PlayerInfo& info);
+  behavior::LiveTree* think(const world::WorldModel& world, skills::PlayerInfo& info);
 
   const strategy::TeamStrategy& strategy() const { return *strategy_; }
 

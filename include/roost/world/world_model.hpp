@@ -1,5 +1,6 @@
 #pragma once
-// The world model: the only reader of protocol::Perception. Each cycle the agent calls
+// The world model: the only reader of protocol::Perception (heard messages included). Each cycle the agent
+// calls
 //   world.addOdometry(motionOdometry);   // optional, whenever the motion layer has some
 //   auto report = world.update(perception);
 //   ... behaviors read world ...
@@ -8,6 +9,7 @@
 // update() never throws: a value that is malformed or physically impossible is skipped and described in
 // report.rejected (perceptor, value, allowed range), and the filters stay untouched by it.
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -47,6 +49,13 @@ struct WorldModelConfig {
   double fallingVisionNoiseScale = 3.0, fallenVisionNoiseScale = 2.0;
   double fallingPositionNoise = 0.03, fallenPositionNoise = 0.01, fallHeadingNoise = 0.03;
   double leanOdometryFromDeg = 10;  // upright but leaning more: FallOdometry is kept for a fall to come
+};
+
+// A message of our team, decoded, heard in an update() at server time `time`.
+struct HeardTeamMessage {
+  TeamMessage message;
+  double time = 0;    // s, server time of the cycle it was heard in
+  bool self = false;  // our own say, coming back to us
 };
 
 struct UpdateReport {
@@ -97,6 +106,13 @@ class WorldModel {
   Eigen::Vector2d ballRelative() const { return pose().toLocal(ball_.position()); }
 
   const PlayerTracker& players() const { return players_; }
+
+  // Team talk. Our team's messages heard in the latest update(), in the order heard, our own included
+  // (every teammate hears the same, which the strategy's shared board relies on); the other team's talk and
+  // messages that do not decode are not here (the latter are in the report).
+  const std::vector<HeardTeamMessage>& teamMessages() const { return teamMessages_; }
+  // The latest message teammate `unum` said (1..PlayerTracker::kMaxId, not our own), nullptr before any.
+  const HeardTeamMessage* lastHeardFrom(int unum) const;
   const UpdateReport& lastReport() const { return report_; }
   const WorldModelConfig& config() const { return config_; }
 
@@ -138,7 +154,9 @@ class WorldModel {
   std::optional<Odometry> odometry_;
 
   UpdateReport report_;
-  std::vector<LandmarkSighting> landmarks_;  // reused every frame
+  std::vector<HeardTeamMessage> teamMessages_;
+  std::array<std::optional<HeardTeamMessage>, PlayerTracker::kMaxId + 1> lastHeard_;  // by uniform number
+  std::vector<LandmarkSighting> landmarks_;                                           // reused every frame
   std::vector<LineSighting> lines_;
 };
 

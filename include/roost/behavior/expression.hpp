@@ -1,6 +1,8 @@
 #pragma once
 // Compiled predicate expressions: registered predicate names combined with and/or/not and parentheses
-// (also written &&, ||, !), plus the constants true and false.
+// (also written &&, ||, !), plus the constants true and false. The language of a tree's when/goal/while
+// attributes; public so that other layers (the strategy's play conditions) can compile expressions over a
+// Registry of their own predicates and evaluate them on a Context of their own.
 
 #include <cstdint>
 #include <optional>
@@ -10,7 +12,11 @@
 
 #include "roost/behavior/registry.hpp"
 
-namespace roost::behavior::detail {
+namespace roost::behavior {
+
+namespace detail {
+class ExpressionParser;
+}
 
 class Expression {
  public:
@@ -36,9 +42,9 @@ class Expression {
   };
   bool evalAt(int index, const Context& context, const Goal& goal) const;
 
-  friend class ExpressionParser;
+  friend class detail::ExpressionParser;
   std::string text_;
   std::vector<Op> ops_;  // post-order: the root is the last op
 };
 
-}  // namespace roost::behavior::detail
+}  // namespace roost::behavior
