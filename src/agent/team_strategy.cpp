@@ -1,5 +1,7 @@
 #include "roost/agent/team_strategy.hpp"
 
+#include <fmt/format.h>
+
 namespace roost::agent {
 
 std::unique_ptr<TeamStrategyHook> TeamStrategyHook::create(const std::string& strategyFile,
@@ -56,13 +58,21 @@ behavior::LiveTree* TeamStrategyHook::think(const world::WorldModel& world, skil
   playbook_->reloadIfChanged(*strategy_);
   const auto mode = world.playMode().value_or(protocol::PlayMode::kBeforeKickOff);
   const auto& decision = strategy_->step(board_.situation(world.time(), mode, world.side()));
+  // Each line carries the server time, which every agent shares, so that the logs of a match can be put
+  // side by side (docs/strategy.md, the matches).
+  const std::string at = "strategy: at " + fmt::format("{:.2f}", world.time()) + " s: ";
+  if (decision.state != lastState_) {
+    logger_(false, at + "game state " + std::string(strategy::gameStateName(decision.state)));
+    lastState_ = decision.state;
+  }
   for (const auto& note : decision.notes)
-    logger_(false, "strategy: " + note);
+    logger_(false, at + note);
   const strategy::RoleEntry* role = strategy_->roleOf(world.unum());
   const std::string roleName = role ? role->role : "";
-  if (roleName != lastRole_) {
-    logger_(false, "strategy: role " + (role ? roleName + " (" + role->task + ")" : std::string("none")));
+  if (!roleLogged_ || roleName != lastRole_) {
+    logger_(false, at + "role " + (role ? roleName + " (" + role->task + ")" : std::string("none")));
     lastRole_ = roleName;
+    roleLogged_ = true;
   }
   if (!role) return nullptr;
   behavior::LiveTree* tree = treeFor(role->task);

@@ -55,6 +55,8 @@ class TeamStrategyHook {
   std::unique_ptr<strategy::TeamStrategy> strategy_;
   std::map<std::string, std::unique_ptr<behavior::LiveTree>> trees_;  // by task, loaded when first needed
   std::string lastRole_;
+  bool roleLogged_ = false;
+  std::optional<strategy::GameState> lastState_;
   std::optional<skills::PlayerInfo> own_;  // the player's own class and home, for cycles without a role
 };
 
