@@ -21,14 +21,16 @@
        two harmonics: h ~ 1/pi + sin(x)/2 + (2/(3 pi)) sin(2x - 90). Rest posture: hip 35, knee -70, ankle 35.
        Lateral sway: both hips roll +5 sin(x + 30) (torso over the right foot while the left one is up), the
        ankles roll back to keep the soles flat; the stance is 4 degrees wider per leg than at rest (so the
-       feet clear each other when stepping sideways). -->
+       feet clear each other when stepping sideways). The +-1.1 degree hip swing (a little of the forward
+       pattern, ankle compensated) cancels the -1.35 cm/s backward drift stepping in place had, so that small
+       requests give proportionally small steps (fine positioning, docs/motion.md). -->
   <pattern input="base">
-    <joint name="llj3"><term amp="6" offset="38.82"/><term amp="2.546" harmonic="2" phase="-90"/></joint>
+    <joint name="llj3"><term amp="6" offset="38.82"/><term amp="2.546" harmonic="2" phase="-90"/><term amp="1.1" phase="-90"/></joint>
     <joint name="llj4"><term amp="-12" offset="-77.64"/><term amp="-5.093" harmonic="2" phase="-90"/></joint>
-    <joint name="llj5"><term amp="6" offset="38.82"/><term amp="2.546" harmonic="2" phase="-90"/></joint>
-    <joint name="rlj3"><term amp="6" phase="180" offset="38.82"/><term amp="2.546" harmonic="2" phase="-90"/></joint>
+    <joint name="llj5"><term amp="6" offset="38.82"/><term amp="2.546" harmonic="2" phase="-90"/><term amp="-1.1" phase="-90"/></joint>
+    <joint name="rlj3"><term amp="6" phase="180" offset="38.82"/><term amp="2.546" harmonic="2" phase="-90"/><term amp="1.1" phase="90"/></joint>
     <joint name="rlj4"><term amp="-12" phase="180" offset="-77.64"/><term amp="-5.093" harmonic="2" phase="-90"/></joint>
-    <joint name="rlj5"><term amp="6" phase="180" offset="38.82"/><term amp="2.546" harmonic="2" phase="-90"/></joint>
+    <joint name="rlj5"><term amp="6" phase="180" offset="38.82"/><term amp="2.546" harmonic="2" phase="-90"/><term amp="-1.1" phase="90"/></joint>
     <joint name="llj2"><term amp="5" phase="30" offset="4"/></joint>
     <joint name="rlj2"><term amp="5" phase="30" offset="-4"/></joint>
     <joint name="llj6"><term amp="-5" phase="30" offset="-4"/></joint>

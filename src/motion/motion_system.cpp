@@ -33,6 +33,7 @@ MotionSystem::MotionSystem(MotionConfig config, ScriptLibrary scripts, std::map<
       scripts_(std::move(scripts)),
       gaits_(std::move(gaits)),
       controller_(config_.jointCount, config_.gain),
+      scriptController_(config_.jointCount, config_.scriptGain > 0 ? config_.scriptGain : config_.gain),
       gait_(takeDefaultGait(gaits_, config_.defaultGait)) {
   postureTargets_ = standPosture();
   out_.targets = postureTargets_;
@@ -211,6 +212,12 @@ const MotionOutput& MotionSystem::step(const MotionInput& in, const MotionReques
   const auto control = controller_.step(in.angles, out_.targets, speedCaps_);
   out_.velocity = control.velocity;
   out_.rejected = control.rejected;
+  if (sf && sf->owned) {
+    const auto scripted = scriptController_.step(in.angles, out_.targets, speedCaps_);
+    for (std::size_t i = 0; i < robot::kMaxJointCount; ++i) {
+      if (out_.owner[i] == JointOwner::kScript) out_.velocity[i] = scripted.velocity[i];
+    }
+  }
   return out_;
 }
 

@@ -291,5 +291,33 @@ TEST(MotionSystem, BalanceFeedbackMovesTheAnklesAndCanBeSwitchedOff) {
   EXPECT_GT(std::copysign(1.0, gains.ankleRollGyro) * (rollingRight[a6] - calm[a6]), degToRad(2));
 }
 
+TEST(MotionSystem, ScriptJointsUseTheScriptGainWhateverTheWalkingGain) {
+  MotionConfig config;
+  config.gain = 8;
+  config.scriptGain = 10;
+  config.autoGetUp = false;
+  auto m = makeSystem(config);
+  Plant p;
+  MotionRequest r;
+  r.kind = Kind::kScript;
+  r.script = "getup_front";
+  const auto& out = p.cycle(m, r);
+  int scripted = 0, posture = 0;
+  for (std::size_t i = 0; i < robot::kHingeCount; ++i) {
+    const double error = out.targets[i] - p.in.angles[i];
+    const double cap = robot::kJoints[i].maxSpeed;
+    if (std::abs(error) * 10 >= cap * 0.99 || std::abs(error) < 1e-6) continue;  // clipped or nothing to do
+    const double gain = out.velocity[i] / error;
+    if (out.owner[i] == JointOwner::kScript) {
+      EXPECT_NEAR(gain, 10, 1e-9) << robot::kJoints[i].perceptor;
+      ++scripted;
+    } else if (out.owner[i] == JointOwner::kPosture) {
+      EXPECT_NEAR(gain, 8, 1e-9) << robot::kJoints[i].perceptor;
+      ++posture;
+    }
+  }
+  EXPECT_GT(scripted, 0);
+}
+
 }  // namespace
 }  // namespace roost::motion

@@ -68,6 +68,9 @@ struct MotionOutput {
 struct MotionConfig {
   std::size_t jointCount = robot::kHingeCount;
   double gain = JointController::kDefaultGain;
+  // The gain of the joints a script drives, whatever `gain` is: the shipped scripts were tuned with 10,
+  // and a get-up or kick played with the agent's walking gain (8) is too slow to work. 0: use `gain`.
+  double scriptGain = JointController::kDefaultGain;
   double blendTime = 0.3;      // s, hand-over fade
   double gaitBlendTime = 0.5;  // s, fade between two gaits
   double headMaxSpeed = 4.0;   // rad/s
@@ -112,6 +115,7 @@ class MotionSystem {
   ScriptLibrary scripts_;
   std::map<std::string, Gait> gaits_;
   JointController controller_;
+  JointController scriptController_;
   ScriptPlayer player_;
   GaitGenerator gait_;
   BalanceFeedback balanceFeedback_;

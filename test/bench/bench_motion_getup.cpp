@@ -1,0 +1,332 @@
+// Getting up after real falls in the in-process simulation, driven as the agent drives the robot:
+// MotionSystem::fromConf("conf") with autoGetUp on (the agent's default) and the agent's controller gain
+// (8, conf/agent.xml; ROOST_TRIAL_GAIN overrides), fed the simulator's perception every 20 ms cycle.
+//
+// BM_GetUpAfterFall/type:T/fall:F/trials:N: a Nao of type T is beamed (yaw varied by the seed) and walks;
+// after 2-3 s it is knocked over (the ball hits its torso 0.30 m up on consecutive cycles, repeated until
+// it lies), and the walk request stays on, so only the MotionSystem's fall detection and get-up get it up.
+// Falls F:
+//   0 forward walk, pushed from behind      1 backward walk, pushed from the front
+//   2 walking left, pushed from the right   3 walking right, pushed from the left
+//   4 turning left, pushed from a random side (seeded)
+//   5 forward walk, lifted to 0.9 m and dropped (the integration test's fall)
+//   6 standing, pushed sideways (lying on a side)
+//   7 forward walk, pushed from behind, then the referee moves the lying robot beside the field
+// Success: the torso's up axis within 25 deg of vertical and its centre above 0.3 m, held for 0.5 s, the
+// hold starting within 4 s of the moment the fall detector first reported lying (= the get-up's start).
+// Counters: successes, attempts, mean/worst time to upright of the successes (from the get-up's start),
+// and p50/p90 of those times.
+//
+// Environment: ROOST_TRIAL_TRACE=1 prints every attempt (the accelerometer when the get-up starts, each
+// script started, the outcome); ROOST_TRIAL_TRACE=2 also a line every 0.2 s. ROOST_TRIAL_CONF=DIR reads
+// DIR/motions and DIR/gaits. ROOST_TRIAL_N overrides N; ROOST_TRIAL_GAIN the controller gain.
+
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "roost/motion/motion_system.hpp"
+#include "roost/sim/simulation.hpp"
+
+namespace {
+
+using namespace roost;
+using motion::MotionInput;
+using motion::MotionRequest;
+using motion::MotionSystem;
+using motion::WalkRequest;
+using robot::JointId;
+
+constexpr double kCycle = 0.02;
+
+int traceLevel() {
+  static const int level = [] {
+    const char* t = std::getenv("ROOST_TRIAL_TRACE");
+    return t != nullptr ? std::max(1, std::atoi(t)) : 0;
+  }();
+  return level;
+}
+
+// ROOST_TRIAL_CUT=1: an attempt ends once it can no longer succeed (for tuning searches).
+bool cutOff() {
+  static const bool on = std::getenv("ROOST_TRIAL_CUT") != nullptr;
+  return on;
+}
+
+double trialGain() {
+  const char* g = std::getenv("ROOST_TRIAL_GAIN");
+  return g != nullptr ? std::atof(g) : 8.0;
+}
+
+MotionSystem makeSystem() {
+  std::vector<std::string> errors;
+  motion::MotionConfig config;
+  config.gain = trialGain();
+  config.autoGetUp = true;
+  const char* dir = std::getenv("ROOST_TRIAL_CONF");
+  const auto conf =
+      dir != nullptr ? std::filesystem::path(dir) : std::filesystem::path(ROOST_SOURCE_DIR) / "conf";
+  auto m = MotionSystem::fromConf(conf, config, errors);
+  for (const auto& e : errors)
+    std::fprintf(stderr, "conf: %s\n", e.c_str());
+  return m;
+}
+
+MotionInput inputFrom(const protocol::Perception& p, double fallbackTime) {
+  MotionInput in;
+  in.time = p.time.value_or(fallbackTime);
+  for (std::size_t i = 0; i < robot::kHingeCount; ++i)
+    in.angles[i] = robot::degToRad(p.jointAnglesDeg[i].value_or(0));
+  if (p.gyroDegPerSec) in.gyroDegPerSec = *p.gyroDegPerSec;
+  if (p.acceleration) in.acc = *p.acceleration;
+  return in;
+}
+
+double yawOf(const sim::AgentTruth& t) {
+  const Eigen::Vector3d forward = t.torsoOrientation * Eigen::Vector3d::UnitY();
+  return std::atan2(forward.y(), forward.x());
+}
+
+double tiltDeg(const sim::AgentTruth& t) {
+  const Eigen::Vector3d up = t.torsoOrientation * Eigen::Vector3d::UnitZ();
+  return robot::radToDeg(std::acos(std::clamp(up.z(), -1.0, 1.0)));
+}
+
+struct Lcg {
+  std::uint64_t s;
+  double uniform(double lo, double hi) {
+    s = s * 6364136223846793005ULL + 1442695040888963407ULL;
+    return lo + (hi - lo) * static_cast<double>(s >> 11) / 9007199254740992.0;
+  }
+};
+
+struct FallCase {
+  WalkRequest walk;
+  bool walking;
+  int fallDir;  // 0 forward, 1 backward, 2 to the left, 3 to the right, -1 seeded, -2 drop, -3 a side
+  bool refereeMove;
+};
+
+FallCase fallCase(int f) {
+  switch (f) {
+    case 0:
+      return {{0.3, 0, 0}, true, 0, false};
+    case 1:
+      return {{-0.3, 0, 0}, true, 1, false};
+    case 2:
+      return {{0, 0.16, 0}, true, 2, false};
+    case 3:
+      return {{0, -0.16, 0}, true, 3, false};
+    case 4:
+      return {{0, 0, 0.9}, true, -1, false};
+    case 5:
+      return {{0.3, 0, 0}, true, -2, false};
+    case 6:
+      return {{0, 0, 0}, false, -3, false};
+    default:
+      return {{0.3, 0, 0}, true, 0, true};
+  }
+}
+
+// Targets that throw the robot over: forward (ankles toes-up, hips flexed), backward (the opposite), or to a
+// side (both legs rolled over), scaled by strength in [0, 1].
+robot::JointArray toppleTargets(robot::JointArray targets, int dir, double strength) {
+  const auto set = [&](JointId j, double deg) { targets[robot::index(j)] = robot::degToRad(strength * deg); };
+  switch (dir) {
+    case 0:
+      for (auto j : {JointId::kLLeg5, JointId::kRLeg5})
+        set(j, 60);
+      for (auto j : {JointId::kLLeg3, JointId::kRLeg3})
+        set(j, 100);
+      break;
+    case 1:
+      for (auto j : {JointId::kLLeg5, JointId::kRLeg5})
+        set(j, -45);
+      for (auto j : {JointId::kLLeg3, JointId::kRLeg3})
+        set(j, -25);
+      break;
+    default: {
+      const double s = dir == 2 ? 1 : -1;  // left: the legs lean right of the torso, the body goes left
+      for (auto j : {JointId::kLLeg2, JointId::kRLeg2})
+        set(j, s * 25);
+      for (auto j : {JointId::kLLeg6, JointId::kRLeg6})
+        set(j, -s * 25);
+    }
+  }
+  return targets;
+}
+
+struct Attempt {
+  bool fell = false;
+  bool success = false;
+  double timeToUp = 0;  // s from the get-up's start to the upright hold
+  int scripts = 0;      // get-up scripts started
+  double best = 0;  // highest (torso height / 0.36, capped at 1) + up axis z after the get-up's start: 2 = up
+};
+
+Attempt attempt(int type, int fall, std::uint64_t seed) {
+  Lcg rng{seed * 15485863 + static_cast<std::uint64_t>(fall) * 101 + static_cast<std::uint64_t>(type)};
+  const FallCase fc = fallCase(fall);
+  sim::Simulation sim(sim::SimConfig{.seed = seed});
+  const auto a = sim.addAgent(type);
+  sim.setTeam(a, 1, protocol::Side::kLeft, "Roost");
+  sim.beam(a, rng.uniform(-5, -2), rng.uniform(-2, 2), rng.uniform(-180, 180));
+  auto motion = makeSystem();
+  MotionRequest req;
+  const double pushAt = 2 + rng.uniform(2, 3);
+  int fallDir = fc.fallDir;
+  if (fallDir == -1) fallDir = static_cast<int>(rng.uniform(0, 4)) % 4;
+  if (fallDir == -3) fallDir = rng.uniform(0, 1) < 0.5 ? 2 : 3;
+  const double strength = rng.uniform(0.7, 1.0);
+  motion::JointController toppleController;
+  Attempt r;
+  double getUpStart = -1, holdStart = -1;
+  int lastRunLine = -1;
+  bool moved = false;
+  constexpr int kCycles = 1000;  // 20 s
+  for (int c = 0; c < kCycles; ++c) {
+    const auto in = inputFrom(sim.perceive(a), c * kCycle);
+    const double t = c * kCycle;
+    const auto truth = sim.truth(a);
+    if (t >= 2 && fc.walking) {
+      req.kind = MotionRequest::Kind::kWalk;
+      req.walk = fc.walk;
+    }
+    // The knock-over: from pushAt, for 0.6 s, the hips and ankles are driven to throw the robot over in
+    // the fall's direction (the rest of the body keeps following the walk), or it is lifted and dropped;
+    // again every 1.5 s until it lies.
+    const bool toppling = !r.fell && t >= pushAt && std::fmod(t - pushAt, 1.5) < 0.6;
+    if (toppling && fallDir == -2 && t - pushAt < kCycle) {
+      sim.place(a, {truth.torsoPosition.x(), truth.torsoPosition.y(), 0.9}, robot::radToDeg(yawOf(truth)));
+    }
+    if (!r.fell && truth.torsoPosition.z() < 0.2) r.fell = true;
+    if (r.fell && fc.refereeMove && !moved && motion.fallDetector().fallen()) {
+      // The referee puts the lying robot just outside the touch line.
+      sim.move(
+          a, {truth.torsoPosition.x(), truth.torsoPosition.y() > 0 ? 10.3 : -10.3, truth.torsoPosition.z()});
+      sim.setBall({0, 0, 0.042});
+      moved = true;
+      continue;
+    }
+    const auto& out = motion.step(in, req);
+    protocol::Action action;
+    for (std::size_t i = 0; i < robot::kHingeCount; ++i)
+      action.jointVelocities[i] = out.velocity[i];
+    if (toppling && fallDir >= 0) {
+      const auto velocity =
+          toppleController.step(in.angles, toppleTargets(out.targets, fallDir, strength)).velocity;
+      for (auto j : {JointId::kLLeg2, JointId::kRLeg2, JointId::kLLeg3, JointId::kRLeg3, JointId::kLLeg5,
+                     JointId::kRLeg5, JointId::kLLeg6, JointId::kRLeg6}) {
+        action.jointVelocities[robot::index(j)] = velocity[robot::index(j)];
+      }
+    }
+    sim.setJointVelocities(a, action);
+    if (motion.scriptRunning()) {
+      const int line = static_cast<int>(motion.scriptPlayer().lineIndex());
+      if (lastRunLine < 0 || line < lastRunLine) {
+        ++r.scripts;
+        if (getUpStart < 0) getUpStart = t;
+        if (traceLevel() >= 1) {
+          std::fprintf(
+              stderr, "  t=%.2f start %s, acc %.1f %.1f %.1f, up-in-torso %.2f %.2f %.2f, z=%.3f tilt=%.0f\n",
+              t, motion.activeScript().c_str(), in.acc.x(), in.acc.y(), in.acc.z(),
+              motion.fallDetector().up().x(), motion.fallDetector().up().y(), motion.fallDetector().up().z(),
+              truth.torsoPosition.z(), tiltDeg(truth));
+        }
+      }
+      lastRunLine = line;
+    } else {
+      lastRunLine = -1;
+    }
+    sim.step();
+    if (traceLevel() >= 3 && c % 10 == 0) {
+      std::fprintf(stderr, "    t=%.2f z=%.3f tilt=%.1f ball %.2f %.2f %.2f\n", t,
+                   sim.truth(a).torsoPosition.z(), tiltDeg(sim.truth(a)), sim.ballPosition().x(),
+                   sim.ballPosition().y(), sim.ballPosition().z());
+    }
+    if (getUpStart < 0) continue;
+    const auto after = sim.truth(a);
+    const double tt = (c + 1) * kCycle - getUpStart;
+    if (traceLevel() >= 2 && c % 10 == 0) {
+      std::fprintf(stderr, "    t=%.2f z=%.3f tilt=%.1f %s line=%zu\n", tt, after.torsoPosition.z(),
+                   tiltDeg(after), motion.scriptRunning() ? motion.activeScript().c_str() : "-",
+                   motion.scriptPlayer().lineIndex());
+    }
+    const bool up = tiltDeg(after) < 25 && after.torsoPosition.z() > 0.3;
+    if (tt <= 4.0) {
+      const Eigen::Vector3d upAxis = after.torsoOrientation * Eigen::Vector3d::UnitZ();
+      r.best = std::max(r.best, std::min(after.torsoPosition.z() / 0.36, 1.0) + upAxis.z());
+    }
+    if (!up) {
+      holdStart = -1;
+      if (cutOff() && tt > 4.0) break;
+      continue;
+    }
+    if (holdStart < 0) holdStart = tt;
+    if (tt - holdStart >= 0.5) {
+      r.success = holdStart <= 4.0;
+      r.timeToUp = holdStart;
+      break;
+    }
+  }
+  if (traceLevel() >= 1) {
+    std::fprintf(stderr, "type %d fall %d seed %llu: %s%s (%.2f s, %d get-up scripts)\n", type, fall,
+                 static_cast<unsigned long long>(seed), r.fell ? "" : "NO FALL ", r.success ? "UP" : "miss",
+                 r.timeToUp, r.scripts);
+  }
+  return r;
+}
+
+void BM_GetUpAfterFall(benchmark::State& state) {
+  const int type = static_cast<int>(state.range(0));
+  const int fall = static_cast<int>(state.range(1));
+  const char* n = std::getenv("ROOST_TRIAL_N");
+  const int trials = n != nullptr ? std::atoi(n) : static_cast<int>(state.range(2));
+  int ok = 0, fell = 0;
+  double best = 0;
+  std::vector<double> times;
+  for (auto _ : state) {
+    ok = fell = 0;
+    times.clear();
+    for (int i = 0; i < trials; ++i) {
+      const auto r = attempt(type, fall, static_cast<std::uint64_t>(i + 1));
+      if (r.fell) ++fell;
+      best += r.best / trials;
+      if (!r.success) continue;
+      ++ok;
+      times.push_back(r.timeToUp);
+    }
+  }
+  std::sort(times.begin(), times.end());
+  const auto pct = [&](double p) {
+    return times.empty() ? 0.0
+                         : times[std::min(times.size() - 1, static_cast<std::size_t>(p * times.size()))];
+  };
+  double sum = 0;
+  for (double x : times)
+    sum += x;
+  state.counters["successes"] = ok;
+  state.counters["fell"] = fell;
+  state.counters["attempts"] = trials;
+  state.counters["mean_s"] = times.empty() ? 0 : sum / times.size();
+  state.counters["p50_s"] = pct(0.5);
+  state.counters["p90_s"] = pct(0.9);
+  state.counters["worst_s"] = times.empty() ? 0 : times.back();
+  state.counters["mean_best_upright"] = best;  // 2 = standing; for a tuning search
+}
+BENCHMARK(BM_GetUpAfterFall)
+    ->ArgNames({"type", "fall", "trials"})
+    ->ArgsProduct({{0}, {0, 1, 2, 3, 4, 5, 6, 7}, {20}})
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
