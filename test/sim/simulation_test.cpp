@@ -155,6 +155,29 @@ TEST(Simulation, StandingRobotPerceivesGravityAndItsWeightOnBothFeet) {
   EXPECT_FALSE(p.jointAnglesDeg[robot::index(JointId::kLLeg7)]);
 }
 
+// The referee places robots between the step and the perception (fouls, kick-off clearing): the FRP point
+// must stay on the foot, not be reported where the foot was before the move (was 11-12 m off).
+TEST(Simulation, FootPressureStaysOnTheFootWhenTheRobotIsMovedAfterTheStep) {
+  Simulation sim(quiet());
+  const AgentId a = standingAgent(sim);
+  for (int i = 0; i < 100; ++i) {
+    holdZero(sim, a);
+    sim.step();
+  }
+  const protocol::Perception before = sim.perceive(a);
+  holdZero(sim, a);
+  sim.step();
+  sim.place(a, {4.0, -11.5, 0.385}, 90);
+  const protocol::Perception p = sim.perceive(a);
+  ASSERT_EQ(p.forces.size(), 2u);
+  ASSERT_EQ(before.forces.size(), 2u);
+  for (std::size_t f = 0; f < 2; ++f) {
+    EXPECT_LT(p.forces[f].center.norm(), 0.12) << p.forces[f].name << " " << p.forces[f].center.transpose();
+    EXPECT_NEAR((p.forces[f].center - before.forces[f].center).norm(), 0, 0.01) << p.forces[f].name;
+    EXPECT_NEAR((p.forces[f].force - before.forces[f].force).norm(), 0, 1.0) << p.forces[f].name;
+  }
+}
+
 TEST(Simulation, GameStateCarriesIdentityOnceAfterInit) {
   Simulation sim(quiet());
   const AgentId a = sim.addAgent(0);

@@ -17,11 +17,14 @@
 namespace roost::sim {
 
 // Force on one foot summed over its contacts in the last step (world frame) and the force-weighted
-// contact point, as rcssserver3d's ForceResistancePerceptor sums them.
+// contact point, as rcssserver3d's ForceResistancePerceptor sums them, with the foot's pose at the end of
+// that step: the FRP is reported in that frame, so a robot the referee moves after the step still gets a
+// point on its sole.
 struct FootLoad {
   Eigen::Vector3d force = Eigen::Vector3d::Zero();
   Eigen::Vector3d weightedPoint = Eigen::Vector3d::Zero();
   double weight = 0;
+  Eigen::Isometry3d footPose = Eigen::Isometry3d::Identity();
 };
 
 class NaoBody {

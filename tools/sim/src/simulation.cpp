@@ -170,6 +170,11 @@ void Simulation::step() {
   s.contacts->collide();
   dWorldStep(s.world, physics::kStep);
   s.contacts->finish();
+  for (auto& a : s.agents) {
+    auto& loads = a->body->footLoads();
+    loads[0].footPose = a->body->pose(BodyPartId::kLFoot);
+    loads[1].footPose = a->body->pose(BodyPartId::kRFoot);
+  }
   ++s.cycle;
   if (const NaoBody* toucher = s.contacts->ballToucher()) {
     for (const auto& a : s.agents) {

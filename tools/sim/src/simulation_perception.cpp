@@ -100,14 +100,13 @@ protocol::Perception Simulation::perceive(AgentId id) {
     p.jointAnglesDeg[robot::index(part.joint->id)] = robot::radToDeg(body.angle(part.joint->id));
   }
 
-  const std::array<std::pair<BodyPartId, const char*>, 2> feet{
-      {{BodyPartId::kLFoot, "lf"}, {BodyPartId::kRFoot, "rf"}}};
-  for (std::size_t f = 0; f < feet.size(); ++f) {
+  const std::array<const char*, 2> footNames{"lf", "rf"};  // the order of footLoads()
+  for (std::size_t f = 0; f < footNames.size(); ++f) {
     const FootLoad& load = body.footLoads()[f];
     if (load.weight <= 0) continue;
-    const Eigen::Isometry3d foot = body.pose(feet[f].first);
+    const Eigen::Isometry3d& foot = load.footPose;
     protocol::ForceResistance frp;
-    frp.name = feet[f].second;
+    frp.name = footNames[f];
     frp.center = foot.inverse() * (load.weightedPoint / load.weight);
     frp.force = foot.linear().transpose() * load.force;
     p.forces.push_back(frp);
