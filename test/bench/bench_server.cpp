@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "roost/net/connection.hpp"
+#include "roost/server/game_log.hpp"
 #include "roost/sim/simulation.hpp"
 
 namespace {
@@ -184,6 +185,32 @@ void BM_OdeFloor22(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(state.iterations()) * 0.02, benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_OdeFloor22)->ArgNames({"threads"})->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+
+// One game log line of a 22-robot cycle (what the server formats every cycle; the full match log is ~95 MB).
+void BM_GameLogLine22(benchmark::State& state) {
+  roost::server::LoggedCycle c;
+  c.time = 123.46;
+  c.gameTime = 120.5;
+  c.mode = "PlayOn";
+  c.ball = {1.2345, -2.3456, 0.042};
+  for (int i = 0; i < 22; ++i) {
+    roost::server::LoggedAgent a;
+    a.team = i < 11 ? "left" : "right";
+    a.teamName = i < 11 ? "Roost" : "Baseline";
+    a.unum = i % 11 + 1;
+    a.pos = {-10.0 + 0.917 * i, 5.0 - 0.4567 * i, 0.3812};
+    a.quat = {0.70711, -0.00062, 0.00062, -0.70711};
+    c.agents.push_back(a);
+  }
+  std::size_t bytes = 0;
+  for (auto _ : state) {
+    const std::string line = roost::server::formatLogLine(c);
+    bytes += line.size();
+    benchmark::DoNotOptimize(line.data());
+  }
+  state.SetBytesProcessed(static_cast<std::int64_t>(bytes));
+}
+BENCHMARK(BM_GameLogLine22)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

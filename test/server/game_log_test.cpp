@@ -58,6 +58,23 @@ TEST(GameLog, NegativeZeroAndNonFiniteValuesAreNormalised) {
   EXPECT_NE(line.find("\"llj4\":0.00"), std::string::npos) << line;
 }
 
+TEST(GameLog, NumbersKeepTheirFixedDecimalsAtAnyMagnitude) {
+  auto c = sampleCycle();
+  c.ball = {1e30, -123456.789, 0.00005};
+  const auto line = formatLogLine(c);
+  EXPECT_NE(line.find("\"ball\":[1000000000000000019884624838656.0000,-123456.7890,0.0001]"),
+            std::string::npos)
+      << line;
+  c.ball = {-1e300, 0, 0};
+  const auto huge = formatLogLine(c);
+  EXPECT_NE(huge.find("\"ball\":[-"
+                      "10000000000000000525047602552044202487044685811081591549158541155118024579889081957863"
+                      "71375080447864043704443832883878176942523235360430575644792184786706982848387200926575"
+                      "80373783023379478809005936895323497079994508111903896764088007465274278014249457925878"
+                      "8820056842838115669472196386865459400540160.0000,0.0000,0.0000]"),
+            std::string::npos);
+}
+
 TEST(GameLog, WritesOneLinePerCycle) {
   const auto path =
       std::filesystem::temp_directory_path() / ("roost_log_" + std::to_string(getpid()) + ".jsonl");

@@ -3,7 +3,9 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <iterator>
 #include <stdexcept>
+#include <string_view>
 
 namespace roost::server {
 
@@ -41,9 +43,16 @@ void appendNumber(std::string& out, double value, int decimals) {
     out += "null";
     return;
   }
-  std::string s = fmt::format("{:.{}f}", value, decimals);
-  if (s[0] == '-' && s.find_first_not_of("-0.") == std::string::npos) s.erase(0, 1);
-  out += s;
+  // Formatted into a stack buffer: the log writes ~180 numbers a cycle, a string each would be an allocation.
+  char buffer[64];
+  const auto result = fmt::format_to_n(buffer, sizeof buffer, "{:.{}f}", value, decimals);
+  std::string large;  // only for absurd magnitudes (an exploding simulation)
+  if (result.size > sizeof buffer) large = fmt::format("{:.{}f}", value, decimals);
+  const std::string_view s = large.empty() ? std::string_view(buffer, result.size) : std::string_view(large);
+  if (s[0] == '-' && s.find_first_not_of("-0.") == std::string_view::npos)
+    out.append(s.substr(1));
+  else
+    out.append(s);
 }
 
 template <std::size_t N>
@@ -67,7 +76,7 @@ std::string formatLogLine(const LoggedCycle& c) {
   appendNumber(out, c.gameTime, 2);
   out += ",\"mode\":";
   appendEscaped(out, c.mode);
-  out += fmt::format(",\"score\":[{},{}],\"ball\":", c.score[0], c.score[1]);
+  fmt::format_to(std::back_inserter(out), ",\"score\":[{},{}],\"ball\":", c.score[0], c.score[1]);
   appendArray(out, c.ball, 4);
   out += ",\"agents\":[";
   for (std::size_t i = 0; i < c.agents.size(); ++i) {
@@ -77,7 +86,7 @@ std::string formatLogLine(const LoggedCycle& c) {
     appendEscaped(out, a.team);
     out += ",\"name\":";
     appendEscaped(out, a.teamName);
-    out += fmt::format(",\"unum\":{},\"type\":{},\"pos\":", a.unum, a.robotType);
+    fmt::format_to(std::back_inserter(out), ",\"unum\":{},\"type\":{},\"pos\":", a.unum, a.robotType);
     appendArray(out, a.pos, 4);
     out += ",\"quat\":";
     appendArray(out, a.quat, 5);
