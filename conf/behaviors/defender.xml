@@ -29,8 +29,9 @@
     <use ref="shoot" when="our_kick_off and closest_to_ball"/>
     <leaf name="kick_off_support" type="position" when="our_kick_off" max_x="-0.4" min_x="-12.8"
           ball_x="0" ball_y="0"/>
-    <!-- PlayOn and our restarts: the nearest player plays the ball, the others support. -->
-    <use ref="play_ball" when="closest_to_ball"/>
+    <!-- PlayOn and our restarts: the nearest player plays the ball, the others support. The player who
+         kicked off keeps off the ball until somebody else has touched it (the kick-off rule). -->
+    <use ref="play_ball" when="closest_to_ball and not kick_off_hold"/>
     <leaf name="support" type="position" ball_x="0.4" max_x="-2" min_x="-12.8"
           min_ball_distance="1.2"/>
   </priority>
@@ -44,20 +45,25 @@
     <leaf name="find_ball" type="walk" omega="0.8"/>
   </priority>
 
-  <loop name="shoot">
-    <behavior name="approach_and_kick">
-      <step>
-        <slot goal="kickable">
-          <arg name="min" value="0.4"/>
-          <leaf name="approach_ball" type="go_to_ball" ready="0.45"/>
-          <leaf name="search_ball" type="walk" omega="0.8" capability="0.05"/>
-        </slot>
-      </step>
-      <step>
-        <slot><leaf name="kick_ball" type="kick" commit="true"/></slot>
-      </step>
-    </behavior>
-  </loop>
+  <!-- The kick-off: approach the kick spot and kick; an approach that has not led to a kick within 7 s
+       (the referee drops the ball after 15 s) gives way to walking the ball on, which is a touch too. -->
+  <sequence name="shoot">
+    <loop name="approach_and_kick_loop" duration="7">
+      <behavior name="approach_and_kick">
+        <step>
+          <slot goal="kickable">
+            <arg name="min" value="0.4"/>
+            <leaf name="approach_ball" type="go_to_ball" ready="0.45"/>
+            <leaf name="search_ball" type="walk" omega="0.8" capability="0.05"/>
+          </slot>
+        </step>
+        <step>
+          <slot><leaf name="kick_ball" type="kick" commit="true"/></slot>
+        </step>
+      </behavior>
+    </loop>
+    <leaf name="kick_off_push" type="dribble"/>
+  </sequence>
 
   <priority name="head">
     <leaf name="look_at_ball" type="track_ball" when="ball_seen_recently"/>

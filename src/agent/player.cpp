@@ -178,6 +178,8 @@ std::string Player::onMessage(std::string_view message) {
         "beam to (" + std::to_string(player_.beamX) + ", " + std::to_string(player_.beamY) + ")");
   }
 
+  kickOffHold_.update(world_);
+  info_.kickOffHold = kickOffHold_.holding();
   think();
   if (beliefLog_) beliefLog_->write(world_, activeBehaviorPath());
 

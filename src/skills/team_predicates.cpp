@@ -142,6 +142,9 @@ void registerTeamPredicates(behavior::Registry& registry) {
       "(0.3 m; walking round the ball costs 1 m), nor within the margin with a lower number; the keeper "
       "counts only with goal arg with_keeper=1");
   registry.predicate(
+      "kick_off_hold", [](const Context& c) { return playerOf(c).kickOffHold; },
+      "this agent took our kick-off and nobody else has touched the ball since (PlayerInfo::kickOffHold)");
+  registry.predicate(
       "ball_in_own_penalty_area",
       [](const Context& c, const Goal& g) {
         return isBallInOwnPenaltyArea(worldOf(c), g.arg("margin", 0.3));

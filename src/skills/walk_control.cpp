@@ -35,6 +35,18 @@ WalkCommand walkToward(const world::Pose2& pose, const WalkTarget& target, const
   w.vx = std::clamp(w.vx, -gains.backwardFraction * max.vx, max.vx);
   w.vy = std::clamp(w.vy, -max.vy, max.vy);
   w.omega = std::clamp(w.omega, -max.omega, max.omega);
+  if (out.distance <= gains.nearDistance) {
+    const double fraction =
+        std::max(max.vx > 0 ? std::abs(w.vx) / max.vx : 0.0, max.vy > 0 ? std::abs(w.vy) / max.vy : 0.0);
+    if (fraction > 1e-9 && fraction < gains.minStepFraction) {
+      w.vx *= gains.minStepFraction / fraction;
+      w.vy *= gains.minStepFraction / fraction;
+    }
+    const bool turning = target.heading ? std::abs(out.headingError) > target.headingTolerance
+                                        : out.distance > target.tolerance;
+    if (turning && std::abs(w.omega) > 1e-9 && std::abs(w.omega) < gains.minTurnFraction * max.omega)
+      w.omega = std::copysign(gains.minTurnFraction * max.omega, w.omega);
+  }
   return out;
 }
 

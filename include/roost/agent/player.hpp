@@ -19,6 +19,7 @@
 #include "roost/motion/motion_system.hpp"
 #include "roost/protocol/action.hpp"
 #include "roost/protocol/perception_codec.hpp"
+#include "roost/skills/kick_off_hold.hpp"
 #include "roost/skills/player_info.hpp"
 #include "roost/world/world_model.hpp"
 
@@ -77,6 +78,7 @@ class Player {
   protocol::Perception perception_;
   world::WorldModel world_;
   skills::PlayerInfo info_;
+  skills::KickOffHold kickOffHold_;
   behavior::Registry registry_;
   std::optional<behavior::LiveTree> tree_;
   behavior::Context context_;

@@ -18,6 +18,8 @@ struct PlayerInfo {
   // The walk request at full gait amplitude (m/s, m/s, rad/s): what `walk` fractions are scaled by and
   // what the walking skills' controllers saturate at. The default is conf/gaits/omni.xml's <speed>.
   motion::WalkRequest maxWalk{0.3, 0.12, 0.24};
+  // This agent took our kick-off and may not touch the ball again yet (KickOffHold, kick_off_hold.hpp).
+  bool kickOffHold = false;
 };
 
 }  // namespace roost::skills

@@ -32,7 +32,8 @@ bool isBallNearTheirGoal(const world::WorldModel& world, double distance);
 
 // their_kick_off, our_set_play, their_set_play, goal_scored, game_over, closest_to_ball (goal args margin,
 // default 0.3 m, and with_keeper, default 0), ball_in_own_penalty_area (goal arg margin, default 0.3 m),
-// ball_near_their_goal (goal arg distance, default 5 m), ball_in_own_half.
+// ball_near_their_goal (goal arg distance, default 5 m), ball_in_own_half, kick_off_hold
+// (PlayerInfo::kickOffHold).
 void registerTeamPredicates(behavior::Registry& registry);
 
 }  // namespace roost::skills

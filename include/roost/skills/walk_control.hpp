@@ -4,7 +4,8 @@
 //  - far from the target: turn towards it (rate ~ bearing) and walk forward, slower the larger the bearing
 //    (forward speed ~ distance * cos^2(bearing), none once the target is beside or behind);
 //  - near it (within nearDistance): step straight to it, forward and sideways, while turning to the final
-//    heading (or on to the target when there is none).
+//    heading (or on to the target when there is none), never slower than minStepFraction / minTurnFraction
+//    of the full speed until within the tolerances.
 
 #include <optional>
 
@@ -20,6 +21,11 @@ struct WalkGains {
   double turnGain = 1.5;          // (rad/s) per rad of bearing or heading error
   double nearDistance = 0.6;      // m
   double backwardFraction = 0.5;  // of the forward maximum, when stepping back near the target
+  // Near the target, a step request is scaled up to at least this fraction of the full speed (its larger
+  // component) and a turn to at least this fraction of the full turn rate: the gait makes no real step
+  // for a request of a few per cent, so a plain P controller stalls a few cm before the target.
+  double minStepFraction = 0.3;
+  double minTurnFraction = 0.3;
 };
 
 struct WalkTarget {
