@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+
 namespace roost::sim {
 namespace {
 
@@ -156,6 +158,56 @@ TEST_F(RefereeTest, PlayersLyingOnTheGroundAreRepositionedBesideTheField) {
   EXPECT_NEAR(playerMovedTo.x(), -1.2, 1e-6);
   EXPECT_NEAR(playerMovedTo.y(), -10.5, 1e-6);
   EXPECT_NEAR(goalieMovedTo.x(), -3.6, 1e-6);
+}
+
+// rcssserver3d's spots put left #8 and right #6 on the same place (x = 0.6): the second one goes to the
+// next free spot, both lying robots rest on the ground (neither dropped nor sunk in), and a player lying
+// beside the field is not judged again (rcssserver3d counts not standing only inside the field).
+TEST_F(RefereeTest, PlayersSentOutsideDoNotLandOnEachOtherAndRestOnTheGround) {
+  RefereeConfig config;
+  config.fouls.notStandingMaxTime = 1.0;
+  Referee quick(sim, config);
+  const AgentId left8 = sim.addAgent(0), right6 = sim.addAgent(0);
+  sim.setTeam(left8, 8, Side::kLeft, "A");
+  sim.setTeam(right6, 6, Side::kRight, "B");
+  quick.setPlayMode(PlayMode::kPlayOn);
+  std::map<AgentId, int> fouls;
+  std::map<AgentId, Eigen::Vector3d> movedTo;
+  std::map<AgentId, double> lowestAfterMove;
+  for (int c = 0; c < 100; ++c) {
+    sim.step();
+    quick.update();
+    for (const auto& e : quick.takeEvents()) {
+      if (!e.repositioned) continue;
+      ++fouls[*e.repositioned];
+      movedTo[*e.repositioned] = sim.truth(*e.repositioned).torsoPosition;
+      lowestAfterMove[*e.repositioned] = sim.lowestPointZ(*e.repositioned);
+    }
+    // Held lying on the field (the right one a few cycles later) until sent out.
+    if (!fouls.count(left8)) sim.place(left8, {-5, 2, 0.06}, 0);
+    if (!fouls.count(right6) && c >= 10) sim.place(right6, {5, 2, 0.06}, 0);
+    if (c < 10) sim.place(right6, {5, 3, 0.385}, 0);
+  }
+  ASSERT_EQ(fouls[left8], 1);
+  ASSERT_EQ(fouls[right6], 1);
+  EXPECT_NEAR(movedTo[left8].x(), 0.6, 1e-6);  // rcssserver3d's spot: -0.6 (7 - 8)
+  EXPECT_NEAR(movedTo[left8].y(), -10.5, 1e-6);
+  EXPECT_GE((movedTo[right6] - movedTo[left8]).head<2>().norm(), 0.9);
+  EXPECT_NEAR(movedTo[right6].y(), -10.5, 1e-6);
+  EXPECT_GT(movedTo[right6].x(), 0.6);  // further along the line, on its own team's side
+  for (const AgentId a : {left8, right6}) {
+    EXPECT_NEAR(lowestAfterMove[a], 0.01, 1e-6);
+    EXPECT_GT(sim.lowestPointZ(a), -0.01);  // resting on the ground, not sunk in
+  }
+  // Lying there for twice the limit: not judged again.
+  for (int c = 0; c < 100; ++c) {
+    for (const AgentId a : {left8, right6})
+      sim.place(a, {movedTo[a].x(), movedTo[a].y(), 0.06}, 0);
+    sim.step();
+    quick.update();
+    for (const auto& e : quick.takeEvents())
+      EXPECT_FALSE(e.repositioned) << e.describe();
+  }
 }
 
 TEST_F(RefereeTest, HalvesAndGameOver) {

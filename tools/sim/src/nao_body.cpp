@@ -1,6 +1,7 @@
 #include "nao_body.hpp"
 
 #include <algorithm>
+#include <limits>
 
 #include "roost/robot/kinematics.hpp"
 #include "roost/sim/physics.hpp"
@@ -203,6 +204,17 @@ std::vector<std::pair<BodyPartId, BodyPartId>> NaoBody::selfCollisions() const {
   dSpaceCollide(space_, &query, &selfCollisionCallback);
   std::sort(query.pairs.begin(), query.pairs.end());
   return query.pairs;
+}
+
+double NaoBody::lowestPoint() const {
+  double lowest = std::numeric_limits<double>::infinity();
+  for (dGeomID g : geoms_) {
+    if (g == nullptr) continue;
+    dReal aabb[6];
+    dGeomGetAABB(g, aabb);
+    lowest = std::min(lowest, static_cast<double>(aabb[4]));
+  }
+  return lowest;
 }
 
 void NaoBody::applyDrag() {

@@ -57,6 +57,8 @@ class NaoBody {
   // Pairs of this robot's parts that touch although they are not neighbours (rcssserver3d's self-collision
   // foul). The physics ignores them: a robot's parts pass through each other.
   std::vector<std::pair<robot::BodyPartId, robot::BodyPartId>> selfCollisions() const;
+  // The height of the robot's lowest point (the bottom of its colliders' bounding boxes), field frame.
+  double lowestPoint() const;
 
   std::array<FootLoad, 2>& footLoads() { return footLoads_; }
   const std::array<FootLoad, 2>& footLoads() const { return footLoads_; }

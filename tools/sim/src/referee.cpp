@@ -17,6 +17,10 @@ namespace {
 // Half the width of a robot's bounding rectangle on the ground, around the torso centre: rcssserver3d tests
 // the agent's bounding box against the areas it clears.
 constexpr double kRobotHalfExtent = 0.1;
+// A robot placed beside the field: its lowest point this high above the ground, and this far (torso to
+// torso) from any other robot, so that two lying robots do not overlap.
+constexpr double kPlacementClearance = 0.01;
+constexpr double kOutsideSpotClearance = 0.9;
 constexpr double kPenaltyHalfWidth = 3.0;  // (PenaltyWidth 3.9 + GoalWidth 2.1) / 2
 constexpr double kBig = 10;                // the halves reach this far beyond the lines
 
@@ -491,15 +495,43 @@ void Referee::judgeFouls() {
   for (const auto& c : sim_.robotContacts())
     s.touching.push_back({c.a, c.b, c.point});
   for (const Foul& f : judge_.judge(s)) {
-    // rcssserver3d's RepositionOutsidePos: beside the touch line away from the ball, spread by unum.
-    const double xFactor = f.side == Side::kLeft ? -0.6 : 0.6;
-    const double yFactor = s.ball.y() < 0 ? 1.0 : -1.0;
+    const Eigen::Vector2d spot = outsideSpot(f.id, f.side, f.unum, s.ball.y());
+    // Orientation and joint angles kept (rcssserver3d's MoveAgent), lowered or raised so that the lowest
+    // point is just above the ground: neither dropped nor sunk into it.
     const Eigen::Vector3d now = sim_.truth(f.id).torsoPosition;
-    const Eigen::Vector3d to(xFactor * (7 - f.unum), yFactor * (field::kHalfWidth + 0.5),
-                             std::max(now.z(), physics::kBallRadius) + 0.02);
-    movePlayer(f.id, to);
+    const double z = now.z() - sim_.lowestPointZ(f.id) + kPlacementClearance;
+    movePlayer(f.id, {spot.x(), spot.y(), z});
     foulEvent(f.id, std::string(foulName(f.type)), true);
   }
+}
+
+Eigen::Vector2d Referee::outsideSpot(AgentId id, Side side, int unum, double ballY) const {
+  // rcssserver3d's RepositionOutsidePos: beside the touch line away from the ball, x spread by unum
+  // (-0.6 (7 - unum) for the left team, +0.6 (7 - unum) for the right).
+  const double xFactor = side == Side::kLeft ? -0.6 : 0.6;
+  const double ySign = ballY < 0 ? 1.0 : -1.0;
+  const Eigen::Vector2d nominal(xFactor * (7 - unum), ySign * (field::kHalfWidth + 0.5));
+  // rcssserver3d puts left #u and right #(14 - u) on the same spot, and a player sent out twice lands on
+  // whoever lies there: robots placed into each other are pushed apart violently or stay locked together.
+  // So the first spot without another robot within kOutsideSpotClearance, going along the line away from
+  // the centre (the team's side), then in rows further out.
+  const double away = side == Side::kLeft ? -1.0 : 1.0;
+  for (int row = 0; row < 4; ++row) {
+    for (int k = 0; k < 48; ++k) {
+      const Eigen::Vector2d spot(nominal.x() + away * 0.6 * k, nominal.y() + ySign * 0.9 * row);
+      if (std::abs(spot.x()) > field::kHalfLength) break;
+      bool free = true;
+      for (const AgentId other : sim_.agents()) {
+        if (other == id) continue;
+        if ((sim_.truth(other).torsoPosition.head<2>() - spot).norm() < kOutsideSpotClearance) {
+          free = false;
+          break;
+        }
+      }
+      if (free) return spot;
+    }
+  }
+  return nominal;
 }
 
 void Referee::judgeSelfCollisions() {

@@ -108,6 +108,10 @@ void Simulation::move(AgentId id, const Eigen::Vector3d& torsoPosition) {
   a.previousTorsoVelocity.setZero();
 }
 
+double Simulation::lowestPointZ(AgentId id) const {
+  return impl_->agent(id).body->lowestPoint();
+}
+
 void Simulation::setPosture(AgentId id, const robot::JointArray& angles) {
   for (std::size_t i = 0; i < angles.size(); ++i) {
     if (!std::isfinite(angles[i])) {

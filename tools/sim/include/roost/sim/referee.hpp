@@ -122,6 +122,8 @@ class Referee {
   void clearBox(const Eigen::Vector2d& min, const Eigen::Vector2d& max, protocol::Side side);
   void clearBeforeKickOff(protocol::Side kicker);
   void judgeFouls();
+  // Where a fouling player goes beside the field (rcssserver3d's spot, or the next free one).
+  Eigen::Vector2d outsideSpot(AgentId id, protocol::Side side, int unum, double ballY) const;
   void judgeSelfCollisions();
   std::optional<Simulation::BallTouch> touchSinceModeStart(double after = 0) const;
 

@@ -74,6 +74,8 @@ class Simulation {
   // The referee moving a player: the whole robot shifted so the torso centre is at torsoPosition, its
   // orientation and joint angles kept, all velocities reset. std::invalid_argument when not finite.
   void move(AgentId id, const Eigen::Vector3d& torsoPosition);
+  // The height of the robot's lowest point (bottom of its colliders), for placing it on the ground.
+  double lowestPointZ(AgentId id) const;
 
   // Teleport the limbs to the given joint angles (radians, clamped to the limits) around the current
   // torso pose, with zero velocities. For tests and the trainer; agents cannot do this.
