@@ -62,15 +62,16 @@
   </pattern>
 
   <!-- Turning (omega > 0 turns left). The hip yaw-pitch joints only open the feet outwards (lj1 <= 0), so
-       both legs follow -T (1 - sign(omega) cos(x + 40)) / 2 with T = 50: a constant part that grows with
+       both legs follow -T (1 - sign(omega) cos(x + 40)) / 2 with T = 56 (50 turned 43 deg/s at the agent's
+       controller gain 8, 56 turns 47): a constant part that grows with
        |omega| and a cos part that grows with omega; the stance foot opening while the other is in the air is
        what turns the torso; the 40 degree phase shift (found by trial) turned fastest. The hip
        pitch takes back the pitch that lj1 adds (0.707 * lj1). While turning the legs lift twice as high
        (the base lift once more), the stance is 5 degrees wider per leg and the arms abduct 15 degrees more,
        so the opened feet clear each other and the arms clear the thighs. -->
   <pattern input="omega" scale="abs">
-    <joint name="llj1"><term offset="-25"/></joint>
-    <joint name="rlj1"><term offset="-25"/></joint>
+    <joint name="llj1"><term offset="-28"/></joint>
+    <joint name="rlj1"><term offset="-28"/></joint>
     <joint name="llj3"><term amp="12" offset="-10.037"/><term amp="5.093" harmonic="2" phase="-90"/></joint>
     <joint name="rlj3"><term amp="12" phase="180" offset="-10.037"/><term amp="5.093" harmonic="2" phase="-90"/></joint>
     <joint name="llj4"><term amp="-24" offset="-15.28"/><term amp="-10.186" harmonic="2" phase="-90"/></joint>
@@ -85,9 +86,9 @@
     <joint name="rlj6"><term offset="5"/></joint>
   </pattern>
   <pattern input="omega" scale="signed">
-    <joint name="llj1"><term amp="25" phase="130"/></joint>
-    <joint name="rlj1"><term amp="25" phase="130"/></joint>
-    <joint name="llj3"><term amp="17.677" phase="130"/></joint>
-    <joint name="rlj3"><term amp="17.677" phase="130"/></joint>
+    <joint name="llj1"><term amp="28" phase="130"/></joint>
+    <joint name="rlj1"><term amp="28" phase="130"/></joint>
+    <joint name="llj3"><term amp="19.799" phase="130"/></joint>
+    <joint name="rlj3"><term amp="19.799" phase="130"/></joint>
   </pattern>
 </gait>

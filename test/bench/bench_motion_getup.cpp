@@ -10,7 +10,7 @@
 //   2 walking left, pushed from the right   3 walking right, pushed from the left
 //   4 turning left, pushed from a random side (seeded)
 //   5 forward walk, lifted to 0.9 m and dropped (the integration test's fall)
-//   6 standing, pushed sideways (lying on a side)
+//   6 stepping in place, thrown sideways (lying on a side)
 //   7 forward walk, pushed from behind, then the referee moves the lying robot beside the field
 // Success: the torso's up axis within 25 deg of vertical and its centre above 0.3 m, held for 0.5 s, the
 // hold starting within 4 s of the moment the fall detector first reported lying (= the get-up's start).
@@ -323,7 +323,7 @@ void BM_GetUpAfterFall(benchmark::State& state) {
 }
 BENCHMARK(BM_GetUpAfterFall)
     ->ArgNames({"type", "fall", "trials"})
-    ->ArgsProduct({{0}, {0, 1, 2, 3, 4, 5, 6, 7}, {20}})
+    ->ArgsProduct({{0, 1, 2, 3, 4}, {0, 1, 2, 3, 4, 5, 6, 7}, {20}})
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
 

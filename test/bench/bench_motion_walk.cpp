@@ -17,7 +17,9 @@
 // BM_AbruptChange/balance:B/runs:N: the request jumps every 1.0 s between random extremes (full forward,
 // backward, sideways, turning, forward + turning) for 12 s; falls in N runs.
 //
-// Environment: ROOST_TRIAL_CONF=DIR reads DIR/gaits and DIR/motions instead of the repository's conf.
+// Environment: ROOST_TRIAL_CONF=DIR reads DIR/gaits and DIR/motions instead of the repository's conf;
+// ROOST_TRIAL_GAIN=G sets the controller gain (the agent's is 8). BM_Direction/dir:D: 10 s of full sideways
+// (D=0 left, 1 right) or turning (2 left, 3 right) request; counters: speed (m/s) or turn rate (deg/s).
 
 #include <benchmark/benchmark.h>
 
@@ -51,6 +53,8 @@ MotionSystem makeSystem(bool balance) {
   motion::MotionConfig config;
   config.autoGetUp = false;  // a fall ends the run's interest; getting up is bench_motion_trials' part
   config.balance = balance;
+  // ROOST_TRIAL_GAIN: the controller gain (default the MotionSystem's 10; the agent's conf/agent.xml uses 8).
+  if (const char* g = std::getenv("ROOST_TRIAL_GAIN")) config.gain = std::atof(g);
   const char* dir = std::getenv("ROOST_TRIAL_CONF");
   const auto conf =
       dir != nullptr ? std::filesystem::path(dir) : std::filesystem::path(ROOST_SOURCE_DIR) / "conf";
@@ -87,6 +91,7 @@ struct RunResult {
   bool fell = false;
   Eigen::Vector2d moved = Eigen::Vector2d::Zero();  // in the robot's initial frame (x forward, y left)
   double turnDeg = 0;
+  int selfCollisionCycles = 0;
   std::vector<Eigen::Vector2d> path;  // torso centre, field frame, every cycle of the walk
 };
 
@@ -129,6 +134,7 @@ RunResult walkRun(std::uint64_t seed, bool balance, double seconds, const Reques
     if (c < kStandCycles) continue;
     const auto truth = sim.truth(a);
     if (truth.torsoPosition.z() < 0.22) r.fell = true;
+    if (!sim.selfCollisions(a).empty()) ++r.selfCollisionCycles;
     const double y = yawOf(truth);
     turn += std::remainder(y - lastYaw, 2 * robot::kPi);
     lastYaw = y;
@@ -166,6 +172,21 @@ void BM_WalkRuns(benchmark::State& state) {
   state.counters["min_vx_m_s"] = slowest;
 }
 BENCHMARK(BM_WalkRuns)->ArgNames({"runs"})->Arg(20)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+void BM_Direction(benchmark::State& state) {
+  const int dir = static_cast<int>(state.range(0));
+  const std::array<WalkRequest, 4> requests{{{0, 0.16, 0}, {0, -0.16, 0}, {0, 0, 0.9}, {0, 0, -0.9}}};
+  RunResult r;
+  for (auto _ : state) {
+    r = walkRun(1, true, 10, [&](double) { return requests[static_cast<std::size_t>(dir)]; });
+  }
+  state.counters["vx_m_s"] = r.moved.x() / 10;
+  state.counters["vy_m_s"] = r.moved.y() / 10;
+  state.counters["turn_deg_s"] = r.turnDeg / 10;
+  state.counters["self_collision_cycles"] = r.selfCollisionCycles;
+  state.counters["fell"] = r.fell;
+}
+BENCHMARK(BM_Direction)->ArgNames({"dir"})->DenseRange(0, 3)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 // Least-squares circle through the points (Kasa's algebraic fit): x^2 + y^2 + D x + E y + F = 0.
 struct Circle {

@@ -154,7 +154,7 @@ TEST(GaitMapping, ContinuousInTheRequest) {
         evaluateGait(g, t, sa, 1.0, a);
         evaluateGait(g, t, sb, 1.0, b);
         for (std::size_t i = 0; i < robot::kMaxJointCount; ++i)
-          ASSERT_LT(std::abs(a[i] - b[i]), degToRad(0.5));
+          ASSERT_LT(std::abs(a[i] - b[i]), degToRad(0.6));  // the turn: 2 * 28 deg per unit of s
       }
     }
   }
@@ -201,12 +201,12 @@ TEST(GaitMapping, FeetStayLevelAndLiftOnTheNao) {
       const auto l = k.sole(poses, robot::Foot::kLeft);
       const auto r = k.sole(poses, robot::Foot::kRight);
       // The torso sways up to ~6 degrees in roll around the stance foot; the stance (lower) sole follows it
-      // within 8. While turning at full amplitude, lj1 (-50 deg, a yaw-pitch axis) tilts the legs more than
-      // the hip pitch's first-order compensation takes back: up to ~12 degrees between torso and stance
+      // within 8. While turning at full amplitude, lj1 (-56 deg, a yaw-pitch axis) tilts the legs more than
+      // the hip pitch's first-order compensation takes back: up to ~14.4 degrees between torso and stance
       // sole, which the simulation trials show the robot carries without a fall (docs/motion.md). The
       // lifted foot only has to land flat, so it gets 15.
       const bool leftStance = l.translation().z() <= r.translation().z();
-      const double stanceTolDeg = s[2] != 0 ? 13 : 8;
+      const double stanceTolDeg = s[2] != 0 ? 15 : 8;
       for (const auto* sole : {&l, &r}) {
         const Eigen::Vector3d up = sole->linear() * Eigen::Vector3d::UnitZ();
         const bool stance = (sole == &l) == leftStance;
