@@ -31,6 +31,7 @@
           ball_x="0" ball_y="0"/>
     <!-- PlayOn and our restarts: the nearest player plays the ball, the others support. The player who
          kicked off keeps off the ball until somebody else has touched it (the kick-off rule). -->
+    <leaf name="leave_the_ball" type="walk" vx="-0.6" when="kick_off_hold and ball_near"/>
     <use ref="play_ball" when="closest_to_ball and not kick_off_hold"/>
     <leaf name="support" type="position" ball_x="0.4" max_x="-2" min_x="-12.8"
           min_ball_distance="1.2"/>
@@ -56,6 +57,10 @@
             <leaf name="approach_ball" type="go_to_ball" ready="0.45"/>
             <leaf name="search_ball" type="walk" omega="0.8" capability="0.05"/>
           </slot>
+        </step>
+        <!-- A kick out of the walk carries the robot on into the ball: stand still first. -->
+        <step>
+          <slot><leaf name="settle" type="stand" duration="0.8"/></slot>
         </step>
         <step>
           <slot><leaf name="kick_ball" type="kick" commit="true"/></slot>

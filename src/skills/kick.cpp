@@ -20,7 +20,7 @@ KickChoice chooseKick(const Eigen::Vector2d& ball, const world::Pose2& pose, con
   out.left = ball.y() >= 0;
   // The ball must be ahead of the toes; behind them no kick reaches it.
   if (ball.x() < 0.05) return out;
-  const double dx = (ball.x() - g.spotX) / g.sigmaX;
+  const double dx = (ball.x() - g.spotX) / (ball.x() < g.spotX ? g.nearSideFactor * g.sigmaX : g.sigmaX);
   const double dy = (ball.y() - (out.left ? g.footY : -g.footY)) / g.sigmaY;
   const double reach = std::exp(-0.5 * (dx * dx + dy * dy));
   // The kick goes where the torso faces: the error between that and the direction from the ball to goal.

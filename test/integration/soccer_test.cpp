@@ -61,10 +61,16 @@ TEST_F(SoccerTest, KickOffUntilTheFirstTouch) {
   }
   ASSERT_TRUE(kickOff) << "no kick-off";
   ASSERT_TRUE(touch) << "the ball never left the centre spot";
-  EXPECT_LT(*touch - *kickOff, 30.0);
+  EXPECT_LT(*touch - *kickOff, 15.0);  // before the referee drops the ball
   bool playOn = false;
-  for (const auto& c : log)
+  for (const auto& c : log) {
     playOn = playOn || c["mode"] == "PlayOn";
+    // One clean touch: the taker does not play the ball again before anybody else has (the kick-off
+    // rule; the referee would give the kick-off to the other team), and the referee never drops the ball.
+    for (const auto& e : c.value("events", nlohmann::json::array()))
+      EXPECT_EQ(e.get<std::string>().find("kick_off"), std::string::npos) << "at " << c["t"] << ": " << e;
+    EXPECT_NE(c["mode"], "KickOff_Right") << "the kick-off was lost at " << c["t"];
+  }
   EXPECT_TRUE(playOn);
 }
 

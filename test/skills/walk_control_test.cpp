@@ -81,5 +81,28 @@ TEST(WalkControl, CapabilityFallsWithTheWalkingTime) {
   EXPECT_EQ(capabilityFromTime(std::nan(""), 10), 0.0);
 }
 
+TEST(WalkControl, ASmallRemainingErrorStillGetsARealStep) {
+  // 3 cm to the left of the target's tolerance: a P term of 0.03 m/s would be a quarter of the sideways
+  // maximum and less than a tenth of the forward one; the gait makes no step for that.
+  const WalkCommand side = walkToward({{0, 0}, 0}, to(0, 0.03, 0.0, 0.01, 0.1), kMax);
+  EXPECT_FALSE(side.arrived);
+  EXPECT_NEAR(side.walk.vy, WalkGains{}.minStepFraction * kMax.vy, 1e-9);
+  EXPECT_NEAR(side.walk.vx, 0, 1e-9);
+  // The direction stays that of the error: 2 cm ahead and 1 cm left scale together.
+  const WalkCommand diag = walkToward({{0, 0}, 0}, to(0.02, 0.01, 0.0, 0.01, 0.1), kMax);
+  const double fraction = std::max(diag.walk.vx / kMax.vx, diag.walk.vy / kMax.vy);
+  EXPECT_NEAR(fraction, WalkGains{}.minStepFraction, 1e-9);
+  EXPECT_NEAR(diag.walk.vx / diag.walk.vy, 2.0, 1e-9);
+  // A small heading error gets at least the minimum turn rate, in its direction.
+  const WalkCommand turn = walkToward({{0, 0}, 0}, to(0, 0, degToRad(-3), 0.01, degToRad(1)), kMax);
+  EXPECT_NEAR(turn.walk.omega, -WalkGains{}.minTurnFraction * kMax.omega, 1e-9);
+  // Within the tolerances: nothing, as before.
+  EXPECT_TRUE(walkToward({{0, 0}, 0}, to(0.005, 0, 0.0, 0.01, 0.1), kMax).arrived);
+  // With the minimum switched off the plain P term remains.
+  WalkGains plain;
+  plain.minStepFraction = 0;
+  EXPECT_NEAR(walkToward({{0, 0}, 0}, to(0, 0.03, 0.0, 0.01, 0.1), kMax, plain).walk.vy, 0.03, 1e-9);
+}
+
 }  // namespace
 }  // namespace roost::skills

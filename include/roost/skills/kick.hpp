@@ -14,9 +14,13 @@
 namespace roost::skills {
 
 struct KickGeometry {
-  double spotX = 0.17;          // m ahead of the torso centre: the ball's ideal place before the kick
-  double footY = 0.055;         // m left/right of the torso centre: the foot's centre line (hip half width)
-  double sigmaX = 0.06;         // m: capability falls to 0.61 this far from the spot (a Gaussian)
+  double spotX = 0.17;   // m ahead of the torso centre: the ball's ideal place before the kick
+  double footY = 0.055;  // m left/right of the torso centre: the foot's centre line (hip half width)
+  double sigmaX = 0.06;  // m: capability falls to 0.61 this far from the spot (a Gaussian)
+  // The ball nearer than the spot: the spread is this fraction of sigmaX. The kick's lift brushes a ball
+  // closer than ~0.145 m ahead of the torso (docs/motion.md's trials: 1.2 m at 0.11 m ahead of the foot
+  // against 3.4 m at 0.13 m), and that first touch makes the swing a second one (a foul at the kick-off).
+  double nearSideFactor = 0.35;
   double sigmaY = 0.035;        // m
   double aimToleranceDeg = 25;  // the torso must face within this of the opponent goal's centre
 };

@@ -13,7 +13,7 @@ namespace roost::skills {
 struct KickOffHoldParams {
   double takerDistance = 0.45;  // m from the ball at the mode change: I am the taker
   double touchDistance = 0.3;   // m: another player this near the ball has (probably) touched it
-  double maxHold = 8.0;         // s
+  double maxHold = 60.0;        // s: then play on all the same (a foul, but better than the team frozen)
   double maxPlayerAge = 0.5;    // s: only players seen or heard this recently count
 };
 

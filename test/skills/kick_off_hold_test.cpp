@@ -1,0 +1,116 @@
+// KickOffHold on constructed world states: who took our kick-off, and until when it keeps off the ball.
+#include "roost/skills/kick_off_hold.hpp"
+
+#include <gtest/gtest.h>
+
+#include "skill_world.hpp"
+
+namespace roost::skills {
+namespace {
+
+using protocol::PlayMode;
+
+// Runs n cycles of the world and updates the hold after each.
+void run(test::SkillWorld& w, KickOffHold& hold, int n) {
+  for (int i = 0; i < n; ++i) {
+    w.stand(1);
+    hold.update(w.world);
+  }
+}
+
+TEST(KickOffHold, TheTakerIsHeldOnceOurKickOffTurnsIntoPlayOn) {
+  test::SkillWorld w(protocol::Side::kLeft, 9);
+  KickOffHold hold;
+  w.place({-0.2, 0}, 0);
+  w.setBall(Eigen::Vector2d(0, 0));
+  w.mode = PlayMode::kKickOffLeft;
+  run(w, hold, 30);
+  EXPECT_FALSE(hold.holding()) << "no hold before the kick-off is taken";
+  // The first touch: the referee switches to PlayOn; the ball rolled a little, the taker is beside it.
+  w.mode = PlayMode::kPlayOn;
+  w.setBall(Eigen::Vector2d(0.3, 0));
+  run(w, hold, 30);
+  EXPECT_TRUE(hold.holding());
+}
+
+TEST(KickOffHold, EndsWhenAnotherPlayerIsAtTheBall) {
+  test::SkillWorld w(protocol::Side::kLeft, 9);
+  KickOffHold hold;
+  w.place({-0.2, 0}, 0);
+  w.setBall(Eigen::Vector2d(0, 0));
+  w.mode = PlayMode::kKickOffLeft;
+  run(w, hold, 30);
+  w.mode = PlayMode::kPlayOn;
+  w.setBall(Eigen::Vector2d(2, 0));
+  run(w, hold, 30);
+  ASSERT_TRUE(hold.holding());
+  // An opponent 1 m from the ball does not count; one at it does.
+  w.others = {{"Other", 9, {3, 0}}};
+  run(w, hold, 30);
+  EXPECT_TRUE(hold.holding());
+  w.others = {{"Other", 9, {2.15, 0.1}}};
+  run(w, hold, 30);
+  EXPECT_FALSE(hold.holding());
+}
+
+TEST(KickOffHold, ATeammateAtTheBallEndsItToo) {
+  test::SkillWorld w(protocol::Side::kRight, 9);
+  KickOffHold hold;
+  w.place({-0.2, 0}, 0);
+  w.setBall(Eigen::Vector2d(0, 0));
+  w.mode = PlayMode::kKickOffRight;  // ours: we play right
+  run(w, hold, 30);
+  w.mode = PlayMode::kPlayOn;
+  run(w, hold, 10);
+  ASSERT_TRUE(hold.holding());
+  w.others = {{test::SkillWorld::kTeam, 10, {0.1, 0.2}}};
+  run(w, hold, 30);
+  EXPECT_FALSE(hold.holding());
+}
+
+TEST(KickOffHold, NobodyElseIsHeldAndTheirKickOffHoldsNobody) {
+  test::SkillWorld w(protocol::Side::kLeft, 6);
+  KickOffHold hold;
+  w.place({-3, 0}, 0);  // a supporter 3 m from the ball
+  w.setBall(Eigen::Vector2d(0, 0));
+  w.mode = PlayMode::kKickOffLeft;
+  run(w, hold, 30);
+  w.mode = PlayMode::kPlayOn;
+  run(w, hold, 30);
+  EXPECT_FALSE(hold.holding());
+  // Their kick-off, this agent beside the ball (it may not be; the point is only whose kick-off it is).
+  KickOffHold theirs;
+  w.place({-0.2, 0}, 0);
+  w.mode = PlayMode::kKickOffRight;
+  run(w, theirs, 30);
+  w.mode = PlayMode::kPlayOn;
+  run(w, theirs, 30);
+  EXPECT_FALSE(theirs.holding());
+}
+
+TEST(KickOffHold, EndsAfterMaxHoldAndWithAnotherMode) {
+  test::SkillWorld w(protocol::Side::kLeft, 9);
+  KickOffHold hold({0.45, 0.3, 2.0, 0.5});  // at most 2 s
+  w.place({-0.2, 0}, 0);
+  w.setBall(Eigen::Vector2d(0, 0));
+  w.mode = PlayMode::kKickOffLeft;
+  run(w, hold, 30);
+  w.mode = PlayMode::kPlayOn;
+  run(w, hold, 50);  // 1 s
+  EXPECT_TRUE(hold.holding());
+  run(w, hold, 60);  // 2.2 s
+  EXPECT_FALSE(hold.holding());
+
+  KickOffHold other;
+  w.mode = PlayMode::kKickOffLeft;
+  run(w, other, 30);
+  w.mode = PlayMode::kPlayOn;
+  run(w, other, 10);
+  ASSERT_TRUE(other.holding());
+  w.mode = PlayMode::kKickInRight;
+  run(w, other, 5);
+  EXPECT_FALSE(other.holding());
+}
+
+}  // namespace
+}  // namespace roost::skills
