@@ -15,7 +15,8 @@
 // Success: the torso's up axis within 25 deg of vertical and its centre above 0.3 m, held for 0.5 s, the
 // hold starting within 4 s of the moment the fall detector first reported lying (= the get-up's start).
 // Counters: successes, attempts, mean/worst time to upright of the successes (from the get-up's start),
-// and p50/p90 of those times.
+// p50/p90 of those times, and up_eventually: up (held 0.5 s) at any time in the attempt's 20 s, retries
+// included.
 //
 // Environment: ROOST_TRIAL_TRACE=1 prints every attempt (the accelerometer when the get-up starts, each
 // script started, the outcome); ROOST_TRIAL_TRACE=2 also a line every 0.2 s. ROOST_TRIAL_CONF=DIR reads
@@ -166,6 +167,7 @@ robot::JointArray toppleTargets(robot::JointArray targets, int dir, double stren
 struct Attempt {
   bool fell = false;
   bool success = false;
+  bool upEventually = false;  // up within the 20 s of the attempt, retries included
   double timeToUp = 0;  // s from the get-up's start to the upright hold
   int scripts = 0;      // get-up scripts started
   double best = 0;  // highest (torso height / 0.36, capped at 1) + up axis z after the get-up's start: 2 = up
@@ -271,6 +273,7 @@ Attempt attempt(int type, int fall, std::uint64_t seed) {
     }
     if (holdStart < 0) holdStart = tt;
     if (tt - holdStart >= 0.5) {
+      r.upEventually = true;
       r.success = holdStart <= 4.0;
       r.timeToUp = holdStart;
       break;
@@ -289,15 +292,16 @@ void BM_GetUpAfterFall(benchmark::State& state) {
   const int fall = static_cast<int>(state.range(1));
   const char* n = std::getenv("ROOST_TRIAL_N");
   const int trials = n != nullptr ? std::atoi(n) : static_cast<int>(state.range(2));
-  int ok = 0, fell = 0;
+  int ok = 0, fell = 0, eventually = 0;
   double best = 0;
   std::vector<double> times;
   for (auto _ : state) {
-    ok = fell = 0;
+    ok = fell = eventually = 0;
     times.clear();
     for (int i = 0; i < trials; ++i) {
       const auto r = attempt(type, fall, static_cast<std::uint64_t>(i + 1));
       if (r.fell) ++fell;
+      if (r.upEventually) ++eventually;
       best += r.best / trials;
       if (!r.success) continue;
       ++ok;
@@ -313,6 +317,7 @@ void BM_GetUpAfterFall(benchmark::State& state) {
   for (double x : times)
     sum += x;
   state.counters["successes"] = ok;
+  state.counters["up_eventually"] = eventually;
   state.counters["fell"] = fell;
   state.counters["attempts"] = trials;
   state.counters["mean_s"] = times.empty() ? 0 : sum / times.size();

@@ -220,7 +220,10 @@ void BM_Curve(benchmark::State& state) {
   Circle c{};
   RunResult r;
   for (auto _ : state) {
-    r = walkRun(1, true, seconds, [](double) { return WalkRequest{0.3, 0, 0.15}; });
+    // ROOST_CURVE_OMEGA: the turn request (rad/s) instead of 0.15 (v / omega = 2 m).
+    const char* w = std::getenv("ROOST_CURVE_OMEGA");
+    const double omega = w != nullptr ? std::atof(w) : 0.15;
+    r = walkRun(1, true, seconds, [&](double) { return WalkRequest{0.3, 0, omega}; });
     // The first second is the start (amplitude ramp, request rate limit): leave it out of the fit.
     const std::vector<Eigen::Vector2d> steady(r.path.begin() + 50, r.path.end());
     c = fitCircle(steady);

@@ -115,12 +115,9 @@ TEST_F(MotionTest, WalksForwardAFewMetresWithoutFalling) {
   EXPECT_LT(std::abs(moved.y()), 0.25 * moved.x());
 }
 
-// Disabled: it fails, and that is a finding, not a flaky test. The dropped walking robot lands on its back
-// (up axis along the torso's +y, as the fall detector says), getup_back starts and repeats, but every
-// attempt rocks the torso only to ~0.15 m and it falls back; the same happens in the in-process
-// simulation. getup_back was tuned only on falls from the stand posture toppled backwards
-// (bench_motion_trials BM_GetUp, 20 of 20 there). Enable it once the script also covers falls out of a walk.
-TEST_F(MotionTest, DISABLED_GetsUpAfterBeingDroppedWhileWalking) {
+// The dropped walking robot lands on its back; getup_back (which starts by coming to rest in a known lying
+// pose, for exactly this kind of fall: bench_motion_getup BM_GetUpAfterFall) must get it up.
+TEST_F(MotionTest, GetsUpAfterBeingDroppedWhileWalking) {
   const auto conf = writeConf(R"(  <priority name="body" preempt="always">
     <leaf name="recover" type="get_up" when="fallen" commit="true"/>
     <leaf name="forward" type="walk" vx="1"/>
@@ -166,7 +163,7 @@ TEST_F(MotionTest, DISABLED_GetsUpAfterBeingDroppedWhileWalking) {
   }
   ASSERT_TRUE(fellAt) << "the drop did not make the robot fall";
   ASSERT_TRUE(upAt) << "fell at " << *fellAt << " and never stood up for 1 s again";
-  // Fall detection takes ~0.5 s, the get-up scripts ~2 s (docs/motion.md); simulated seconds, generous.
+  // Fall detection takes ~0.5 s, the get-up scripts 2.2-3.8 s (docs/motion.md); simulated seconds.
   EXPECT_LT(*upAt - *fellAt, 8.0);
   EXPECT_TRUE(upright(path.back())) << "lying again at the end";
 }
