@@ -39,7 +39,7 @@ endif()
 
 # Integration tests start the real binaries on loopback; they find them through these definitions.
 if(TARGET roost-server AND TARGET roost-agent)
-  roost_test_suite(integration LABELS integration LIBS roost_net roost_protocol roost_motion nlohmann_json::nlohmann_json)
+  roost_test_suite(integration LABELS integration LIBS roost_net roost_protocol roost_motion roost_sim nlohmann_json::nlohmann_json)
   if(TARGET test_integration)
     target_compile_definitions(test_integration PRIVATE ROOST_SERVER_BIN="$<TARGET_FILE:roost-server>"
                                                         ROOST_AGENT_BIN="$<TARGET_FILE:roost-agent>")
