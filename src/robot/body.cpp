@@ -1,6 +1,7 @@
 #include "roost/robot/body.hpp"
 
 #include <stdexcept>
+#include <string>
 
 namespace roost::robot {
 
@@ -8,11 +9,14 @@ namespace {
 
 using Eigen::Vector3d;
 
-constexpr std::array<std::string_view, kBodyPartCount> kPartNames{
-    "torso",     "neck",   "head",      "lshoulder", "lupperarm", "lelbow", "llowerarm", "rshoulder",
-    "rupperarm", "relbow", "rlowerarm", "lhip1",     "lhip2",     "lthigh", "lshank",    "lankle",
-    "lfoot",     "rhip1",  "rhip2",     "rthigh",    "rshank",    "rankle", "rfoot",
+constexpr std::array<std::string_view, kMaxBodyPartCount> kPartNames{
+    "torso",     "neck",      "head",   "lshoulder", "lupperarm", "lelbow", "llowerarm",
+    "rshoulder", "rupperarm", "relbow", "rlowerarm", "lhip1",     "lhip2",  "lthigh",
+    "lshank",    "lankle",    "lfoot",  "rhip1",     "rhip2",     "rthigh", "rshank",
+    "rankle",    "rfoot",     "ltoe",   "rtoe",
 };
+
+constexpr double kFootLength = 0.16, kFootMass = 0.2;
 
 Shape box(double x, double y, double z) {
   return {ShapeKind::kBox, {x, y, z}, 0, 0};
@@ -41,7 +45,8 @@ BodyModel::BodyModel(const RobotTypeParams& params) : params_(params) {
   const auto& p = params;
   auto set = [this](BodyPartId id, std::optional<BodyPartId> parent, double mass, Shape shape, bool collides,
                     const Vector3d& position, std::optional<HingeSpec> joint) {
-    parts_[index(id)] = {id, kPartNames[index(id)], parent, mass, shape, collides, position, joint};
+    BodyPart& part = index(id) < kBodyPartCount ? parts_[index(id)] : toes_[index(id) - kBodyPartCount];
+    part = {id, kPartNames[index(id)], parent, mass, shape, collides, position, joint};
     if (joint) partOfJoint_[robot::index(joint->id)] = id;
   };
   using B = BodyPartId;
@@ -76,13 +81,14 @@ BodyModel::BodyModel(const RobotTypeParams& params) : params_(params) {
 
   struct LegIds {
     double s;
-    B hip1, hip2, thigh, shank, ankle, foot;
-    J j1, j2, j3, j4, j5, j6;
+    B hip1, hip2, thigh, shank, ankle, foot, toe;
+    J j1, j2, j3, j4, j5, j6, j7;
   };
-  for (const LegIds& l : {LegIds{-1, B::kLHip1, B::kLHip2, B::kLThigh, B::kLShank, B::kLAnkle, B::kLFoot,
-                                 J::kLLeg1, J::kLLeg2, J::kLLeg3, J::kLLeg4, J::kLLeg5, J::kLLeg6},
-                          LegIds{1, B::kRHip1, B::kRHip2, B::kRThigh, B::kRShank, B::kRAnkle, B::kRFoot,
-                                 J::kRLeg1, J::kRLeg2, J::kRLeg3, J::kRLeg4, J::kRLeg5, J::kRLeg6}}) {
+  for (const LegIds& l :
+       {LegIds{-1, B::kLHip1, B::kLHip2, B::kLThigh, B::kLShank, B::kLAnkle, B::kLFoot, B::kLToe, J::kLLeg1,
+               J::kLLeg2, J::kLLeg3, J::kLLeg4, J::kLLeg5, J::kLLeg6, J::kLLeg7},
+        LegIds{1, B::kRHip1, B::kRHip2, B::kRThigh, B::kRShank, B::kRAnkle, B::kRFoot, B::kRToe, J::kRLeg1,
+               J::kRLeg2, J::kRLeg3, J::kRLeg4, J::kRLeg5, J::kRLeg6, J::kRLeg7}}) {
     const Vector3d hip(l.s * p.hip1RelTorsoX, -0.01, -0.115);
     const Vector3d thigh = hip + Vector3d(0, 0.01, p.thighRelHip2Z);
     const Vector3d shank = thigh + Vector3d(0, 0.005, -0.125);
@@ -94,12 +100,34 @@ BodyModel::BodyModel(const RobotTypeParams& params) : params_(params) {
     set(l.shank, l.thigh, 0.225, box(0.08, 0.07, 0.11), true, shank,
         makeHinge(l.j4, shank + Vector3d(0, -0.01, 0.045), p));
     set(l.ankle, l.shank, 0.125, kMassPoint, false, ankle, makeHinge(l.j5, ankle, p));
-    set(l.foot, l.ankle, 0.2, box(0.08, 0.16, 0.02), true, foot,
-        makeHinge(l.j6, ankle + Vector3d(0, 0, -0.005), p));
+    const HingeSpec footRoll = makeHinge(l.j6, ankle + Vector3d(0, 0, -0.005), p);
+    if (!p.useToe) {
+      set(l.foot, l.ankle, kFootMass, box(0.08, kFootLength, 0.02), true, foot, footRoll);
+      continue;
+    }
+    // Type 4: the front toeLength of the foot box is the toe, on a hinge about x at the seam (at the height
+    // of the foot's centre). The heel part keeps the foot's back edge; the mass is split by length.
+    const double t = p.toeLength;
+    const double heelMass = kFootMass * (kFootLength - t) / kFootLength;
+    set(l.foot, l.ankle, heelMass, box(0.08, kFootLength - t, 0.02), true, foot + Vector3d(0, -t / 2, 0),
+        footRoll);
+    const Vector3d seam = foot + Vector3d(0, kFootLength / 2 - t, 0);
+    set(l.toe, l.foot, kFootMass - heelMass, box(0.08, t, 0.02), true, seam + Vector3d(0, t / 2, 0),
+        makeHinge(l.j7, seam, p));
   }
 
   for (const BodyPart& part : parts_)
     totalMass_ += part.mass;
+  for (const BodyPart& part : toes())
+    totalMass_ += part.mass;
+}
+
+const BodyPart& BodyModel::part(BodyPartId id) const {
+  if (index(id) < kBodyPartCount) return parts_[index(id)];
+  if (!params_.useToe || index(id) >= kMaxBodyPartCount)
+    throw std::out_of_range("robot type " + std::to_string(params_.type) + " has no part " +
+                            std::string(bodyPartName(id)));
+  return toes_[index(id) - kBodyPartCount];
 }
 
 const BodyModel& BodyModel::forType(int type) {
@@ -116,7 +144,7 @@ std::optional<BodyPartId> BodyModel::partOfJoint(JointId id) const {
 
 const HingeSpec* BodyModel::hinge(JointId id) const {
   const auto part = partOfJoint(id);
-  return part ? &*parts_[index(*part)].joint : nullptr;
+  return part ? &*this->part(*part).joint : nullptr;
 }
 
 std::optional<BodyPartId> BodyModel::collisionParent(BodyPartId id) const {

@@ -6,15 +6,19 @@ namespace roost::robot {
 // product of the hinge motions along its chain (torso side first) applied to its zero-pose placement.
 BodyPoses Kinematics::forward(const JointArray& angles) const {
   BodyPoses poses;
-  std::array<Eigen::Isometry3d, kBodyPartCount> chain;  // product of hinge motions down to each part
-  for (const BodyPart& part : model_->parts()) {
+  std::array<Eigen::Isometry3d, kMaxBodyPartCount> chain;  // product of hinge motions down to each part
+  const auto place = [&](const BodyPart& part) {
     Eigen::Isometry3d motion = Eigen::Isometry3d::Identity();
     if (part.parent) {
       motion = chain[index(*part.parent)] * hingeMotion(part.joint->id, angles[index(part.joint->id)]);
     }
     chain[index(part.id)] = motion;
     poses[part.id] = motion * Eigen::Translation3d(part.position);
-  }
+  };
+  for (const BodyPart& part : model_->parts())
+    place(part);
+  for (const BodyPart& part : model_->toes())
+    place(part);
   return poses;
 }
 
@@ -43,6 +47,8 @@ Eigen::Isometry3d Kinematics::sole(const BodyPoses& poses, Foot foot) const {
 Eigen::Vector3d Kinematics::centerOfMass(const BodyPoses& poses) const {
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   for (const BodyPart& part : model_->parts())
+    sum += part.mass * poses[part.id].translation();
+  for (const BodyPart& part : model_->toes())
     sum += part.mass * poses[part.id].translation();
   return sum / model_->totalMass();
 }

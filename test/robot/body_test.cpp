@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <tuple>
 
 namespace roost::robot {
 namespace {
@@ -14,8 +15,43 @@ TEST(BodyModel, TotalMassIsTheNaoMass) {
     double sum = 0;
     for (const BodyPart& p : m.parts())
       sum += p.mass;
+    for (const BodyPart& p : m.toes())
+      sum += p.mass;
     EXPECT_NEAR(sum, 4.6071, 1e-12) << "type " << type;
     EXPECT_NEAR(m.totalMass(), 4.6071, 1e-12);
+  }
+}
+
+// Type 4 splits the front toeLength off each foot as a toe on lj7 (axis x, [-1, 70] deg); the 23 common
+// parts keep their ids, the other types have no toe.
+TEST(BodyModel, Type4HasAToeOnEachFootAndTheOthersNone) {
+  for (int type = 0; type < 4; ++type) {
+    EXPECT_TRUE(BodyModel::forType(type).toes().empty()) << type;
+    EXPECT_FALSE(BodyModel::forType(type).hasPart(BodyPartId::kLToe)) << type;
+    EXPECT_FALSE(BodyModel::forType(type).partOfJoint(JointId::kLLeg7)) << type;
+    EXPECT_THROW(BodyModel::forType(type).part(BodyPartId::kRToe), std::out_of_range);
+  }
+  const BodyModel& m = BodyModel::forType(4);
+  ASSERT_EQ(m.toes().size(), 2u);
+  EXPECT_EQ(m.jointCount(), 24u);
+  const double t = m.params().toeLength;
+  for (const auto& [toe, foot, j] : {std::tuple{BodyPartId::kLToe, BodyPartId::kLFoot, JointId::kLLeg7},
+                                     std::tuple{BodyPartId::kRToe, BodyPartId::kRFoot, JointId::kRLeg7}}) {
+    const BodyPart& p = m.part(toe);
+    EXPECT_EQ(p.parent, foot);
+    EXPECT_EQ(m.partOfJoint(j), toe);
+    EXPECT_EQ(m.collisionParent(toe), foot);
+    ASSERT_TRUE(p.joint);
+    EXPECT_TRUE(p.joint->axis.isApprox(Eigen::Vector3d::UnitX()));
+    EXPECT_NEAR(radToDeg(p.joint->maxAngle), 70, 1e-9);
+    EXPECT_NEAR(p.shape.size.y() + m.part(foot).shape.size.y(), 0.16, 1e-12);
+    EXPECT_NEAR(p.shape.size.y(), t, 1e-12);
+    // Heel part and toe together cover the type 0 foot exactly.
+    const BodyPart& plain = BodyModel::forType(0).part(foot);
+    EXPECT_NEAR(m.part(foot).position.y() - m.part(foot).shape.size.y() / 2,
+                plain.position.y() - plain.shape.size.y() / 2, 1e-12);
+    EXPECT_NEAR(p.position.y() + t / 2, plain.position.y() + plain.shape.size.y() / 2, 1e-12);
+    EXPECT_EQ(bodyPartName(toe), toe == BodyPartId::kLToe ? "ltoe" : "rtoe");
   }
 }
 

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <set>
 #include <stdexcept>
 
 #include "roost/robot/kinematics.hpp"
@@ -120,6 +121,60 @@ TEST(Simulation, EveryRobotTypeStands) {
     EXPECT_NEAR(sim.truth(a).torsoPosition.z(), height, 0.01) << "type " << type;
     EXPECT_GT((sim.truth(a).torsoOrientation * Eigen::Vector3d::UnitZ()).z(), 0.99) << "type " << type;
   }
+}
+
+// nao_hetero type 4: a toe on each foot (lj7, hinge about x at the seam), reported as HJ llj7/rlj7 and
+// FRP lf1/rf1 (PROTOCOL.md), moved by lle7/rle7; the other types have no toe.
+TEST(Simulation, Type4StandsOnFeetAndToesAndReportsItsToeJoints) {
+  Simulation sim(quiet());
+  const AgentId a = sim.addAgent(4);
+  sim.setTeam(a, 1, protocol::Side::kLeft, "A");
+  sim.beam(a, -3, 0, 0);
+  const auto holdAll = [&] {
+    const robot::JointArray q = sim.jointAngles(a);
+    for (std::size_t i = 0; i < robot::kMaxJointCount; ++i)
+      sim.setJointVelocity(a, robot::jointAt(i), -10 * q[i]);
+  };
+  for (int i = 0; i < 250; ++i) {
+    holdAll();
+    sim.step();
+  }
+  const robot::Kinematics fk(robot::BodyModel::forType(4));
+  EXPECT_NEAR(sim.truth(a).torsoPosition.z(), -fk.sole(fk.forward({}), robot::Foot::kLeft).translation().z(),
+              0.01);
+  EXPECT_GT((sim.truth(a).torsoOrientation * Eigen::Vector3d::UnitZ()).z(), 0.99);
+  protocol::Perception p = sim.perceive(a);
+  for (const JointId toe : {JointId::kLLeg7, JointId::kRLeg7}) {
+    ASSERT_TRUE(p.jointAnglesDeg[robot::index(toe)]) << robot::joint(toe).perceptor;
+    EXPECT_NEAR(*p.jointAnglesDeg[robot::index(toe)], 0, 1.0);
+  }
+  double total = 0;
+  std::set<std::string> names;
+  for (const protocol::ForceResistance& f : p.forces) {
+    names.insert(f.name);
+    total += f.force.z();
+    EXPECT_LT(f.center.norm(), 0.1) << f.name;  // on that part's sole
+  }
+  EXPECT_EQ(names, (std::set<std::string>{"lf", "rf", "lf1", "rf1"}));
+  EXPECT_NEAR(total, robot::BodyModel::forType(4).totalMass() * 9.81, 1.0);
+  // The toe's pose follows its joint: lift the left toe for 0.3 s.
+  for (int i = 0; i < 15; ++i) {
+    holdAll();
+    sim.setJointVelocity(a, JointId::kLLeg7, 2.0);
+    sim.step();
+  }
+  p = sim.perceive(a);
+  EXPECT_GT(*p.jointAnglesDeg[robot::index(JointId::kLLeg7)], 20);
+  EXPECT_NEAR(*p.jointAnglesDeg[robot::index(JointId::kRLeg7)], 0, 1.0);
+  const Eigen::Isometry3d foot = sim.partPose(a, BodyPartId::kLFoot),
+                          toe = sim.partPose(a, BodyPartId::kLToe);
+  EXPECT_GT((foot.inverse() * toe).translation().z(), 0.005);  // the toe tip went up
+  EXPECT_NEAR(robot::radToDeg(sim.jointAngles(a)[robot::index(JointId::kLLeg7)]),
+              *p.jointAnglesDeg[robot::index(JointId::kLLeg7)], 1e-9);
+  // Type 0 has no toes.
+  const AgentId b = sim.addAgent(0);
+  EXPECT_THROW(sim.partPose(b, BodyPartId::kLToe), std::out_of_range);
+  EXPECT_FALSE(sim.perceive(b).jointAnglesDeg[robot::index(JointId::kLLeg7)]);
 }
 
 TEST(Simulation, StandingRobotPerceivesGravityAndItsWeightOnBothFeet) {

@@ -11,6 +11,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string_view>
 
 #include <Eigen/Core>
@@ -45,9 +46,12 @@ enum class BodyPartId : std::uint8_t {
   kRShank,
   kRAnkle,
   kRFoot,
+  kLToe,  // type 4 only: the front of the foot, on the toe joint lj7
+  kRToe,
 };
 
-inline constexpr std::size_t kBodyPartCount = 23;
+inline constexpr std::size_t kBodyPartCount = 23;     // the parts every type has (torso to rfoot)
+inline constexpr std::size_t kMaxBodyPartCount = 25;  // with the toes of type 4
 
 constexpr std::size_t index(BodyPartId id) {
   return static_cast<std::size_t>(id);
@@ -92,8 +96,14 @@ class BodyModel {
 
   int type() const { return params_.type; }
   const RobotTypeParams& params() const { return params_; }
+  // The parts every type has; the toes of type 4 come separately, so that code written for 23 parts keeps
+  // working unchanged for every type.
   const std::array<BodyPart, kBodyPartCount>& parts() const { return parts_; }
-  const BodyPart& part(BodyPartId id) const { return parts_[index(id)]; }
+  // The toe parts (kLToe, kRToe) of type 4, after their feet; empty for the other types.
+  std::span<const BodyPart> toes() const { return {toes_.data(), params_.useToe ? toes_.size() : 0}; }
+  bool hasPart(BodyPartId id) const { return index(id) < kBodyPartCount || params_.useToe; }
+  // A part of this type (std::out_of_range for a toe of a type without toes).
+  const BodyPart& part(BodyPartId id) const;
 
   // The part a joint moves, and the hinge itself; nullopt for a joint this type lacks (the toes).
   std::optional<BodyPartId> partOfJoint(JointId id) const;
@@ -103,7 +113,7 @@ class BodyModel {
   std::optional<BodyPartId> collisionParent(BodyPartId id) const;
 
   double totalMass() const { return totalMass_; }
-  std::size_t jointCount() const { return kHingeCount; }
+  std::size_t jointCount() const { return jointCountForType(params_.type); }
 
   // The soles are half the foot box height below the foot centres.
   double footHeight() const { return part(BodyPartId::kLFoot).shape.size.z(); }
@@ -113,6 +123,7 @@ class BodyModel {
 
   RobotTypeParams params_;
   std::array<BodyPart, kBodyPartCount> parts_;
+  std::array<BodyPart, 2> toes_{};
   std::array<std::optional<BodyPartId>, kMaxJointCount> partOfJoint_{};
   double totalMass_ = 0;
 };

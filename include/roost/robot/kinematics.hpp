@@ -15,7 +15,7 @@ enum class Foot : std::uint8_t { kLeft, kRight };
 
 // Poses of all parts in the torso frame; the torso itself is the identity.
 struct BodyPoses {
-  std::array<Eigen::Isometry3d, kBodyPartCount> parts;
+  std::array<Eigen::Isometry3d, kMaxBodyPartCount> parts;  // the toes only for type 4
 
   const Eigen::Isometry3d& operator[](BodyPartId id) const { return parts[index(id)]; }
   Eigen::Isometry3d& operator[](BodyPartId id) { return parts[index(id)]; }

@@ -109,6 +109,8 @@ void ContactStep::touch(dGeomID a, dGeomID b) {
     if (t->kind != GeomKind::kRobot) return -1;
     if (t->part == robot::BodyPartId::kLFoot) return 0;
     if (t->part == robot::BodyPartId::kRFoot) return 1;
+    if (t->part == robot::BodyPartId::kLToe) return 2;
+    if (t->part == robot::BodyPartId::kRToe) return 3;
     return -1;
   };
   const int footA = footIndex(tagA);

@@ -52,7 +52,7 @@ class ContactStep {
  private:
   struct FootSide {
     NaoBody* robot = nullptr;
-    int foot = -1;            // 0 left, 1 right, -1 not a foot
+    int foot = -1;            // 0 left, 1 right, 2 left toe, 3 right toe (type 4), -1 not a foot
     bool footIsFirst = true;  // the foot is the joint's first body (force f1), else f2
   };
   // A contact joint that touches one or two feet (a foot may step on another robot's foot).

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 #include "roost/robot/kinematics.hpp"
 #include "roost/sim/physics.hpp"
@@ -34,9 +36,14 @@ void setBodyPose(dBodyID body, const Eigen::Isometry3d& pose) {
 NaoBody::NaoBody(dWorldID world, dSpaceID parentSpace, const robot::BodyModel& model,
                  const Eigen::Isometry3d& torsoPose)
     : model_(&model), space_(dSimpleSpaceCreate(parentSpace)) {
+  for (const BodyPart& part : model.parts())
+    allParts_.push_back(&part);
+  for (const BodyPart& part : model.toes())
+    allParts_.push_back(&part);
   // Build at the zero pose around the origin, so that every hinge's zero angle is the model's zero pose,
   // then move the whole robot into place.
-  for (const BodyPart& part : model.parts()) {
+  for (const BodyPart* partPtr : allParts_) {
+    const BodyPart& part = *partPtr;
     dBodyID b = dBodyCreate(world);
     dMass mass;
     switch (part.shape.kind) {
@@ -75,7 +82,8 @@ NaoBody::NaoBody(dWorldID world, dSpaceID parentSpace, const robot::BodyModel& m
     }
   }
 
-  for (const BodyPart& part : model.parts()) {
+  for (const BodyPart* partPtr : allParts_) {
+    const BodyPart& part = *partPtr;
     if (!part.joint) continue;
     const robot::HingeSpec& h = *part.joint;
     dJointID j = dJointCreateHinge(world, nullptr);
@@ -111,6 +119,10 @@ NaoBody::~NaoBody() {
 }
 
 Eigen::Isometry3d NaoBody::pose(BodyPartId id) const {
+  if (body(id) == nullptr) {
+    throw std::out_of_range("simulation: robot type " + std::to_string(model_->type()) + " has no part " +
+                            std::string(robot::bodyPartName(id)));
+  }
   return bodyPose(body(id));
 }
 
@@ -131,10 +143,12 @@ double NaoBody::angle(JointId id) const {
 
 void NaoBody::placeTorso(const Eigen::Isometry3d& torsoPose) {
   const Eigen::Isometry3d toTorso = pose(BodyPartId::kTorso).inverse();
-  std::array<Eigen::Isometry3d, robot::kBodyPartCount> relative;
-  for (std::size_t i = 0; i < bodies_.size(); ++i)
-    relative[i] = toTorso * bodyPose(bodies_[i]);
+  std::array<Eigen::Isometry3d, robot::kMaxBodyPartCount> relative;
   for (std::size_t i = 0; i < bodies_.size(); ++i) {
+    if (bodies_[i] != nullptr) relative[i] = toTorso * bodyPose(bodies_[i]);
+  }
+  for (std::size_t i = 0; i < bodies_.size(); ++i) {
+    if (bodies_[i] == nullptr) continue;
     setBodyPose(bodies_[i], torsoPose * relative[i]);
     dBodySetLinearVel(bodies_[i], 0, 0, 0);
     dBodySetAngularVel(bodies_[i], 0, 0, 0);
@@ -143,14 +157,16 @@ void NaoBody::placeTorso(const Eigen::Isometry3d& torsoPose) {
 
 void NaoBody::setPosture(const robot::JointArray& angles) {
   robot::JointArray clamped = angles;
-  for (const BodyPart& part : model_->parts()) {
+  for (const BodyPart* partPtr : allParts_) {
+    const BodyPart& part = *partPtr;
     if (!part.joint) continue;
     double& a = clamped[robot::index(part.joint->id)];
     a = std::clamp(a, part.joint->minAngle, part.joint->maxAngle);
   }
   const robot::BodyPoses poses = robot::Kinematics(*model_).forward(clamped);
   const Eigen::Isometry3d torso = pose(BodyPartId::kTorso);
-  for (const BodyPart& part : model_->parts()) {
+  for (const BodyPart* partPtr : allParts_) {
+    const BodyPart& part = *partPtr;
     dBodyID b = body(part.id);
     setBodyPose(b, torso * poses[part.id]);
     dBodySetLinearVel(b, 0, 0, 0);
@@ -159,7 +175,8 @@ void NaoBody::setPosture(const robot::JointArray& angles) {
 }
 
 void NaoBody::applyMotors(const robot::JointArray& velocities) {
-  for (const BodyPart& part : model_->parts()) {
+  for (const BodyPart* partPtr : allParts_) {
+    const BodyPart& part = *partPtr;
     if (!part.joint) continue;
     const robot::HingeSpec& h = *part.joint;
     dJointID j = joints_[robot::index(h.id)];
@@ -219,6 +236,7 @@ double NaoBody::lowestPoint() const {
 
 void NaoBody::applyDrag() {
   for (dBodyID b : bodies_) {
+    if (b == nullptr) continue;
     const dReal* v = dBodyGetLinearVel(b);
     const dReal* w = dBodyGetAngularVel(b);
     dBodyAddForce(b, -physics::kRobotLinearDrag * v[0], -physics::kRobotLinearDrag * v[1],

@@ -60,17 +60,21 @@ class NaoBody {
   // The height of the robot's lowest point (the bottom of its colliders' bounding boxes), field frame.
   double lowestPoint() const;
 
-  std::array<FootLoad, 2>& footLoads() { return footLoads_; }
-  const std::array<FootLoad, 2>& footLoads() const { return footLoads_; }
+  // Left foot, right foot, then the toes of type 4 (lf, rf, lf1, rf1).
+  std::array<FootLoad, 4>& footLoads() { return footLoads_; }
+  const std::array<FootLoad, 4>& footLoads() const { return footLoads_; }
+  // Every part of this robot's type: the 23 every type has, then the toes of type 4.
+  const std::vector<const robot::BodyPart*>& allParts() const { return allParts_; }
 
  private:
   const robot::BodyModel* model_;
   dSpaceID space_;
-  std::array<dBodyID, robot::kBodyPartCount> bodies_{};
-  std::array<dGeomID, robot::kBodyPartCount> geoms_{};
-  std::array<GeomTag, robot::kBodyPartCount> tags_{};
+  std::vector<const robot::BodyPart*> allParts_;            // parts() then toes()
+  std::array<dBodyID, robot::kMaxBodyPartCount> bodies_{};  // null for a part the type lacks
+  std::array<dGeomID, robot::kMaxBodyPartCount> geoms_{};
+  std::array<GeomTag, robot::kMaxBodyPartCount> tags_{};
   std::array<dJointID, robot::kMaxJointCount> joints_{};
-  std::array<FootLoad, 2> footLoads_{};
+  std::array<FootLoad, 4> footLoads_{};
 };
 
 // Conversions between ODE and Eigen.

@@ -80,10 +80,12 @@ std::vector<robot::JointId> limbJoints(robot::BodyPartId part) {
     return {JointId::kLArm1, JointId::kLArm2, JointId::kLArm3, JointId::kLArm4};
   if (p >= static_cast<int>(BodyPartId::kRShoulder) && p <= static_cast<int>(BodyPartId::kRLowerArm))
     return {JointId::kRArm1, JointId::kRArm2, JointId::kRArm3, JointId::kRArm4};
-  if (p >= static_cast<int>(BodyPartId::kLHip1) && p <= static_cast<int>(BodyPartId::kLFoot))
+  if ((p >= static_cast<int>(BodyPartId::kLHip1) && p <= static_cast<int>(BodyPartId::kLFoot)) ||
+      part == BodyPartId::kLToe)
     return {JointId::kLLeg1, JointId::kLLeg2, JointId::kLLeg3, JointId::kLLeg4,
             JointId::kLLeg5, JointId::kLLeg6, JointId::kLLeg7};
-  if (p >= static_cast<int>(BodyPartId::kRHip1) && p <= static_cast<int>(BodyPartId::kRFoot))
+  if ((p >= static_cast<int>(BodyPartId::kRHip1) && p <= static_cast<int>(BodyPartId::kRFoot)) ||
+      part == BodyPartId::kRToe)
     return {JointId::kRLeg1, JointId::kRLeg2, JointId::kRLeg3, JointId::kRLeg4,
             JointId::kRLeg5, JointId::kRLeg6, JointId::kRLeg7};
   return {};  // the torso

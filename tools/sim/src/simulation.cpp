@@ -178,6 +178,10 @@ void Simulation::step() {
     auto& loads = a->body->footLoads();
     loads[0].footPose = a->body->pose(BodyPartId::kLFoot);
     loads[1].footPose = a->body->pose(BodyPartId::kRFoot);
+    if (a->body->model().params().useToe) {
+      loads[2].footPose = a->body->pose(BodyPartId::kLToe);
+      loads[3].footPose = a->body->pose(BodyPartId::kRToe);
+    }
   }
   ++s.cycle;
   if (const NaoBody* toucher = s.contacts->ballToucher()) {

@@ -95,12 +95,13 @@ protocol::Perception Simulation::perceive(AgentId id) {
   p.gyroDegPerSec = toTorso * body.angularVelocity(BodyPartId::kTorso) * (180.0 / robot::kPi);
   p.acceleration = toTorso * a.acceleration;
 
-  for (const robot::BodyPart& part : body.model().parts()) {
+  for (const robot::BodyPart* partPtr : body.allParts()) {
+    const robot::BodyPart& part = *partPtr;
     if (!part.joint) continue;
     p.jointAnglesDeg[robot::index(part.joint->id)] = robot::radToDeg(body.angle(part.joint->id));
   }
 
-  const std::array<const char*, 2> footNames{"lf", "rf"};  // the order of footLoads()
+  const std::array<const char*, 4> footNames{"lf", "rf", "lf1", "rf1"};  // the order of footLoads()
   for (std::size_t f = 0; f < footNames.size(); ++f) {
     const FootLoad& load = body.footLoads()[f];
     if (load.weight <= 0) continue;
