@@ -1,6 +1,6 @@
 <?xml version="1.0"?>
 <!-- THE RUN of session 3 (issue 7): one hour on the shared 2-core machine (docs/train.md, "Results").
-     From the repository root: roost-train --config docs/train/bats_fast_run.xml --out OUT -j 2 --time-limit 3600 -->
+     The command (from the repository root) is in docs/performance.md "## train". -->
 <train>
   <ga seed="11" population="32" generations="1000" tournament="2" elitism="2" crossover="0.2"
       mutation_rate="0.15" mutation_sigma="0.03"/>
