@@ -68,8 +68,17 @@ const robot::JointArray* MotionSystem::posture(const std::string& name) {
   return &postureTargets_;
 }
 
+const MotionScript* MotionSystem::findScript(const std::string& name) const {
+  if (config_.robotType != 0) {
+    if (const MotionScript* variant = scripts_.find(name + "_type" + std::to_string(config_.robotType))) {
+      return variant;
+    }
+  }
+  return scripts_.find(name);
+}
+
 void MotionSystem::startScript(const std::string& name, bool mirrored, double now, const MotionInput&) {
-  const MotionScript* script = scripts_.find(name);
+  const MotionScript* script = findScript(name);
   if (!script) {
     out_.error = "unknown script '" + name + "'";
     return;
@@ -99,7 +108,7 @@ void MotionSystem::handleScriptRequest(const MotionRequest& r, const MotionInput
     if (!r.interrupt) return;  // the gait stops first (it is not asked to walk this cycle)
     gait_.reset();
   }
-  if (!scripts_.find(r.script)) {
+  if (!findScript(r.script)) {
     out_.error = "unknown script '" + r.script + "'";
     return;
   }
@@ -120,7 +129,7 @@ const MotionOutput& MotionSystem::step(const MotionInput& in, const MotionReques
   const bool gettingUp = autoGetUpActive_ && player_.running();
   if (config_.autoGetUp && fall_.fallen() && !gettingUp) {
     const auto& name = fall_.state() == BodyState::kLyingFront ? config_.getUpFront : config_.getUpBack;
-    if (scripts_.find(name)) {
+    if (findScript(name)) {
       gait_.reset();
       startScript(name, false, in.time, in);
       autoGetUpActive_ = true;

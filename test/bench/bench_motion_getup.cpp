@@ -66,9 +66,11 @@ double trialGain() {
   return g != nullptr ? std::atof(g) : 8.0;
 }
 
-MotionSystem makeSystem() {
+MotionSystem makeSystem(int robotType) {
   std::vector<std::string> errors;
   motion::MotionConfig config;
+  config.jointCount = robot::jointCountForType(robotType);  // as the agent does
+  config.robotType = robotType;  // NAME_typeT.mot over NAME.mot, as the agent should set it
   config.gain = trialGain();
   config.autoGetUp = true;
   const char* dir = std::getenv("ROOST_TRIAL_CONF");
@@ -168,8 +170,8 @@ struct Attempt {
   bool fell = false;
   bool success = false;
   bool upEventually = false;  // up within the 20 s of the attempt, retries included
-  double timeToUp = 0;  // s from the get-up's start to the upright hold
-  int scripts = 0;      // get-up scripts started
+  double timeToUp = 0;        // s from the get-up's start to the upright hold
+  int scripts = 0;            // get-up scripts started
   double best = 0;  // highest (torso height / 0.36, capped at 1) + up axis z after the get-up's start: 2 = up
 };
 
@@ -180,7 +182,7 @@ Attempt attempt(int type, int fall, std::uint64_t seed) {
   const auto a = sim.addAgent(type);
   sim.setTeam(a, 1, protocol::Side::kLeft, "Roost");
   sim.beam(a, rng.uniform(-5, -2), rng.uniform(-2, 2), rng.uniform(-180, 180));
-  auto motion = makeSystem();
+  auto motion = makeSystem(type);
   MotionRequest req;
   const double pushAt = 2 + rng.uniform(2, 3);
   int fallDir = fc.fallDir;

@@ -6,7 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include "roost/motion/gait_loader.hpp"
 #include "roost/motion/posture.hpp"
+#include "roost/motion/script.hpp"
 
 namespace roost::motion {
 namespace {
@@ -317,6 +319,31 @@ TEST(MotionSystem, ScriptJointsUseTheScriptGainWhateverTheWalkingGain) {
     }
   }
   EXPECT_GT(scripted, 0);
+}
+
+TEST(MotionSystem, PlaysTheRobotTypesVariantOfAScriptWhenThereIsOne) {
+  std::vector<std::string> errors;
+  auto gaits = loadGaitDirectory(std::filesystem::path(ROOST_SOURCE_DIR) / "conf" / "gaits", errors);
+  ScriptLibrary scripts;
+  scripts.add(parseScript("llj4=-30 wait=5\n", "probe.mot", "probe"));
+  scripts.add(parseScript("llj4=-90 wait=5\n", "probe_type3.mot", "probe_type3"));
+  for (const auto& [type, expectDeg] : {std::pair{0, -30.0}, std::pair{1, -30.0}, std::pair{3, -90.0}}) {
+    MotionConfig config;
+    config.robotType = type;
+    config.autoGetUp = false;
+    MotionSystem m(config, scripts, gaits);
+    Plant p;
+    MotionRequest r;
+    r.kind = Kind::kScript;
+    r.script = "probe";
+    for (int i = 0; i < 5; ++i) {
+      const auto& out = p.cycle(m, r);
+      EXPECT_TRUE(out.error.empty()) << out.error;
+      EXPECT_NEAR(out.targets[index(JointId::kLLeg4)], degToRad(expectDeg), 1e-9) << "type " << type;
+    }
+    EXPECT_EQ(m.activeScript(), "probe");  // the request's name, so the request does not restart it
+    EXPECT_EQ(m.scriptPlayer().lineIndex(), 0u);
+  }
 }
 
 }  // namespace

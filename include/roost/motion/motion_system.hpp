@@ -77,6 +77,9 @@ struct MotionConfig {
   std::string defaultGait = "omni";
   bool balance = true;  // gyro/accelerometer feedback in the gait (also needs the gait's enabled)
   bool autoGetUp = true;
+  // The robot type (0-4). A script NAME is played from NAME_typeT (e.g. getup_back_type1.mot) when that
+  // file exists for this type, so scripts can be tuned per body; otherwise from NAME.
+  int robotType = 0;
   std::string getUpFront = "getup_front";
   std::string getUpBack = "getup_back";
 };
@@ -108,6 +111,8 @@ class MotionSystem {
 
  private:
   void startScript(const std::string& name, bool mirrored, double now, const MotionInput& in);
+  // The script to play for `name`: its per-type variant when loaded, else `name` itself (nullptr: neither).
+  const MotionScript* findScript(const std::string& name) const;
   void handleScriptRequest(const MotionRequest& r, const MotionInput& in);
   const robot::JointArray* posture(const std::string& name);
 
