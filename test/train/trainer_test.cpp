@@ -96,6 +96,22 @@ TEST(Problem, KeptJointsFollowTheEvolvedBaseFrequencyWhenFrequenciesAreTied) {
   EXPECT_DOUBLE_EQ(keptFrequency(free, genes, JointId::kLLeg2), 2.3);
 }
 
+TEST(Problem, Session3RunSettingsLoadAndTheShippedGaitWalksFast) {
+  const std::filesystem::path repo(ROOST_SOURCE_DIR);
+  const Problem p(loadTrainConfig(repo / "docs" / "train" / "bats_fast_run.xml"));
+  EXPECT_EQ(p.layout().size(), 40u);  // 5 left joints x 2 terms x 4, the right leg mirrored
+  ASSERT_TRUE(p.seedGenes());
+  EXPECT_TRUE(p.layout().inBounds(*p.seedGenes()));
+
+  const auto gait = roost::motion::loadGaitFile(repo / "conf" / "gaits" / "bats_fast.xml");
+  EXPECT_EQ(gait.name, "bats_fast");
+  auto c = p.config().fitness;
+  c.duration = 3;
+  const auto walk = runTrial(c, gait, 1);
+  EXPECT_FALSE(walk.fell);
+  EXPECT_GT(walk.progress, 1.8);  // about 0.99 m/s after the 0.5 s ramp
+}
+
 TEST(Trainer, ResumeContinuesExactlyAsTheUninterruptedRun) {
   const Problem p(tiny());
   const auto whole = scratch("whole");
