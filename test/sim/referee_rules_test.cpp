@@ -204,6 +204,24 @@ TEST_F(RefereeRules, ASelfCollisionFreezesTheCollidingLimbsAndIsLogged) {
   EXPECT_FALSE(sim.jointFrozen(a, robot::JointId::kLLeg3));
 }
 
+// naosoccersim.rb's SelfCollisionsTolerance (0.04 m): parts that only touch, or overlap less deeply, are
+// no foul; before this, lying robots that pressed an arm against themselves while getting up had their limbs
+// frozen every 3 s (2186 such fouls beside the field in one full match).
+TEST_F(RefereeRules, AShallowSelfTouchIsNoFoul) {
+  const AgentId a = player(Side::kLeft, 4, -5, 0);
+  robot::JointArray q{};
+  q[robot::index(robot::JointId::kLLeg2)] = robot::degToRad(-4);  // the feet just overlap
+  q[robot::index(robot::JointId::kRLeg2)] = robot::degToRad(4);
+  sim.setPosture(a, q);
+  ASSERT_FALSE(sim.selfCollisions(a).empty());
+  EXPECT_TRUE(sim.selfCollisions(a, 0.04).empty());
+  ref.setPlayMode(PlayMode::kPlayOn);
+  run(1);
+  for (const auto& e : eventTexts())
+    EXPECT_EQ(e.find("self_collision"), std::string::npos) << e;
+  EXPECT_FALSE(sim.jointFrozen(a, robot::JointId::kLLeg3));
+}
+
 TEST_F(RefereeRules, NoFoulsAreJudgedWhilePlayIsPaused) {
   RefereeConfig config;
   config.fouls.groundMaxTime = 0.2;

@@ -191,6 +191,7 @@ namespace {
 
 struct SelfCollisionQuery {
   const robot::BodyModel* model;
+  double minDepth;
   std::vector<std::pair<BodyPartId, BodyPartId>> pairs;
 };
 
@@ -208,16 +209,20 @@ void selfCollisionCallback(void* data, dGeomID a, dGeomID b) {
   const auto* ta = static_cast<const GeomTag*>(dGeomGetData(a));
   const auto* tb = static_cast<const GeomTag*>(dGeomGetData(b));
   if (neighbours(*query->model, ta->part, tb->part)) return;
-  dContactGeom contact;
-  if (dCollide(a, b, 1, &contact, sizeof(dContactGeom)) > 0) {
+  std::array<dContactGeom, 4> contacts;
+  const int n = dCollide(a, b, static_cast<int>(contacts.size()), contacts.data(), sizeof(dContactGeom));
+  double depth = -1;
+  for (int i = 0; i < n; ++i)
+    depth = std::max(depth, static_cast<double>(contacts[static_cast<std::size_t>(i)].depth));
+  if (n > 0 && depth >= query->minDepth) {
     query->pairs.emplace_back(std::min(ta->part, tb->part), std::max(ta->part, tb->part));
   }
 }
 
 }  // namespace
 
-std::vector<std::pair<BodyPartId, BodyPartId>> NaoBody::selfCollisions() const {
-  SelfCollisionQuery query{model_, {}};
+std::vector<std::pair<BodyPartId, BodyPartId>> NaoBody::selfCollisions(double minDepth) const {
+  SelfCollisionQuery query{model_, minDepth, {}};
   dSpaceCollide(space_, &query, &selfCollisionCallback);
   std::sort(query.pairs.begin(), query.pairs.end());
   return query.pairs;

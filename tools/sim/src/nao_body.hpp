@@ -56,7 +56,8 @@ class NaoBody {
 
   // Pairs of this robot's parts that touch although they are not neighbours (rcssserver3d's self-collision
   // foul). The physics ignores them: a robot's parts pass through each other.
-  std::vector<std::pair<robot::BodyPartId, robot::BodyPartId>> selfCollisions() const;
+  // minDepth: only pairs whose colliders overlap at least this deep (ODE's contact depth) count.
+  std::vector<std::pair<robot::BodyPartId, robot::BodyPartId>> selfCollisions(double minDepth = 0) const;
   // The height of the robot's lowest point (the bottom of its colliders' bounding boxes), field frame.
   double lowestPoint() const;
 

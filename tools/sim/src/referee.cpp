@@ -543,7 +543,7 @@ void Referee::judgeSelfCollisions() {
     if (t.side == Side::kUnknown) continue;
     auto cooldown = selfCollisionCooldown_.find(id);
     if (cooldown != selfCollisionCooldown_.end() && now < cooldown->second) continue;
-    const auto pairs = sim_.selfCollisions(id);
+    const auto pairs = sim_.selfCollisions(id, config_.selfCollisionTolerance);
     if (pairs.empty()) continue;
     std::vector<robot::JointId> joints;
     for (const auto& [a, b] : pairs) {

@@ -252,9 +252,9 @@ robot::JointArray Simulation::jointAngles(AgentId id) const {
   return q;
 }
 
-std::vector<std::pair<BodyPartId, BodyPartId>> Simulation::selfCollisions(AgentId id) const {
+std::vector<std::pair<BodyPartId, BodyPartId>> Simulation::selfCollisions(AgentId id, double minDepth) const {
   ensureOde();  // dSpaceCollide needs the calling thread's ODE data
-  return impl_->agent(id).body->selfCollisions();
+  return impl_->agent(id).body->selfCollisions(minDepth);
 }
 
 Eigen::Vector3d Simulation::torsoLinearVelocity(AgentId id) const {

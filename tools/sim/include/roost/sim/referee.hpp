@@ -47,6 +47,9 @@ struct RefereeConfig {
   double kickOffTouchTime = 0.1;      // s: touches of the kick-off taker within this count as one kick
   bool foulOnSelfCollision = true;
   double selfCollisionFrozenTime = 1.0, selfCollisionThawTime = 2.0;  // s
+  // m: a self-collision counts only when two parts overlap at least this deep (naosoccersim.rb's
+  // SelfCollisionsTolerance); a light touch, e.g. an arm against the body while getting up, is no foul.
+  double selfCollisionTolerance = 0.04;
   FoulRules fouls;
   std::uint64_t seed = 1;  // the random move distances
 };

@@ -111,7 +111,10 @@ class Simulation {
   robot::JointArray jointAngles(AgentId id) const;                       // radians
   // Pairs of the agent's own parts that touch without being neighbours (the self-collision foul); the
   // physics lets them pass through each other.
-  std::vector<std::pair<robot::BodyPartId, robot::BodyPartId>> selfCollisions(AgentId id) const;
+  // minDepth: only overlaps at least this deep count (the referee uses rcssserver3d's
+  // SelfCollisionsTolerance); 0: any touch.
+  std::vector<std::pair<robot::BodyPartId, robot::BodyPartId>> selfCollisions(AgentId id,
+                                                                              double minDepth = 0) const;
   Eigen::Vector3d torsoLinearVelocity(AgentId id) const;
   Eigen::Vector3d ballPosition() const;
   Eigen::Vector3d ballVelocity() const;
