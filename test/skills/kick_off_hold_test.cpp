@@ -21,10 +21,10 @@ void run(test::SkillWorld& w, KickOffHold& hold, int n) {
 TEST(KickOffHold, TheTakerIsHeldOnceOurKickOffTurnsIntoPlayOn) {
   test::SkillWorld w(protocol::Side::kLeft, 9);
   KickOffHold hold;
-  w.place({-0.2, 0}, 0);
+  w.place({-0.4, 0}, 0);  // the ball 0.4 m ahead: in view with the head straight
   w.setBall(Eigen::Vector2d(0, 0));
   w.mode = PlayMode::kKickOffLeft;
-  run(w, hold, 30);
+  run(w, hold, 150);
   EXPECT_FALSE(hold.holding()) << "no hold before the kick-off is taken";
   // The first touch: the referee switches to PlayOn; the ball rolled a little, the taker is beside it.
   w.mode = PlayMode::kPlayOn;
@@ -36,10 +36,10 @@ TEST(KickOffHold, TheTakerIsHeldOnceOurKickOffTurnsIntoPlayOn) {
 TEST(KickOffHold, EndsWhenAnotherPlayerIsAtTheBall) {
   test::SkillWorld w(protocol::Side::kLeft, 9);
   KickOffHold hold;
-  w.place({-0.2, 0}, 0);
+  w.place({-0.4, 0}, 0);  // the ball 0.4 m ahead: in view with the head straight
   w.setBall(Eigen::Vector2d(0, 0));
   w.mode = PlayMode::kKickOffLeft;
-  run(w, hold, 30);
+  run(w, hold, 150);
   w.mode = PlayMode::kPlayOn;
   w.setBall(Eigen::Vector2d(2, 0));
   run(w, hold, 30);
@@ -56,10 +56,10 @@ TEST(KickOffHold, EndsWhenAnotherPlayerIsAtTheBall) {
 TEST(KickOffHold, ATeammateAtTheBallEndsItToo) {
   test::SkillWorld w(protocol::Side::kRight, 9);
   KickOffHold hold;
-  w.place({-0.2, 0}, 0);
+  w.place({-0.4, 0}, 0);  // the ball 0.4 m ahead: in view with the head straight
   w.setBall(Eigen::Vector2d(0, 0));
   w.mode = PlayMode::kKickOffRight;  // ours: we play right
-  run(w, hold, 30);
+  run(w, hold, 150);
   w.mode = PlayMode::kPlayOn;
   run(w, hold, 10);
   ASSERT_TRUE(hold.holding());
@@ -74,15 +74,15 @@ TEST(KickOffHold, NobodyElseIsHeldAndTheirKickOffHoldsNobody) {
   w.place({-3, 0}, 0);  // a supporter 3 m from the ball
   w.setBall(Eigen::Vector2d(0, 0));
   w.mode = PlayMode::kKickOffLeft;
-  run(w, hold, 30);
+  run(w, hold, 150);
   w.mode = PlayMode::kPlayOn;
   run(w, hold, 30);
   EXPECT_FALSE(hold.holding());
   // Their kick-off, this agent beside the ball (it may not be; the point is only whose kick-off it is).
   KickOffHold theirs;
-  w.place({-0.2, 0}, 0);
+  w.place({-0.4, 0}, 0);  // the ball 0.4 m ahead: in view with the head straight
   w.mode = PlayMode::kKickOffRight;
-  run(w, theirs, 30);
+  run(w, theirs, 150);
   w.mode = PlayMode::kPlayOn;
   run(w, theirs, 30);
   EXPECT_FALSE(theirs.holding());
@@ -91,10 +91,10 @@ TEST(KickOffHold, NobodyElseIsHeldAndTheirKickOffHoldsNobody) {
 TEST(KickOffHold, EndsAfterMaxHoldAndWithAnotherMode) {
   test::SkillWorld w(protocol::Side::kLeft, 9);
   KickOffHold hold({0.45, 0.3, 2.0, 0.5});  // at most 2 s
-  w.place({-0.2, 0}, 0);
+  w.place({-0.4, 0}, 0);                    // the ball 0.4 m ahead: in view with the head straight
   w.setBall(Eigen::Vector2d(0, 0));
   w.mode = PlayMode::kKickOffLeft;
-  run(w, hold, 30);
+  run(w, hold, 150);
   w.mode = PlayMode::kPlayOn;
   run(w, hold, 50);  // 1 s
   EXPECT_TRUE(hold.holding());

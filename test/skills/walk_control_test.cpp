@@ -94,7 +94,7 @@ TEST(WalkControl, ASmallRemainingErrorStillGetsARealStep) {
   EXPECT_NEAR(fraction, WalkGains{}.minStepFraction, 1e-9);
   EXPECT_NEAR(diag.walk.vx / diag.walk.vy, 2.0, 1e-9);
   // A small heading error gets at least the minimum turn rate, in its direction.
-  const WalkCommand turn = walkToward({{0, 0}, 0}, to(0, 0, degToRad(-3), 0.01, degToRad(1)), kMax);
+  const WalkCommand turn = walkToward({{0, 0}, 0}, to(0, 0, degToRad(-1.5), 0.01, degToRad(1)), kMax);
   EXPECT_NEAR(turn.walk.omega, -WalkGains{}.minTurnFraction * kMax.omega, 1e-9);
   // Within the tolerances: nothing, as before.
   EXPECT_TRUE(walkToward({{0, 0}, 0}, to(0.005, 0, 0.0, 0.01, 0.1), kMax).arrived);
