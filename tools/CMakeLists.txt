@@ -21,7 +21,7 @@ file(GLOB train_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/train/src/
 if(train_sources AND TARGET roost_sim)
   add_library(roost_train STATIC ${train_sources})
   target_include_directories(roost_train PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/train/include)
-  target_link_libraries(roost_train PUBLIC roost_sim roost_motion
+  target_link_libraries(roost_train PUBLIC roost_sim roost_motion roost_xml
                                     PRIVATE fmt::fmt nlohmann_json::nlohmann_json LibXml2::LibXml2 roost_options)
   # MPI is optional: without it roost-train runs on local threads only (and says so under mpirun).
   find_package(MPI COMPONENTS CXX QUIET)

@@ -1,6 +1,5 @@
 #include "roost/motion/gait_loader.hpp"
 
-#include <libxml/parser.h>
 #include <libxml/tree.h>
 
 #include <algorithm>
@@ -13,6 +12,9 @@
 #include <sstream>
 
 #include "roost/motion/posture.hpp"
+#include "roost/xml/document.hpp"
+#include "roost/xml/node.hpp"
+#include "roost/xml/reader.hpp"
 
 namespace roost::motion {
 
@@ -20,34 +22,23 @@ namespace {
 
 using robot::degToRad;
 
-std::string_view name(const xmlNode* n) {
-  return reinterpret_cast<const char*>(n->name);
-}
+using xml::name;
 
+// The gait file's reader: the shared xml::Reader, whose first problem is thrown as a MotionFileError.
 class Reader {
  public:
-  explicit Reader(const std::string& source) : source_(source) {}
+  explicit Reader(const std::string& source)
+      : xml_(source, [](xml::Problem p) { throw MotionFileError(p.file, p.line, p.message); }) {}
 
   [[noreturn]] void fail(const xmlNode* n, const std::string& what) const {
-    throw MotionFileError(source_, n ? static_cast<int>(n->line) : 0, what);
+    throw MotionFileError(xml_.file(), xml::line(n), what);
   }
 
   void allowOnly(const xmlNode* n, std::initializer_list<std::string_view> allowed) const {
-    for (const xmlAttr* a = n->properties; a; a = a->next) {
-      const std::string_view an = reinterpret_cast<const char*>(a->name);
-      if (std::find(allowed.begin(), allowed.end(), an) == allowed.end()) {
-        fail(n, "unknown attribute '" + std::string(an) + "' on <" + std::string(name(n)) + ">");
-      }
-    }
+    xml_.allowOnly(n, allowed);
   }
 
-  std::optional<std::string> attr(const xmlNode* n, const char* key) const {
-    xmlChar* v = xmlGetProp(n, reinterpret_cast<const xmlChar*>(key));
-    if (!v) return std::nullopt;
-    std::string s(reinterpret_cast<const char*>(v));
-    xmlFree(v);
-    return s;
-  }
+  std::optional<std::string> attr(const xmlNode* n, const char* key) const { return xml::attribute(n, key); }
 
   std::string requiredAttr(const xmlNode* n, const char* key) const {
     auto v = attr(n, key);
@@ -55,44 +46,24 @@ class Reader {
     return *v;
   }
 
-  // A number in [lo, hi]; `fallback` when the attribute is absent.
+  // A finite number in [lo, hi]; `fallback` when the attribute is absent (nullopt: required).
   double number(const xmlNode* n, const char* key, double lo, double hi,
                 std::optional<double> fallback) const {
-    const auto v = attr(n, key);
-    if (!v) {
-      if (!fallback) fail(n, "<" + std::string(name(n)) + "> needs attribute '" + key + "'");
-      return *fallback;
-    }
-    std::string_view text = *v;
-    while (!text.empty() && text.front() == ' ')
-      text.remove_prefix(1);
-    while (!text.empty() && text.back() == ' ')
-      text.remove_suffix(1);
-    double d = 0;
-    const auto* end = text.data() + text.size();
-    auto [ptr, ec] = std::from_chars(text.data(), end, d);
-    if (text.empty() || ec != std::errc() || ptr != end) {
-      fail(n, std::string("attribute '") + key + "': bad number '" + *v + "'");
-    }
-    if (!std::isfinite(d)) fail(n, std::string("attribute '") + key + "' must be finite, got '" + *v + "'");
-    if (d < lo || d > hi) {
-      std::ostringstream s;
-      s << "attribute '" << key << "' = " << *v << " is outside [" << lo << ", " << hi << "]";
-      fail(n, s.str());
-    }
-    return d;
+    if (!fallback) return xml_.requiredNumber(n, key, lo, hi);
+    return xml_.number(n, key, lo, hi).value_or(*fallback);
   }
 
+  // "true"/"false", and "1"/"0" which gait files have always accepted.
   bool boolean(const xmlNode* n, const char* key, bool fallback) const {
     const auto v = attr(n, key);
     if (!v) return fallback;
-    if (*v == "true" || *v == "1") return true;
-    if (*v == "false" || *v == "0") return false;
-    fail(n, std::string("attribute '") + key + "' must be true or false, got '" + *v + "'");
+    if (*v == "1") return true;
+    if (*v == "0") return false;
+    return xml_.boolean(n, key).value_or(fallback);
   }
 
  private:
-  const std::string& source_;
+  xml::Reader xml_;
 };
 
 std::vector<const xmlNode*> elements(const xmlNode* parent, const Reader& r) {
@@ -235,32 +206,14 @@ Gait readGait(const xmlNode* root, const Reader& r, const std::string& source) {
   return g;
 }
 
-struct DocFree {
-  void operator()(xmlDoc* d) const { xmlFreeDoc(d); }
-};
-struct CtxtFree {
-  void operator()(xmlParserCtxt* c) const { xmlFreeParserCtxt(c); }
-};
-
 }  // namespace
 
-Gait parseGait(std::string_view xml, const std::string& sourceName) {
-  std::unique_ptr<xmlParserCtxt, CtxtFree> ctxt(xmlNewParserCtxt());
-  if (!ctxt) throw MotionFileError(sourceName, 0, "out of memory creating the XML parser");
-  std::unique_ptr<xmlDoc, DocFree> doc(
-      xmlCtxtReadMemory(ctxt.get(), xml.data(), static_cast<int>(xml.size()), sourceName.c_str(), nullptr,
-                        XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING));
-  if (!doc) {
-    const xmlError* e = xmlCtxtGetLastError(ctxt.get());
-    std::string msg = e && e->message ? e->message : "malformed XML";
-    while (!msg.empty() && (msg.back() == '\n' || msg.back() == ' '))
-      msg.pop_back();
-    throw MotionFileError(sourceName, e ? e->line : 0, "XML: " + msg);
-  }
-  const xmlNode* root = xmlDocGetRootElement(doc.get());
-  if (!root) throw MotionFileError(sourceName, 1, "empty XML document");
+Gait parseGait(std::string_view text, const std::string& sourceName) {
+  const auto doc =
+      xml::parse(text, sourceName, [](xml::Problem p) { throw MotionFileError(p.file, p.line, p.message); });
+  if (!doc) throw MotionFileError(sourceName, 0, "malformed XML");  // not reached: the report throws
   const Reader r(sourceName);
-  return readGait(root, r, sourceName);
+  return readGait(doc->root(), r, sourceName);
 }
 
 Gait loadGaitFile(const std::filesystem::path& path) {

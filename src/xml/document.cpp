@@ -76,7 +76,10 @@ std::optional<Document> parse(std::string_view text, const std::string& file, co
     report(std::move(p));
   }
   if (failed) {
-    if (problems.empty()) report({file, 0, "malformed XML", false});
+    // libxml2 says nothing about a text without any element.
+    const bool blank = text.find_first_not_of(" \t\r\n") == std::string_view::npos;
+    if (problems.empty())
+      report({file, blank ? 1 : 0, blank ? "malformed XML: Document is empty" : "malformed XML", false});
     return std::nullopt;
   }
   if (document.root() == nullptr) {

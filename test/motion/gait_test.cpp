@@ -105,10 +105,10 @@ TEST(GaitLoader, BadFilesNameTheLine) {
   expectGaitError("", 1, "XML: Document is empty");
   expectGaitError("<walk/>", 1, "root element must be <gait>");
   expectGaitError(gaitWith(kBase + "\n<wobble/>"), 4, "unknown element <wobble>");
-  expectGaitError(gaitWith(kBase, R"(name="g" frequency="nan")"), 1, "must be finite");
-  expectGaitError(gaitWith(kBase, R"(name="g" frequency="2x")"), 1, "bad number '2x'");
+  expectGaitError(gaitWith(kBase, R"(name="g" frequency="nan")"), 1, "expects a finite number, got \"nan\"");
+  expectGaitError(gaitWith(kBase, R"(name="g" frequency="2x")"), 1, "expects a finite number, got \"2x\"");
   expectGaitError(gaitWith(kBase, R"(name="g" frequency="50")"), 1, "outside [0.1, 10]");
-  expectGaitError(gaitWith(kBase, R"(name="g")"), 1, "needs attribute 'frequency'");
+  expectGaitError(gaitWith(kBase, R"(name="g")"), 1, "needs the attribute 'frequency'");
   expectGaitError(gaitWith(kBase, R"(name="g" frequency="2" speed="3")"), 1, "unknown attribute 'speed'");
   expectGaitError(gaitWith(kBase, R"(name="g" frequency="2" rest="fly")"), 1, "unknown rest posture");
   expectGaitError(gaitWith(""), 1, "no base pattern");
@@ -119,7 +119,7 @@ TEST(GaitLoader, BadFilesNameTheLine) {
                   "has no <term>");
   expectGaitError(
       gaitWith("<pattern input=\"base\"><joint name=\"llj3\">\n<term amp=\"inf\"/></joint></pattern>"), 4,
-      "must be finite");
+      "expects a finite number, got \"inf\"");
   expectGaitError(
       gaitWith("<pattern input=\"base\"><joint name=\"llj3\">\n<term amp=\"400\"/></joint></pattern>"), 4,
       "outside [-180, 180]");

@@ -67,10 +67,12 @@ TEST(TrainConfig, ReadsEverySection) {
 
 TEST(TrainConfig, ErrorsNameFileAndLine) {
   EXPECT_EQ(errorOf("<train>\n  <ga population=\"nan\"/>\n</train>"),
-            "t.xml:2: attribute 'population' must be finite, got 'nan'");
+            "t.xml:2: <ga>: 'population' expects a finite number, got \"nan\"");
   EXPECT_EQ(errorOf("<train>\n\n  <ga population=\"1\"/>\n</train>"),
-            "t.xml:3: attribute 'population' = 1 is outside [2, 100000]");
-  EXPECT_EQ(errorOf("<train>\n<ga popul=\"4\"/></train>"), "t.xml:2: unknown attribute 'popul' on <ga>");
+            "t.xml:3: <ga>: 'population' = 1 is outside [2, 100000]");
+  EXPECT_EQ(errorOf("<train>\n<ga popul=\"4\"/></train>"),
+            "t.xml:2: <ga>: unknown attribute 'popul' (allowed: seed, population, generations, tournament, "
+            "elitism, crossover, mutation_rate, mutation_sigma)");
   EXPECT_EQ(errorOf("<train>\n<gaa/></train>"), "t.xml:2: unknown element <gaa> in <train>");
   EXPECT_EQ(errorOf("<train>\n<genotype joints=\"llj3 knee\"/></train>"), "t.xml:2: unknown joint 'knee'");
   EXPECT_EQ(errorOf("<train>\n<genotype joints=\"llj3 rlj4\" symmetric=\"true\"/></train>"),

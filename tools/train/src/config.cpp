@@ -1,6 +1,5 @@
 #include "roost/train/config.hpp"
 
-#include <libxml/parser.h>
 #include <libxml/tree.h>
 
 #include <algorithm>
@@ -12,60 +11,37 @@
 #include <set>
 #include <sstream>
 
+#include "roost/xml/document.hpp"
+#include "roost/xml/node.hpp"
+#include "roost/xml/reader.hpp"
+
 namespace roost::train {
 
 namespace {
 
 std::string_view nodeName(const xmlNode* n) {
-  return reinterpret_cast<const char*>(n->name);
+  return xml::name(n);
 }
 
+// The config file's reader: the shared xml::Reader, whose first problem is thrown as a ConfigError.
 class Reader {
  public:
-  explicit Reader(const std::string& source) : source_(source) {}
+  explicit Reader(const std::string& source)
+      : xml_(source, [](xml::Problem p) { throw ConfigError(p.file, p.line, p.message); }) {}
 
   [[noreturn]] void fail(const xmlNode* n, const std::string& what) const {
-    throw ConfigError(source_, n ? static_cast<int>(n->line) : 0, what);
+    throw ConfigError(xml_.file(), xml::line(n), what);
   }
 
   void allowOnly(const xmlNode* n, std::initializer_list<std::string_view> allowed) const {
-    for (const xmlAttr* a = n->properties; a; a = a->next) {
-      const std::string_view an = reinterpret_cast<const char*>(a->name);
-      if (std::find(allowed.begin(), allowed.end(), an) == allowed.end()) {
-        fail(n, "unknown attribute '" + std::string(an) + "' on <" + std::string(nodeName(n)) + ">");
-      }
-    }
+    xml_.allowOnly(n, allowed);
   }
 
-  std::optional<std::string> attr(const xmlNode* n, const char* key) const {
-    xmlChar* v = xmlGetProp(n, reinterpret_cast<const xmlChar*>(key));
-    if (!v) return std::nullopt;
-    std::string s(reinterpret_cast<const char*>(v));
-    xmlFree(v);
-    return s;
-  }
+  std::optional<std::string> attr(const xmlNode* n, const char* key) const { return xml::attribute(n, key); }
 
+  // A finite number in [lo, hi], `fallback` when the attribute is absent.
   double number(const xmlNode* n, const char* key, double lo, double hi, double fallback) const {
-    const auto v = attr(n, key);
-    if (!v) return fallback;
-    std::string_view text = *v;
-    while (!text.empty() && text.front() == ' ')
-      text.remove_prefix(1);
-    while (!text.empty() && text.back() == ' ')
-      text.remove_suffix(1);
-    double d = 0;
-    const auto* end = text.data() + text.size();
-    auto [ptr, ec] = std::from_chars(text.data(), end, d);
-    if (text.empty() || ec != std::errc() || ptr != end) {
-      fail(n, std::string("attribute '") + key + "': bad number '" + *v + "'");
-    }
-    if (!std::isfinite(d)) fail(n, std::string("attribute '") + key + "' must be finite, got '" + *v + "'");
-    if (d < lo || d > hi) {
-      std::ostringstream s;
-      s << "attribute '" << key << "' = " << *v << " is outside [" << lo << ", " << hi << "]";
-      fail(n, s.str());
-    }
-    return d;
+    return xml_.number(n, key, lo, hi).value_or(fallback);
   }
 
   int integer(const xmlNode* n, const char* key, int lo, int hi, int fallback) const {
@@ -74,12 +50,13 @@ class Reader {
     return static_cast<int>(d);
   }
 
+  // "true"/"false", and "1"/"0" which config files have always accepted.
   bool boolean(const xmlNode* n, const char* key, bool fallback) const {
     const auto v = attr(n, key);
     if (!v) return fallback;
-    if (*v == "true" || *v == "1") return true;
-    if (*v == "false" || *v == "0") return false;
-    fail(n, std::string("attribute '") + key + "' must be true or false, got '" + *v + "'");
+    if (*v == "1") return true;
+    if (*v == "0") return false;
+    return xml_.boolean(n, key).value_or(fallback);
   }
 
   std::vector<const xmlNode*> elements(const xmlNode* parent) const {
@@ -98,7 +75,7 @@ class Reader {
   }
 
  private:
-  const std::string& source_;
+  xml::Reader xml_;
 };
 
 Task parseTask(const Reader& r, const xmlNode* n, const std::string& s) {
@@ -207,13 +184,6 @@ void readOutput(const Reader& r, const xmlNode* n, OutputConfig& o) {
   o.frequency = r.number(n, "frequency", 0.1, 10, o.frequency);
 }
 
-struct DocFree {
-  void operator()(xmlDoc* d) const { xmlFreeDoc(d); }
-};
-struct CtxtFree {
-  void operator()(xmlParserCtxt* c) const { xmlFreeParserCtxt(c); }
-};
-
 }  // namespace
 
 std::string_view taskName(Task task) {
@@ -240,22 +210,13 @@ TrainConfig defaultTrainConfig() {
   return c;
 }
 
-TrainConfig parseTrainConfig(std::string_view xml, const std::string& sourceName,
+TrainConfig parseTrainConfig(std::string_view text, const std::string& sourceName,
                              const std::filesystem::path& baseDir) {
-  std::unique_ptr<xmlParserCtxt, CtxtFree> ctxt(xmlNewParserCtxt());
-  if (!ctxt) throw ConfigError(sourceName, 0, "out of memory creating the XML parser");
-  std::unique_ptr<xmlDoc, DocFree> doc(
-      xmlCtxtReadMemory(ctxt.get(), xml.data(), static_cast<int>(xml.size()), sourceName.c_str(), nullptr,
-                        XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING));
-  if (!doc) {
-    const xmlError* e = xmlCtxtGetLastError(ctxt.get());
-    std::string msg = e && e->message ? e->message : "malformed XML";
-    while (!msg.empty() && (msg.back() == '\n' || msg.back() == ' '))
-      msg.pop_back();
-    throw ConfigError(sourceName, e ? e->line : 0, "XML: " + msg);
-  }
+  const auto doc =
+      xml::parse(text, sourceName, [](xml::Problem p) { throw ConfigError(p.file, p.line, p.message); });
+  if (!doc) throw ConfigError(sourceName, 0, "malformed XML");  // not reached: the report throws
   const Reader r(sourceName);
-  const xmlNode* root = xmlDocGetRootElement(doc.get());
+  const xmlNode* root = doc->root();
   if (!root) throw ConfigError(sourceName, 0, "empty document");
   if (nodeName(root) != "train")
     r.fail(root, "root element must be <train>, got <" + std::string(nodeName(root)) + ">");
