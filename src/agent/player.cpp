@@ -60,6 +60,7 @@ void Player::log(LogLevel level, const std::string& text) const {
 motion::MotionSystem Player::makeMotionSystem() {
   motion::MotionConfig mc;
   mc.jointCount = robot::jointCountForType(robotType_);
+  mc.robotType = robotType_;  // plays NAME_typeT.mot for this body where the team ships one
   mc.gain = config_.controllerGain;
   std::vector<std::string> errors;
   auto system = motion::MotionSystem::fromConf(config_.confDir, mc, errors);
