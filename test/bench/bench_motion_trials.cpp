@@ -30,6 +30,7 @@
 #include <string>
 #include <vector>
 
+#include "motion_trial.hpp"
 #include "roost/motion/joint_controller.hpp"
 #include "roost/motion/motion_system.hpp"
 #include "roost/motion/posture.hpp"
@@ -42,6 +43,9 @@ using motion::MotionInput;
 using motion::MotionRequest;
 using motion::MotionSystem;
 using robot::JointId;
+using trial::inputFrom;
+using trial::tiltDeg;
+using trial::yawOf;
 
 bool traceOn() {
   static const bool on = std::getenv("ROOST_TRIAL_TRACE") != nullptr;
@@ -49,28 +53,9 @@ bool traceOn() {
 }
 
 MotionSystem makeSystem() {
-  std::vector<std::string> errors;
   motion::MotionConfig config;
   config.autoGetUp = false;  // the trial asks for the script itself
-  // ROOST_TRIAL_CONF points at another conf directory (a tuning search writes candidate scripts there).
-  const char* dir = std::getenv("ROOST_TRIAL_CONF");
-  const auto conf =
-      dir != nullptr ? std::filesystem::path(dir) : std::filesystem::path(ROOST_SOURCE_DIR) / "conf";
-  auto m = MotionSystem::fromConf(conf, config, errors);
-  for (const auto& e : errors)
-    std::fprintf(stderr, "conf: %s\n", e.c_str());
-  return m;
-}
-
-MotionInput inputFrom(const protocol::Perception& p, double fallbackTime) {
-  MotionInput in;
-  in.time = p.time.value_or(fallbackTime);
-  for (std::size_t i = 0; i < robot::kHingeCount; ++i) {
-    in.angles[i] = robot::degToRad(p.jointAnglesDeg[i].value_or(0));
-  }
-  if (p.gyroDegPerSec) in.gyroDegPerSec = *p.gyroDegPerSec;
-  if (p.acceleration) in.acc = *p.acceleration;
-  return in;
+  return trial::loadMotionSystem(config);
 }
 
 void send(sim::Simulation& sim, sim::AgentId a, const robot::JointArray& velocity) {
@@ -78,11 +63,6 @@ void send(sim::Simulation& sim, sim::AgentId a, const robot::JointArray& velocit
   for (std::size_t i = 0; i < robot::kHingeCount; ++i)
     action.jointVelocities[i] = velocity[i];
   sim.setJointVelocities(a, action);
-}
-
-double tiltDeg(const sim::AgentTruth& t) {
-  const Eigen::Vector3d up = t.torsoOrientation * Eigen::Vector3d::UnitZ();
-  return robot::radToDeg(std::acos(std::clamp(up.z(), -1.0, 1.0)));
 }
 
 // A small deterministic generator for the start variations (independent of the simulator's streams).

@@ -35,6 +35,7 @@
 
 #include <Eigen/Dense>
 
+#include "motion_trial.hpp"
 #include "roost/motion/motion_system.hpp"
 #include "roost/sim/simulation.hpp"
 
@@ -45,38 +46,19 @@ using motion::MotionInput;
 using motion::MotionRequest;
 using motion::MotionSystem;
 using motion::WalkRequest;
+using trial::inputFrom;
+using trial::tiltDeg;
+using trial::yawOf;
 
 constexpr double kCycle = 0.02;
 
 MotionSystem makeSystem(bool balance) {
-  std::vector<std::string> errors;
   motion::MotionConfig config;
   config.autoGetUp = false;  // a fall ends the run's interest; getting up is bench_motion_trials' part
   config.balance = balance;
   // ROOST_TRIAL_GAIN: the controller gain (default the MotionSystem's 10; the agent's conf/agent.xml uses 8).
   if (const char* g = std::getenv("ROOST_TRIAL_GAIN")) config.gain = std::atof(g);
-  const char* dir = std::getenv("ROOST_TRIAL_CONF");
-  const auto conf =
-      dir != nullptr ? std::filesystem::path(dir) : std::filesystem::path(ROOST_SOURCE_DIR) / "conf";
-  auto m = MotionSystem::fromConf(conf, config, errors);
-  for (const auto& e : errors)
-    std::fprintf(stderr, "conf: %s\n", e.c_str());
-  return m;
-}
-
-MotionInput inputFrom(const protocol::Perception& p, double fallbackTime) {
-  MotionInput in;
-  in.time = p.time.value_or(fallbackTime);
-  for (std::size_t i = 0; i < robot::kHingeCount; ++i)
-    in.angles[i] = robot::degToRad(p.jointAnglesDeg[i].value_or(0));
-  if (p.gyroDegPerSec) in.gyroDegPerSec = *p.gyroDegPerSec;
-  if (p.acceleration) in.acc = *p.acceleration;
-  return in;
-}
-
-double yawOf(const sim::AgentTruth& t) {
-  const Eigen::Vector3d forward = t.torsoOrientation * Eigen::Vector3d::UnitY();
-  return std::atan2(forward.y(), forward.x());
+  return trial::loadMotionSystem(config);
 }
 
 struct Lcg {

@@ -1,0 +1,57 @@
+#pragma once
+// What the in-process motion trials (bench_motion_*) share: the conf directory they read, a MotionSystem
+// loaded from it, the motion layer's input from a simulated perception, and the torso's yaw and tilt from
+// the simulator's ground truth.
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "roost/motion/motion_system.hpp"
+#include "roost/sim/simulation.hpp"
+
+namespace roost::trial {
+
+// ROOST_TRIAL_CONF=DIR reads DIR/motions and DIR/gaits instead of the repository's conf (a tuning search
+// writes its candidates there).
+inline std::filesystem::path confDir() {
+  const char* dir = std::getenv("ROOST_TRIAL_CONF");
+  return dir != nullptr ? std::filesystem::path(dir) : std::filesystem::path(ROOST_SOURCE_DIR) / "conf";
+}
+
+// The conf's problems are printed, not fatal: a trial of a half-edited conf still says what it can.
+inline motion::MotionSystem loadMotionSystem(const motion::MotionConfig& config) {
+  std::vector<std::string> errors;
+  auto system = motion::MotionSystem::fromConf(confDir(), config, errors);
+  for (const auto& e : errors)
+    std::fprintf(stderr, "conf: %s\n", e.c_str());
+  return system;
+}
+
+inline motion::MotionInput inputFrom(const protocol::Perception& p, double fallbackTime) {
+  motion::MotionInput in;
+  in.time = p.time.value_or(fallbackTime);
+  for (std::size_t i = 0; i < robot::kHingeCount; ++i)
+    in.angles[i] = robot::degToRad(p.jointAnglesDeg[i].value_or(0));
+  if (p.gyroDegPerSec) in.gyroDegPerSec = *p.gyroDegPerSec;
+  if (p.acceleration) in.acc = *p.acceleration;
+  return in;
+}
+
+inline double yawOf(const sim::AgentTruth& t) {
+  const Eigen::Vector3d forward = t.torsoOrientation * Eigen::Vector3d::UnitY();
+  return std::atan2(forward.y(), forward.x());
+}
+
+inline double tiltDeg(const sim::AgentTruth& t) {
+  const Eigen::Vector3d up = t.torsoOrientation * Eigen::Vector3d::UnitZ();
+  return robot::radToDeg(std::acos(std::clamp(up.z(), -1.0, 1.0)));
+}
+
+}  // namespace roost::trial
