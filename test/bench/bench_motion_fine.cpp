@@ -37,6 +37,7 @@ using motion::MotionSystem;
 using motion::WalkRequest;
 using trial::inputFrom;
 using trial::tiltDeg;
+using trial::trialGain;
 using trial::yawOf;
 
 constexpr double kCycle = 0.02;
@@ -44,11 +45,6 @@ constexpr double kCycle = 0.02;
 bool traceOn() {
   static const bool on = std::getenv("ROOST_TRIAL_TRACE") != nullptr;
   return on;
-}
-
-double trialGain() {
-  const char* g = std::getenv("ROOST_TRIAL_GAIN");
-  return g != nullptr ? std::atof(g) : 8.0;
 }
 
 MotionSystem makeSystem() {

@@ -47,6 +47,7 @@ using motion::WalkRequest;
 using robot::JointId;
 using trial::inputFrom;
 using trial::tiltDeg;
+using trial::trialGain;
 using trial::yawOf;
 
 constexpr double kCycle = 0.02;
@@ -63,11 +64,6 @@ int traceLevel() {
 bool cutOff() {
   static const bool on = std::getenv("ROOST_TRIAL_CUT") != nullptr;
   return on;
-}
-
-double trialGain() {
-  const char* g = std::getenv("ROOST_TRIAL_GAIN");
-  return g != nullptr ? std::atof(g) : 8.0;
 }
 
 MotionSystem makeSystem(int robotType) {

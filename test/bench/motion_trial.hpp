@@ -25,6 +25,12 @@ inline std::filesystem::path confDir() {
   return dir != nullptr ? std::filesystem::path(dir) : std::filesystem::path(ROOST_SOURCE_DIR) / "conf";
 }
 
+// ROOST_TRIAL_GAIN=G: the controller gain of a trial; the default is the agent's (conf/agent.xml).
+inline double trialGain(double fallback = 8.0) {
+  const char* g = std::getenv("ROOST_TRIAL_GAIN");
+  return g != nullptr ? std::atof(g) : fallback;
+}
+
 // The conf's problems are printed, not fatal: a trial of a half-edited conf still says what it can.
 inline motion::MotionSystem loadMotionSystem(const motion::MotionConfig& config) {
   std::vector<std::string> errors;
