@@ -44,4 +44,8 @@
       <given state="defense"   ours="0.15" none="0.35" theirs="0.5"/>
     </likelihood>
   </game-state>
+  <!-- Hysteresis of the role match: a robot's cost for the role it holds is max(0, d² * keep-ratio -
+       keep-bonus), so nearly equal matches do not swap every cycle; every `resync` s of server time the
+       match is made afresh, so agents that missed a message agree again. -->
+  <role-match keep-ratio="0.75" keep-bonus="1" resync="5"/>
 </strategy>

@@ -58,15 +58,21 @@ const RoleEntry* RoleAssignment::byRole(std::string_view role) const {
 }
 
 RoleAssignment RoleMatcher::match(const RoleMatchItem& item, const Situation& situation, int goalieUnum) {
-  return assign(nullptr, item, situation, goalieUnum);
+  return assign(nullptr, Previous::kIgnore, RoleHysteresis::none(), item, situation, goalieUnum);
+}
+
+RoleAssignment RoleMatcher::rematch(const RoleAssignment& previous, const RoleHysteresis& hysteresis,
+                                    const RoleMatchItem& item, const Situation& situation, int goalieUnum) {
+  return assign(&previous, Previous::kPrefer, hysteresis, item, situation, goalieUnum);
 }
 
 RoleAssignment RoleMatcher::keep(const RoleAssignment& previous, const RoleMatchItem& item,
                                  const Situation& situation, int goalieUnum) {
-  return assign(&previous, item, situation, goalieUnum);
+  return assign(&previous, Previous::kKeep, RoleHysteresis::none(), item, situation, goalieUnum);
 }
 
-RoleAssignment RoleMatcher::assign(const RoleAssignment* previous, const RoleMatchItem& item,
+RoleAssignment RoleMatcher::assign(const RoleAssignment* previous, Previous use,
+                                   const RoleHysteresis& hysteresis, const RoleMatchItem& item,
                                    const Situation& situation, int goalieUnum) {
   RoleAssignment out;
   std::vector<const TeamRobot*> robots;
@@ -96,7 +102,7 @@ RoleAssignment RoleMatcher::assign(const RoleAssignment* previous, const RoleMat
     field.push_back({robots[robot]->unum, roles[role]->name, roles[role]->task,
                      resolveTarget(roles[role]->target, situation)});
   };
-  if (previous != nullptr) {
+  if (use == Previous::kKeep) {
     for (std::size_t i = 0; i < robots.size(); ++i) {
       const RoleEntry* had = previous->of(robots[i]->unum);
       if (had == nullptr) continue;
@@ -128,8 +134,15 @@ RoleAssignment RoleMatcher::assign(const RoleAssignment* previous, const RoleMat
       for (std::size_t c = 0; c < freeRoles.size(); ++c) {
         const Eigen::Vector2d target = resolveTarget(roles[freeRoles[c]]->target, situation);
         const Eigen::Vector2d d = robots[freeRobots[r]]->position - target;
-        const double cost = d.squaredNorm();
-        costs_(r, c) = std::isfinite(cost) ? cost : 1e12;  // a robot at an unknown place comes last
+        double cost = d.squaredNorm();
+        if (!std::isfinite(cost)) {
+          cost = 1e12;  // a robot at an unknown place comes last
+        } else if (use == Previous::kPrefer) {
+          const RoleEntry* had = previous->of(robots[freeRobots[r]]->unum);
+          if (had != nullptr && had->role == roles[freeRoles[c]]->name)
+            cost = std::max(0.0, cost * hysteresis.keepRatio - hysteresis.keepBonus);
+        }
+        costs_(r, c) = cost;
       }
     }
     const Assignment& a = solver_.solve(costs_);

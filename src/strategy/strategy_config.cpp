@@ -139,6 +139,15 @@ void readGameState(XmlReader& r, const xmlNode* node, GameStateConfig& c) {
   }
 }
 
+void readRoleMatch(XmlReader& r, const xmlNode* node, RoleHysteresis& h) {
+  r.allowOnly(node, {"keep-ratio", "keep-bonus", "resync"});
+  h.keepRatio = r.number(node, "keep-ratio", h.keepRatio, 0, 1);
+  h.keepBonus = r.number(node, "keep-bonus", h.keepBonus, 0, 100);
+  h.resyncPeriod = r.number(node, "resync", h.resyncPeriod, 0, 3600);
+  for (const xmlNode* e : XmlReader::elements(node))
+    r.error(e, "unexpected <" + XmlReader::name(e) + "> in <role-match>");
+}
+
 }  // namespace
 
 StrategyConfigResult parseStrategyConfig(std::string_view xml, const std::string& sourceName,
@@ -165,8 +174,11 @@ StrategyConfigResult parseStrategyConfig(std::string_view xml, const std::string
   for (const xmlNode* e : XmlReader::elements(top)) {
     if (XmlReader::is(e, "game-state"))
       readGameState(r, e, config.gameState);
+    else if (XmlReader::is(e, "role-match"))
+      readRoleMatch(r, e, config.hysteresis);
     else
-      r.error(e, "unexpected <" + XmlReader::name(e) + "> in <strategy>, expected <game-state>");
+      r.error(e,
+              "unexpected <" + XmlReader::name(e) + "> in <strategy>, expected <game-state> or <role-match>");
   }
   if (!r.failed()) result.config = std::move(config);
   return result;

@@ -1,6 +1,7 @@
 #include "roost/strategy/team_strategy.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace roost::strategy {
 
@@ -79,13 +80,22 @@ void TeamStrategy::matchRoles(const Situation& situation) {
     return;
   }
   const RoleMatchItem& item = decision_.playState->match;
+  // The server time is the same on every agent, so they all resync in the same cycle.
+  const RoleHysteresis& h = config_.hysteresis;
+  const double slot = h.resyncPeriod > 0 ? std::floor(situation.time / h.resyncPeriod) : 0;
+  const bool resync = slot != resyncSlot_;
+  resyncSlot_ = slot;
+  auto matchAfresh = [&] {
+    return resync ? matcher_.match(item, situation, config_.goalie)
+                  : matcher_.rematch(decision_.roles, h, item, situation, config_.goalie);
+  };
   switch (item.mode) {
     case MatchMode::kMatchAlways:
-      decision_.roles = matcher_.match(item, situation, config_.goalie);
+      decision_.roles = matchAfresh();
       break;
     case MatchMode::kMatchOnce:
-      decision_.roles = matchPending_ ? matcher_.match(item, situation, config_.goalie)
-                                      : matcher_.keep(decision_.roles, item, situation, config_.goalie);
+      decision_.roles =
+          matchPending_ ? matchAfresh() : matcher_.keep(decision_.roles, item, situation, config_.goalie);
       break;
     case MatchMode::kNoMatch:
       decision_.roles = matcher_.keep(decision_.roles, item, situation, config_.goalie);

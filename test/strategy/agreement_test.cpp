@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <optional>
 #include <random>
 #include <set>
 
@@ -15,9 +16,10 @@
 namespace roost::strategy {
 namespace {
 
-std::unique_ptr<TeamStrategy> makeStrategy() {
+std::unique_ptr<TeamStrategy> makeStrategy(const std::optional<RoleHysteresis>& hysteresis) {
   auto config = loadStrategyConfig(std::string(ROOST_SOURCE_DIR) + "/conf/strategy.xml");
   EXPECT_TRUE(config.config);
+  if (hysteresis) config.config->hysteresis = *hysteresis;
   auto plays = loadPlayDirectory(config.config->playsDir);
   EXPECT_TRUE(plays.ok()) << behavior::format(plays.diagnostics);
   return std::make_unique<TeamStrategy>(*config.config, std::move(plays.plays));
@@ -30,12 +32,19 @@ world::TeamMessage wire(const world::TeamMessage& m) {
   return *decoded;
 }
 
-TEST(Agreement, AgentsHearingTheSameMessagesNeverTakeTheSameRole) {
+struct RoleChanges {
+  int total = 0;
+  int undone = 0;  // A -> B -> A within 0.5 s
+};
+
+// 3000 cycles of a moving team and ball heard by 11 agents; checks agreement every cycle and counts each
+// agent's changes of its own role.
+void playTeam(const std::optional<RoleHysteresis>& hysteresis, RoleChanges& changes) {
   constexpr int kAgents = 11;
   std::vector<SharedBoard> boards(kAgents);
   std::vector<std::unique_ptr<TeamStrategy>> strategies;
   for (int i = 0; i < kAgents; ++i)
-    strategies.push_back(makeStrategy());
+    strategies.push_back(makeStrategy(hysteresis));
   std::mt19937 rng(11);
   std::normal_distribution<double> step(0, 0.05);
   std::vector<Eigen::Vector2d> pos(12), ball{Eigen::Vector2d(0, 0)};
@@ -45,8 +54,12 @@ TEST(Agreement, AgentsHearingTheSameMessagesNeverTakeTheSameRole) {
   const protocol::PlayMode modes[] = {protocol::PlayMode::kKickOffLeft,     protocol::PlayMode::kPlayOn,
                                       protocol::PlayMode::kKickInLeft,      protocol::PlayMode::kPlayOn,
                                       protocol::PlayMode::kCornerKickRight, protocol::PlayMode::kPlayOn};
-  int checked = 0, roleChanges = 0;
-  std::map<int, std::string> lastRoles;
+  int checked = 0;
+  struct Held {
+    std::string role, before;
+    double since = -1;
+  };
+  std::map<int, Held> held;
   for (int cycle = 0; cycle < 3000; ++cycle) {
     const double now = 1.0 + cycle * 0.02;
     const auto mode = modes[(cycle / 500) % 6];
@@ -94,13 +107,39 @@ TEST(Agreement, AgentsHearingTheSameMessagesNeverTakeTheSameRole) {
         ASSERT_TRUE(seen);
         ASSERT_EQ(seen->role, mine->role);
       }
-      if (lastRoles[unum] != mine->role) ++roleChanges;
-      lastRoles[unum] = mine->role;
+      Held& h = held[unum];
+      if (h.since >= 0 && h.role != mine->role) {
+        ++changes.total;
+        if (mine->role == h.before && now - h.since <= 0.5) ++changes.undone;
+        h.before = h.role;
+      }
+      if (h.since < 0 || h.role != mine->role) h.since = now;
+      h.role = mine->role;
     }
     ++checked;
   }
   EXPECT_EQ(checked, 3000);
-  EXPECT_GT(roleChanges, 11);  // the roles did move about: the test exercised the matching
+}
+
+TEST(Agreement, AgentsHearingTheSameMessagesNeverTakeTheSameRole) {
+  RoleChanges changes;
+  playTeam(std::nullopt, changes);  // the shipped configuration, with hysteresis
+  EXPECT_GT(changes.total, 11);     // the roles did move about: the test exercised the matching
+}
+
+// The role flicker of session 3: without hysteresis, two robots about equally far from two targets swap
+// back and forth; with it (the previous agreed assignment preferred) far fewer changes are undone, and
+// the agents still agree every cycle.
+TEST(Agreement, HysteresisKeepsAgreementAndStopsRolesFlickering) {
+  RoleChanges without, with;
+  playTeam(RoleHysteresis::none(), without);
+  playTeam(std::nullopt, with);
+  std::printf("without: %d of %d undone; with: %d of %d\n", without.undone, without.total, with.undone,
+              with.total);
+  EXPECT_GT(without.undone, 20);
+  EXPECT_LT(with.undone * 4, without.undone) << with.undone << " of " << with.total << " undone with, "
+                                             << without.undone << " of " << without.total << " without";
+  EXPECT_LT(with.total, without.total);
 }
 
 TEST(SharedBoard, FreshestBallWinsAndSilentTeammatesAge) {

@@ -125,6 +125,10 @@ TEST(StrategyConfig, TheShippedFileLoadsWithTheDefaultTables) {
   EXPECT_EQ(r.config->gameState.transition, d.transition);
   EXPECT_EQ(r.config->gameState.likelihood, d.likelihood);
   EXPECT_EQ(r.config->goalie, 1);
+  const RoleHysteresis h;
+  EXPECT_EQ(r.config->hysteresis.keepRatio, h.keepRatio);
+  EXPECT_EQ(r.config->hysteresis.keepBonus, h.keepBonus);
+  EXPECT_EQ(r.config->hysteresis.resyncPeriod, h.resyncPeriod);
   EXPECT_EQ(r.config->playsDir, std::string(ROOST_SOURCE_DIR) + "/conf/plays");
 }
 
@@ -160,6 +164,17 @@ TEST(StrategyConfig, ErrorsNameFileAndLine) {
   EXPECT_NE(errorsOf("<strategy>\n <oops/>\n</strategy>").find("s.xml:2: error: unexpected <oops>"),
             std::string::npos);
   EXPECT_NE(errorsOf("<strategy>\n<game-state>\n</strategy>").find("s.xml:3: error:"), std::string::npos);
+  EXPECT_NE(errorsOf("<strategy>\n<role-match keep-ratio=\"1.5\"/></strategy>")
+                .find("s.xml:2: error: <role-match>: 'keep-ratio' = 1.5 is outside"),
+            std::string::npos);
+  EXPECT_NE(errorsOf("<strategy>\n<role-match hold=\"1\"/></strategy>").find("s.xml:2: error:"),
+            std::string::npos);
+  const auto tuned = parseStrategyConfig(
+      "<strategy><role-match keep-ratio=\"0.5\" keep-bonus=\"2\" resync=\"0\"/></strategy>", "s.xml");
+  ASSERT_TRUE(tuned.config) << behavior::format(tuned.diagnostics);
+  EXPECT_EQ(tuned.config->hysteresis.keepRatio, 0.5);
+  EXPECT_EQ(tuned.config->hysteresis.keepBonus, 2);
+  EXPECT_EQ(tuned.config->hysteresis.resyncPeriod, 0);
   EXPECT_NE(errorsOf("<other/>").find("must be <strategy>"), std::string::npos);
   const auto missing = loadStrategyConfig("/nonexistent/strategy.xml");
   EXPECT_FALSE(missing.config);

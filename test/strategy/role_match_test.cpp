@@ -152,6 +152,65 @@ TEST(RoleMatch, OneGroupIsOptimal) {
   }
 }
 
+// Robots 2 and 3 stand about equally far from the two backs' spots, and move a little each cycle: the
+// optimal match swaps them every cycle (the flicker seen in session 3's matches). Preferring the role each
+// robot holds keeps the first assignment, until one robot is clearly better placed for the other role.
+TEST(RoleMatch, RematchPreferringHeldRolesDoesNotFlicker) {
+  const Play p = playFrom(kPlay);
+  const auto& item = p.states[0].match;
+  RoleMatcher m;
+  auto at = [](int cycle, double spread) {
+    const double wobble = (cycle % 2 == 0 ? 1 : -1) * 0.1;
+    return situationWith({{-14, 0}, {-10 + spread, wobble}, {-10 + spread, -wobble}, {1, 0}}, {2, 0});
+  };
+  RoleAssignment fresh = m.match(item, at(0, 0), 1);
+  RoleAssignment held = m.rematch(fresh, RoleHysteresis{}, item, at(0, 0), 1);
+  EXPECT_EQ(roleOf(held, 2), roleOf(fresh, 2));
+  int freshChanges = 0, heldChanges = 0;
+  for (int cycle = 1; cycle <= 20; ++cycle) {
+    const auto s = at(cycle, 0);
+    const auto nextFresh = m.match(item, s, 1);
+    const auto nextHeld = m.rematch(held, RoleHysteresis{}, item, s, 1);
+    freshChanges += roleOf(nextFresh, 2) != roleOf(fresh, 2);
+    heldChanges += roleOf(nextHeld, 2) != roleOf(held, 2);
+    EXPECT_EQ(roleOf(nextHeld, 4), "striker");
+    fresh = nextFresh;
+    held = nextHeld;
+  }
+  EXPECT_EQ(freshChanges, 20);  // before: a swap every cycle
+  EXPECT_EQ(heldChanges, 0);    // now: none
+  // No preference is exactly the fresh match.
+  const auto none = m.rematch(held, RoleHysteresis::none(), item, at(7, 0), 1);
+  EXPECT_EQ(roleOf(none, 2), roleOf(m.match(item, at(7, 0), 1), 2));
+  // When the robots really exchange sides, the held roles give way.
+  const std::string was = roleOf(held, 2);
+  const Eigen::Vector2d spot2 = held.of(2)->target, spot3 = held.of(3)->target;
+  auto swapped = situationWith({{-14, 0}, spot3, spot2, {1, 0}}, {2, 0});
+  const auto after = m.rematch(held, RoleHysteresis{}, item, swapped, 1);
+  EXPECT_NE(roleOf(after, 2), was);
+  EXPECT_EQ(roleOf(after, 3), was);
+}
+
+// The kept cost is max(0, d² * keep-ratio - keep-bonus): a newcomer must be clearly nearer to take a
+// single role (the striker, one role among three robots) from its holder.
+TEST(RoleMatch, ANewcomerTakesAHeldRoleOnlyWhenClearlyNearer) {
+  const Play p = playFrom(kPlay);
+  const auto& item = p.states[0].match;
+  RoleMatcher m;
+  const RoleHysteresis h{0.75, 1.0, 0};
+  // Ball at (2, 0): the striker's spot is (1.8, 0). Robot 4 holds it from 3 m away (9 m²).
+  const auto start = situationWith({{-14, 0}, {-10, 3}, {-10, -3}, {-1.2, 0}}, {2, 0});
+  const auto held = m.match(item, start, 1);
+  ASSERT_EQ(roleOf(held, 4), "striker");
+  // Robot 2 comes to 2.4 m (5.76 m²) from the spot: kept cost 9 * 0.75 - 1 = 5.75 still wins...
+  auto s = situationWith({{-14, 0}, {1.8, 2.4}, {-10, -3}, {-1.2, 0}}, {2, 0});
+  EXPECT_EQ(roleOf(m.match(item, s, 1), 2), "striker");  // (the fresh match would give it away)
+  EXPECT_EQ(roleOf(m.rematch(held, h, item, s, 1), 4), "striker");
+  // ...at 2.39 m (5.71 m²) robot 2 takes it.
+  s.teammates[1].position = {1.8, 2.39};
+  EXPECT_EQ(roleOf(m.rematch(held, h, item, s, 1), 2), "striker");
+}
+
 TEST(RoleMatch, TargetsFollowTheBallAndStayInTheirBox) {
   Target t{Target::Relative::kBallX, {-7, 2}, -11, 2, -10, 10};
   auto s = situationWith({}, {5, 1});

@@ -179,5 +179,63 @@ TEST(TeamStrategy, ReplacingPlaysKeepsTheRunningPlayAndState) {
   EXPECT_TRUE(d.roles.entries.empty());
 }
 
+const char* kTwoBacks = R"(<play name="backs" attribute="stalemate" applicable="play_on" timeout="100">
+  <state name="s"><match mode="always"><group><role name="left" task="t" x="-10" y="3"/>
+                                              <role name="right" task="t" x="-10" y="-3"/></group></match></state>
+</play>)";
+
+std::vector<Eigen::Vector2d> backsAt(double y2, double y3) {
+  return {{-14, 0}, {-10, y2}, {-10, y3}};
+}
+
+// The hysteresis uses only the previous agreed assignment. An agent that joins late (or missed a message)
+// may therefore hold other roles than its teammates while the match is nearly a tie, but every resync
+// period of server time all agents match afresh in the same cycle, and agree again.
+TEST(TeamStrategy, AgentsThatDisagreeAgreeAgainAtTheResync) {
+  std::vector<Play> early, late;
+  early.push_back(playFrom(kTwoBacks));
+  late.push_back(playFrom(kTwoBacks));
+  StrategyConfig config;
+  config.hysteresis = {0.75, 1.0, 5};
+  TeamStrategy a(config, std::move(early)), b(config, std::move(late));
+  a.step(situationWith(backsAt(1, -1), {0, 0}, PlayMode::kPlayOn, 10));
+  EXPECT_EQ(a.roleOf(2)->role, "left");
+  // The robots drift across: the fresh match would now swap them, the held one does not.
+  for (double t = 10.02; t < 11; t += 0.02)
+    a.step(situationWith(backsAt(1 - 1.3 * (t - 10), -1 + 1.3 * (t - 10)), {0, 0}, PlayMode::kPlayOn, t));
+  const auto s = [](double t) { return situationWith(backsAt(-0.3, 0.3), {0, 0}, PlayMode::kPlayOn, t); };
+  a.step(s(11));
+  b.step(s(11));  // b joins now
+  EXPECT_EQ(a.roleOf(2)->role, "left");
+  EXPECT_EQ(b.roleOf(2)->role, "right");
+  double t = 11;
+  for (; t < 14.99; t += 0.02) {
+    a.step(s(t));
+    b.step(s(t));
+  }
+  EXPECT_NE(a.roleOf(2)->role, b.roleOf(2)->role);
+  for (; t < 16; t += 0.02) {
+    a.step(s(t));
+    b.step(s(t));
+    if (t >= 15) {
+      EXPECT_EQ(a.roleOf(2)->role, b.roleOf(2)->role) << t;
+      EXPECT_EQ(a.roleOf(3)->role, b.roleOf(3)->role) << t;
+    }
+  }
+  EXPECT_EQ(a.roleOf(2)->role, "right");
+}
+
+TEST(TeamStrategy, WithoutHysteresisTheSameDriftSwapsAtOnce) {
+  std::vector<Play> plays;
+  plays.push_back(playFrom(kTwoBacks));
+  StrategyConfig config;
+  config.hysteresis = RoleHysteresis::none();
+  TeamStrategy a(config, std::move(plays));
+  a.step(situationWith(backsAt(1, -1), {0, 0}, PlayMode::kPlayOn, 10));
+  EXPECT_EQ(a.roleOf(2)->role, "left");
+  a.step(situationWith(backsAt(-0.3, 0.3), {0, 0}, PlayMode::kPlayOn, 10.02));
+  EXPECT_EQ(a.roleOf(2)->role, "right");
+}
+
 }  // namespace
 }  // namespace roost::strategy

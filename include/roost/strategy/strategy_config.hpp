@@ -9,6 +9,7 @@
 
 #include "roost/behavior/diagnostic.hpp"
 #include "roost/strategy/game_state.hpp"
+#include "roost/strategy/role_match.hpp"
 
 namespace roost::strategy {
 
@@ -16,6 +17,7 @@ struct StrategyConfig {
   GameStateConfig gameState = GameStateConfig::defaults();
   std::string playsDir;  // resolved against the file's directory; empty: none given
   int goalie = 1;        // uniform number of the fixed goalie (0: no fixed goalie)
+  RoleHysteresis hysteresis;
 };
 
 struct StrategyConfigResult {

@@ -64,6 +64,7 @@ class TeamStrategy {
   Facts facts_;
   double playStart_ = 0, stateStart_ = 0;
   bool matchPending_ = false;  // the state was just entered: Match Once and No Match act now
+  double resyncSlot_ = -1;     // floor(time / resync period) of the last match
   PlayEnd lastEnd_ = PlayEnd::kNone;
 };
 
