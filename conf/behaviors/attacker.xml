@@ -46,15 +46,15 @@
     <leaf name="find_ball" type="walk" omega="0.8"/>
   </priority>
 
-  <!-- The kick-off: approach the kick spot and kick; an approach that has not led to a kick within 7 s
+  <!-- The kick-off: approach the kick spot and kick; an approach that has not led to a kick within 10 s
        (the referee drops the ball after 15 s) gives way to walking the ball on, which is a touch too. -->
   <sequence name="shoot">
-    <loop name="approach_and_kick_loop" duration="7">
+    <loop name="approach_and_kick_loop" duration="10">
       <behavior name="approach_and_kick">
         <step>
-          <slot goal="kickable">
-            <arg name="min" value="0.4"/>
-            <leaf name="approach_ball" type="go_to_ball" ready="0.45"/>
+          <slot>
+            <!-- Fine steps for the last 15 cm; done after standing 0.3 s within 2 cm of the spot. -->
+            <leaf name="approach_ball" type="go_to_ball" fine="0.15"/>
             <leaf name="search_ball" type="walk" omega="0.8" capability="0.05"/>
           </slot>
         </step>

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "roost/motion/fine_step.hpp"
 #include "roost/skills/access.hpp"
 #include "roost/skills/avoidance.hpp"
 #include "roost/skills/kick.hpp"
@@ -110,8 +111,10 @@ std::optional<WalkTarget> GoToBall::target(const Context& c, const Goal&) const 
   const Eigen::Vector2d dir = norm > 1e-6 ? Eigen::Vector2d(toGoal / norm)
                                           : Eigen::Vector2d((ball - world.pose().position).normalized());
   const Eigen::Vector2d leftOfDir(-dir.y(), dir.x());
-  const bool leftFoot = world.ballRelative().y() >= 0;
   const double footY = kickGeometry(playerOf(c).robotType).footY;
+  const double ballY = world.ballRelative().y();
+  if (!leftFoot_ || (*leftFoot_ && ballY < -footY) || (!*leftFoot_ && ballY > footY)) leftFoot_ = ballY >= 0;
+  const bool leftFoot = *leftFoot_;
   const Eigen::Vector2d spot = ball - distance * dir - (leftFoot ? footY : -footY) * leftOfDir;
   // Not behind the ball yet: first to a point beside and behind it, on the robot's side, so the way to
   // the spot does not run through the ball.
@@ -124,8 +127,50 @@ std::optional<WalkTarget> GoToBall::target(const Context& c, const Goal&) const 
   return makeTarget(spot, std::atan2(dir.y(), dir.x()));
 }
 
+FineDecision decideFineStep(const Eigen::Vector2d& spotOffset, double headingError, bool standing,
+                            double stop, double resume, double headingTolerance) {
+  FineDecision d;
+  const double distance = spotOffset.norm();
+  const double turn = std::abs(headingError);
+  d.stand = standing ? distance <= resume && turn <= 2 * headingTolerance
+                     : distance <= stop && turn <= headingTolerance;
+  if (!d.stand) d.walk = motion::fineStepRequest(spotOffset, headingError);
+  return d;
+}
+
+void GoToBall::onEnter(Context&) {
+  leftFoot_.reset();
+  standingSince_.reset();
+}
+
 Status GoToBall::tick(Context& c, const Goal& g) {
   const world::WorldModel& world = worldOf(c);
+  if (fine > 0) {
+    const auto t = target(c, g);
+    const auto ball = ballLocal(world);
+    if (t && t->heading && ball) {  // at the spot's approach, not the detour round the ball
+      const world::Pose2& pose = world.pose();
+      // The spot relative to the ball, turned into the robot frame, added to the egocentric ball.
+      const Eigen::Vector2d fromBall = t->position - world.ball().position();
+      const double ch = std::cos(pose.heading), sh = std::sin(pose.heading);
+      const Eigen::Vector2d offset = *ball + Eigen::Vector2d(ch * fromBall.x() + sh * fromBall.y(),
+                                                             -sh * fromBall.x() + ch * fromBall.y());
+      if (offset.norm() <= fine) {
+        const double headingError = world::normalizeAngle(*t->heading - pose.heading);
+        const FineDecision d = decideFineStep(offset, headingError, standingSince_.has_value(), fineStop,
+                                              fineResume, world::degToRad(fineHeadingDeg));
+        if (!d.stand) {
+          standingSince_.reset();
+          requestWalk(c, d.walk);
+          return Status::Running;
+        }
+        if (!standingSince_) standingSince_ = c.time;
+        return c.time - *standingSince_ >= settle ? Status::Success : Status::Running;  // stand
+      }
+    }
+    standingSince_.reset();
+    return WalkToBase::tick(c, g);
+  }
   if (const auto ball = ballLocal(world)) {
     const KickChoice k =
         chooseKick(*ball, world.pose(), world.field().opponentGoal(), kickGeometry(playerOf(c).robotType));
@@ -203,7 +248,19 @@ void registerWalkLeaves(behavior::Registry& registry) {
       .param("ready", &GoToBall::ready,
              Num().def(0.8).range(0, 1).help("Success once a kick from here has this capability"))
       .param("clearance", &GoToBall::clearance,
-             Num().def(0.35).range(0, 2).unit("m").help("sideways detour around the ball; 0: none"));
+             Num().def(0.35).range(0, 2).unit("m").help("sideways detour around the ball; 0: none"))
+      .param("fine", &GoToBall::fine,
+             Num().def(0).range(0, 0.6).unit("m").help(
+                 "fine steps (motion::fineStepRequest) within this; 0: off"))
+      .param("fine_stop", &GoToBall::fineStop,
+             Num().def(0.02).range(0.005, 0.2).unit("m").help("fine: stand within this of the spot"))
+      .param("fine_resume", &GoToBall::fineResume,
+             Num().def(0.035).range(0.005, 0.3).unit("m").help("fine: step again beyond this"))
+      .param("fine_heading", &GoToBall::fineHeadingDeg,
+             Num().def(5).range(0.5, 45).unit("deg").help("fine: stand within this heading error"))
+      .param(
+          "settle", &GoToBall::settle,
+          Num().def(0.3).range(0, 10).unit("s").help("fine: Success after standing at the spot this long"));
   walkToParams(toBall, 0.01, 2.0);
 
   registry.leaf<TurnTo>("turn_to", "turns in place to face a field point or the ball")

@@ -2,6 +2,7 @@
 // conf/agent.xml's classes): the kick-off until the first touch, a goal from a set position against an
 // empty goal, and a kick-in taken by us and kept clear of when it is theirs. The trainer (monitor port)
 // places ball and robots and sets the play mode. Few players and short simulated times keep them fast.
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <string>
@@ -51,6 +52,7 @@ class SoccerTest : public MatchFixture {
 // again, or for longer than the 0.1 s that count as one touch, before anybody else has).
 struct KickOffLog {
   std::optional<double> kickOff, touch;
+  double farthest = 0;  // m: the ball's largest distance from the centre spot
   bool playOn = false;
   std::vector<std::string> fouls;
 };
@@ -62,6 +64,7 @@ KickOffLog readKickOff(const std::vector<nlohmann::json>& log) {
     if (!k.kickOff && mode == "KickOff_Left") k.kickOff = c["t"].get<double>();
     const double ball = std::hypot(c["ball"][0].get<double>(), c["ball"][1].get<double>());
     if (k.kickOff && !k.touch && ball > 0.1) k.touch = c["t"].get<double>();
+    k.farthest = std::max(k.farthest, ball);
     k.playOn = k.playOn || mode == "PlayOn";
     for (const auto& e : c.value("events", nlohmann::json::array()))
       if (e.get<std::string>().find("kick_off") != std::string::npos)
@@ -86,13 +89,11 @@ TEST_F(SoccerTest, KickOffUntilTheFirstTouch) {
   EXPECT_TRUE(k.playOn);
 }
 
-// Disabled with the finding (session 3): the taker's touch is not one clean touch. Every run fouls
-// ("foul left 9 kick_off") 0.1-0.2 s after the first contact: with the kick (conf/behaviors: approach,
-// stand 0.8 s, kick_left/right) the approach ends a few cm off the spot the world model believes in and
-// the kick's foot meets the ball twice, weakly (the ball moves 5 mm); walking through the ball instead
-// (a dribble at full speed) pushes it at the robot's own speed, so the contact lasts past 0.1 s. A clean
-// kick-off needs a kick that tolerates the approach's error (motion) or a finer final approach.
-TEST_F(SoccerTest, DISABLED_KickOffIsOneCleanTouch) {
+// The kick-off rule: the taker may not touch the ball again (nor keep touching it past 0.1 s) before
+// another player has. The taker fine-steps to its kick spot (go_to_ball fine="0.15"), stands, kicks once
+// (the ball goes ~3 m) and then keeps off the ball (kick_off_hold); nobody else comes to the ball here, so
+// any second touch in the 40 s would be the foul.
+TEST_F(SoccerTest, KickOffIsOneCleanTouch) {
   startServer({"--sync", "--stop-after", "40", "--seed", "3", "--kickoff-after", "1"});
   startAgent("Roost", 9);
   waitForJoin("Roost", 9);
@@ -102,6 +103,7 @@ TEST_F(SoccerTest, DISABLED_KickOffIsOneCleanTouch) {
   ASSERT_TRUE(k.kickOff) << "no kick-off";
   ASSERT_TRUE(k.touch) << "the ball never left the centre spot";
   EXPECT_LT(*k.touch - *k.kickOff, 15.0);  // before the referee drops the ball
+  EXPECT_GT(k.farthest, 1.0) << "the kick hardly moved the ball";
   EXPECT_TRUE(k.fouls.empty()) << k.fouls.front();
 }
 

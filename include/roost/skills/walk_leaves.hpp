@@ -76,6 +76,12 @@ class GoHome : public WalkToBase {
 // walks to a point `clearance` m beside the ball on its own side and `distance` + 0.15 m behind it. Success
 // as soon as a kick from where it stands would have capability `ready` (chooseKick), or at the spot itself
 // (within the tight default tolerances, which keep the controller correcting until then).
+//
+// Fine positioning (`fine` > 0): once the spot is within `fine` m, the last centimetres are stepped with
+// motion::fineStepRequest on the spot's offset in the robot frame (from the egocentric ball, so the pose
+// estimate's error does not enter), the robot stands once within `fine_stop` m and `fine_heading` deg
+// (walking again only beyond `fine_resume` m: each start ramps the gait up), and Success comes only after
+// standing there `settle` s; `ready` is then not used.
 class GoToBall : public WalkToBase {
  public:
   GoToBall() {
@@ -85,14 +91,35 @@ class GoToBall : public WalkToBase {
   double ready = 0.8;
   double distance = KickGeometry{}.spotX;  // m
   double maxAge = 5;
-  double clearance = 0.35;  // m
+  double clearance = 0.35;    // m
+  double fine = 0;            // m: 0 = no fine positioning
+  double fineStop = 0.02;     // m
+  double fineResume = 0.035;  // m
+  double fineHeadingDeg = 5;  // deg
+  double settle = 0.3;        // s
 
+  void onEnter(behavior::Context& c) override;
   behavior::Status tick(behavior::Context& c, const behavior::Goal& g) override;
 
  protected:
   std::optional<WalkTarget> target(const behavior::Context& c, const behavior::Goal& g) const override;
   double targetConfidence(const world::WorldModel& world) const override;
+
+ private:
+  // The foot the spot is for, kept while the ball stays within a foot's offset of the other side (a ball
+  // straight ahead would otherwise flip the spot from one foot to the other with every estimate).
+  mutable std::optional<bool> leftFoot_;
+  std::optional<double> standingSince_;
 };
+
+// The fine positioning decision of go_to_ball for one cycle, from the kick spot's offset in the robot
+// frame and the heading error (rad): walk (with the request) or stand, and whether it has arrived.
+struct FineDecision {
+  bool stand = false;
+  motion::WalkRequest walk;
+};
+FineDecision decideFineStep(const Eigen::Vector2d& spotOffset, double headingError, bool standing,
+                            double stop, double resume, double headingTolerance);
 
 // turn_to: turn in place to face (x, y), or the ball when `ball` is set (goal arguments x, y override).
 // Success when the bearing is within `tolerance_deg`.
