@@ -96,20 +96,16 @@ TEST(SimulationThreads, SameSeedInTwoThreadsGivesTheSameState) {
   expectSame(together[0], run(*makeScene(5), 5));
 }
 
-// threads > 1 is not bit-exact, so only check that two pooled worlds stepped at once do not interfere
-// badly enough to break the simulation: the robot stays on the field and the numbers stay finite.
-TEST(SimulationThreads, TwoPooledSimulationsInTwoThreadsStaySane) {
+// Two worlds with island threads (each its own pool) stepped at once in two threads give what each gives
+// stepped alone in one thread (island_threads_test.cpp proves the bits for 22 robots).
+TEST(SimulationThreads, TwoPooledSimulationsInTwoThreadsMatchOneThreadAlone) {
   Outcome together[2];
   std::thread first([&] { together[0] = run(*makeScene(3, 2), 3); });
   std::thread second([&] { together[1] = run(*makeScene(8, 2), 8); });
   first.join();
   second.join();
-  for (const Outcome& o : together) {
-    EXPECT_TRUE(o.torso.allFinite());
-    EXPECT_TRUE(o.ball.allFinite());
-    EXPECT_GT(o.torso.z(), 0.0);
-    EXPECT_LT(o.torso.z(), 1.0);
-  }
+  expectSame(together[0], run(*makeScene(3), 3));
+  expectSame(together[1], run(*makeScene(8), 8));
 }
 
 }  // namespace

@@ -66,7 +66,7 @@ int main(int argc, char** argv) {
   app.add_flag("--summary", options.printSummary,
                "print a summary of the match on standard output at the end");
   app.add_option("--threads", options.threads,
-                 "ODE island threads (more than 1 is faster with free cores, but not bit-reproducible)")
+                 "ODE island threads (the same bits for any count; 2 is faster with a free core)")
       ->check(CLI::Range(1, 16))
       ->capture_default_str();
   app.add_flag("--ground-truth", options.groundTruth, "add mypos, myorien and ballpos to See");

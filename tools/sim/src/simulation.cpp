@@ -171,9 +171,7 @@ void Simulation::step() {
   dBodyAddTorque(s.ball, -physics::kBallAngularDrag * w[0], -physics::kBallAngularDrag * w[1],
                  -physics::kBallAngularDrag * w[2]);
 
-  s.contacts->collide();
-  dWorldStep(s.world, physics::kStep);
-  s.contacts->finish();
+  s.stepPhysics();
   for (auto& a : s.agents) {
     auto& loads = a->body->footLoads();
     loads[0].footPose = a->body->pose(BodyPartId::kLFoot);
@@ -213,9 +211,7 @@ void Simulation::step() {
 
 void Simulation::stepPhysicsOnly() {
   ensureOde();
-  impl_->contacts->collide();
-  dWorldStep(impl_->world, physics::kStep);
-  impl_->contacts->finish();
+  impl_->stepPhysics();
 }
 
 std::uint64_t Simulation::cycle() const {

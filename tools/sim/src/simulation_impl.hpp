@@ -13,6 +13,7 @@
 
 #include "contacts.hpp"
 #include "geom_tag.hpp"
+#include "island_stepper.hpp"
 #include "nao_body.hpp"
 #include "roost/sim/physics.hpp"
 #include "roost/sim/rng.hpp"
@@ -66,6 +67,8 @@ struct Simulation::Impl {
   Impl& operator=(const Impl&) = delete;
 
   void addGoal(double sign);
+  // Collision and one dWorldStep; the same bits whatever config.threads is.
+  void stepPhysics();
   AgentState& agent(AgentId id);
   const AgentState& agent(AgentId id) const { return const_cast<Impl*>(this)->agent(id); }
 
@@ -81,8 +84,7 @@ struct Simulation::Impl {
   std::vector<dGeomID> goalGeoms;
   GeomTag groundTag, ballTag, goalTag;
   std::unique_ptr<ContactStep> contacts;
-  dThreadingImplementationID threading = nullptr;
-  dThreadingThreadPoolID pool = nullptr;
+  std::unique_ptr<IslandStepper> stepper;  // dWorldStep, on ODE island threads when config.threads > 1
   std::vector<std::unique_ptr<AgentState>> agents;
   AgentId nextId = 0;
   std::uint64_t cycle = 0;

@@ -56,27 +56,11 @@ Simulation::Impl::Impl(const SimConfig& c) : config(c) {
   addGoal(1);
   contacts = std::make_unique<ContactStep>(world, space);
 
-  // Every world gets a threading implementation of its own: without one ODE falls back to a single
-  // process-wide self-threaded implementation whose job list is not locked, and two worlds stepped in two
-  // threads at once corrupt it ("ODE INTERNAL ERROR 1: ... ReleaseAJob()").
-  if (config.threads > 1) {
-    threading = dThreadingAllocateMultiThreadedImplementation();
-    pool = dThreadingAllocateThreadPool(config.threads, 0, dAllocateFlagBasicData, nullptr);
-    dThreadingThreadPoolServeMultiThreadedImplementation(pool, threading);
-    dWorldSetStepIslandsProcessingMaxThreadCount(world, config.threads);
-  } else {
-    threading = dThreadingAllocateSelfThreadedImplementation();
-  }
-  dWorldSetStepThreadingImplementation(world, dThreadingImplementationGetFunctions(threading), threading);
+  stepper = std::make_unique<IslandStepper>(world, config.threads);
 }
 
 Simulation::Impl::~Impl() {
-  if (pool != nullptr) {
-    dThreadingImplementationShutdownProcessing(threading);
-    dThreadingFreeThreadPool(pool);
-  }
-  dWorldSetStepThreadingImplementation(world, nullptr, nullptr);
-  dThreadingFreeImplementation(threading);
+  stepper.reset();
   agents.clear();
   contacts.reset();
   for (dGeomID g : goalGeoms)
@@ -86,6 +70,21 @@ Simulation::Impl::~Impl() {
   dBodyDestroy(ball);
   dSpaceDestroy(space);
   dWorldDestroy(world);
+}
+
+void Simulation::Impl::stepPhysics() {
+  // The robots' spaces and the ball back in one order (newest robot first, the ball last, so the ball
+  // heads the list as after a one-thread step of robots apart): the pairs, contacts and their sums do not
+  // depend on which island thread moved what first.
+  std::vector<dGeomID> order;
+  order.reserve(agents.size() + 1);
+  for (auto it = agents.rbegin(); it != agents.rend(); ++it)
+    order.push_back(reinterpret_cast<dGeomID>((*it)->body->space()));
+  order.push_back(ballGeom);
+  restoreOrder(space, order);
+  contacts->collide();
+  stepper->step(physics::kStep);
+  contacts->finish();
 }
 
 // Posts and crossbar of the goal on side sign (-1 left, +1 right), static boxes the ball bounces off.

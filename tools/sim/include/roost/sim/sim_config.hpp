@@ -11,9 +11,10 @@ struct SimConfig {
   bool visionNoise = true;
   int visionInterval = 3;          // See every this many cycles; 0 turns vision off
   bool groundTruthVision = false;  // mypos, myorien, ballpos in See (off in competition)
-  // Threads for ODE's island processing in dWorldStep (each robot apart from the others is an island);
-  // 1 steps in the calling thread only. More than 1 gives up bit-identical replays: ODE's threaded stepper
-  // sums in an order that depends on thread timing, so runs differ in the last bits (and then diverge).
+  // Threads for ODE's island processing in dWorldStep (each robot apart from the others is an island,
+  // robots touching each other or the ball share one). Each island is stepped in one thread, so any count
+  // gives the same bits as 1 (tools/sim/src/island_stepper.hpp says how, docs/sim.md why ODE's own
+  // threading does not).
   unsigned threads = 1;
 };
 

@@ -1,0 +1,56 @@
+#pragma once
+// dWorldStep with ODE's islands stepped on a thread pool, bit for bit the same as stepped in one thread.
+//
+// Why ODE 0.16's own threaded dWorldStep is not reproducible (step.cpp): every island is also split
+// across the pool's threads, stage by stage, each thread taking the next joint from an atomic counter.
+// In stage 2c each joint is pushed onto a lock-free list of its bodies' joints in the order the threads
+// get to it, and stage 4 sums J' * lambda into each body's constraint force in that list's order, so the
+// sum's last bits depend on thread timing. Islands themselves are independent: one island stepped by one
+// thread gives the same numbers whichever thread it is.
+//
+// ODE has no public setting for the threads per island: they are the island threads (util.cpp,
+// "stepperAllowedThreadCount = islandsAllowedThreadCount"). So this stepper hands ODE a copy of the pool's
+// function table whose post_call turns the helpers of an island's parallel stages into empty jobs:
+// "StepIsland Stage2a/2b/2c/4" (the island's own thread runs the same stage itself and so takes every
+// joint and body in index order) and every member but the first of "StepIsland Stage0-Bodies" (which the
+// island's thread leaves to the group). Each island then runs in one thread, the islands spread over the
+// pool. The names are ODE 0.16's (step.cpp); test/sim/island_threads_test.cpp proves the result is the
+// same bits as one thread, run after run.
+//
+// The other order that thread timing changes is the collision space's: a geom that moves goes to the
+// front of its space's list (dGeomMoved), and the robots' spaces move in the order their islands were
+// stepped. restoreOrder() puts the top-level geoms back into one fixed order before each collision pass.
+
+#include <cstddef>
+#include <vector>
+
+#include <ode/ode.h>
+
+namespace roost::sim {
+
+class IslandStepper {
+ public:
+  // threads 1: ODE's self-threaded implementation (everything in the calling thread).
+  IslandStepper(dWorldID world, unsigned threads);
+  ~IslandStepper();
+  IslandStepper(const IslandStepper&) = delete;
+  IslandStepper& operator=(const IslandStepper&) = delete;
+
+  // One dWorldStep. Throws std::runtime_error if ODE could not get the memory for it.
+  void step(double dt);
+
+  unsigned threads() const { return threads_; }
+
+ private:
+  dWorldID world_;
+  unsigned threads_;
+  dThreadingImplementationID threading_ = nullptr;
+  dThreadingThreadPoolID pool_ = nullptr;
+  dThreadingFunctionsInfo functions_{};
+};
+
+// Removes the given geoms from space and adds them back in this order, so that the space's list (and so
+// the order of dSpaceCollide's pairs) is the same whatever order they moved in.
+void restoreOrder(dSpaceID space, const std::vector<dGeomID>& geoms);
+
+}  // namespace roost::sim
