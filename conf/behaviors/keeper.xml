@@ -24,9 +24,10 @@
   <loop name="clear">
     <behavior name="approach_and_clear">
       <step>
-        <slot goal="kickable">
-          <arg name="min" value="0.4"/>
-          <leaf name="approach_ball" type="go_to_ball" ready="0.45" avoid="false"/>
+        <!-- Fine steps for the last 15 cm (a kick from a few cm too far only nudges the ball); done after
+             standing 0.3 s within 2 cm of the spot. -->
+        <slot>
+          <leaf name="approach_ball" type="go_to_ball" fine="0.15" avoid="false"/>
         </slot>
       </step>
       <step>

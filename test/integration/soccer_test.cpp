@@ -182,5 +182,124 @@ TEST_F(SoccerTest, OurKickInIsTaken) {
   EXPECT_LT(*reached - *start, 15.0);
 }
 
+// A restart as the game log shows it for our one player: when the mode began, when it ended (PlayOn by
+// a touch, or the referee's drop after 15 s), how near our player came to the ball meanwhile and after,
+// whether it was ever inside `box` meanwhile, whether it jumped (the referee moves a player that is too
+// near), and our fouls.
+struct RestartLog {
+  std::optional<double> start, end;
+  double closestDuring = 1e9, closestAfter = 1e9;
+  double ballFarthest = 0;  // m the ball got from where it was at the restart's start
+  bool inBoxDuring = false, jumped = false;
+  std::vector<std::string> fouls;
+};
+
+struct Box {
+  double minX, maxX, minY, maxY;
+};
+
+RestartLog readRestart(const std::vector<nlohmann::json>& log, const std::string& mode, int unum,
+                       std::optional<Box> box = std::nullopt) {
+  RestartLog r;
+  std::optional<std::pair<double, double>> last, ballAtStart;
+  for (const auto& c : log) {
+    const std::string m = c["mode"];
+    const double t = c["t"].get<double>();
+    if (!r.start && m == mode) r.start = t;
+    if (r.start && !r.end && m != mode) r.end = t;
+    for (const auto& e : c.value("events", nlohmann::json::array()))
+      if (e.get<std::string>().find("foul left " + std::to_string(unum)) != std::string::npos)
+        r.fouls.push_back("at " + c["t"].dump() + ": " + e.get<std::string>());
+    if (!r.start) continue;
+    const double bx = c["ball"][0].get<double>(), by = c["ball"][1].get<double>();
+    if (!ballAtStart) ballAtStart = {bx, by};
+    r.ballFarthest = std::max(r.ballFarthest, std::hypot(bx - ballAtStart->first, by - ballAtStart->second));
+    for (const auto& a : c["agents"]) {
+      if (a["team"] != "left" || a["unum"] != unum) continue;
+      const double x = a["pos"][0].get<double>(), y = a["pos"][1].get<double>();
+      const double d = std::hypot(bx - x, by - y);
+      if (!r.end) {
+        r.closestDuring = std::min(r.closestDuring, d);
+        if (box)
+          r.inBoxDuring = r.inBoxDuring || (x > box->minX && x < box->maxX && y > box->minY && y < box->maxY);
+        if (last && std::hypot(x - last->first, y - last->second) > 0.3) r.jumped = true;
+      } else {
+        r.closestAfter = std::min(r.closestAfter, d);
+      }
+      last = {x, y};
+    }
+  }
+  return r;
+}
+
+// Our corner: the attacker near the corner spot plays the ball before the referee would drop it.
+TEST_F(SoccerTest, OurCornerIsTaken) {
+  startServer({"--sync", "--stop-after", "30", "--seed", "9", "--monitor-interval", "5"});
+  startAgent("Roost", 9);
+  train({"matNum9 matLeft"},
+        "(agent (unum 9) (team Left) (move 13 4 0.4 0))(ball (pos 14.96 5.5 0.042))(playMode "
+        "corner_kick_left)");
+  ASSERT_EQ(waitForServer(), 0);
+  const RestartLog r = readRestart(readLog(), "corner_kick_left", 9);
+  ASSERT_TRUE(r.start) << "no corner";
+  ASSERT_TRUE(r.end) << "the corner never ended";
+  EXPECT_LT(*r.end - *r.start, 14.0) << "not taken: the referee dropped the ball";
+  EXPECT_TRUE(r.fouls.empty()) << r.fouls.front();
+}
+
+// Their corner: our defender 2.9 m from the corner spot keeps the 2 m (the referee never has to move
+// it) until the ball is dropped, then goes for the ball.
+TEST_F(SoccerTest, TheirCornerIsKeptClearOf) {
+  startServer({"--sync", "--stop-after", "45", "--seed", "10", "--monitor-interval", "5"});
+  startAgent("Roost", 2, {"--type", "0"});  // defender, home (-10, -4); a type whose get-up works
+  train({"matNum2 matLeft"},
+        "(agent (unum 2) (team Left) (move -12.5 4 0.4 0))(ball (pos -14.96 5.5 0.042))"
+        "(playMode corner_kick_right)");
+  ASSERT_EQ(waitForServer(), 0);
+  const RestartLog r = readRestart(readLog(), "corner_kick_right", 2);
+  ASSERT_TRUE(r.start) << "no corner";
+  ASSERT_TRUE(r.end) << "the ball was never dropped";
+  EXPECT_GT(r.closestDuring, 2.0) << "came too near the ball during their corner";
+  EXPECT_FALSE(r.jumped) << "the referee had to move our player";
+  EXPECT_TRUE(r.fouls.empty()) << r.fouls.front();
+  EXPECT_LT(r.closestAfter, 1.0) << "did not go for the ball in PlayOn";
+}
+
+// Our goal kick: the keeper behind the goal kick spot clears the ball out of the penalty area (the goal
+// kick ends only then) before the referee would drop it.
+TEST_F(SoccerTest, OurGoalKickIsTaken) {
+  startServer({"--sync", "--stop-after", "30", "--seed", "11", "--monitor-interval", "5"});
+  startAgent("Roost", 1);  // keeper, home (-14, 0); the goal kick spot is (-14, 0)
+  train(
+      {"matNum1 matLeft"},
+      "(agent (unum 1) (team Left) (move -14.6 0.3 0.4 0))(ball (pos -14 0 0.042))(playMode goal_kick_left)");
+  ASSERT_EQ(waitForServer(), 0);
+  const RestartLog r = readRestart(readLog(), "goal_kick_left", 1);
+  ASSERT_TRUE(r.start) << "no goal kick";
+  ASSERT_TRUE(r.end) << "the goal kick never ended";
+  EXPECT_LT(*r.end - *r.start, 14.0) << "not taken: the referee dropped the ball";
+  EXPECT_GT(r.ballFarthest, 1.0);  // out of the penalty area (1.8 m deep), from 1 m before the goal line
+  EXPECT_TRUE(r.fouls.empty()) << r.fouls.front();
+}
+
+// Their goal kick: our attacker 1.7 m from the ball, outside their penalty area, backs off to the 2 m and
+// never enters the penalty area until the ball is dropped; then it goes for the ball.
+TEST_F(SoccerTest, TheirGoalKickIsKeptClearOf) {
+  startServer({"--sync", "--stop-after", "45", "--seed", "12", "--monitor-interval", "5"});
+  startAgent("Roost", 9);
+  train(
+      {"matNum9 matLeft"},
+      "(agent (unum 9) (team Left) (move 12.4 0.5 0.4 0))(ball (pos 14 0 0.042))(playMode goal_kick_right)");
+  ASSERT_EQ(waitForServer(), 0);
+  // Their penalty area: 1.8 m deep, 6 m wide.
+  const RestartLog r = readRestart(readLog(), "goal_kick_right", 9, Box{13.2, 15.5, -3.0, 3.0});
+  ASSERT_TRUE(r.start) << "no goal kick";
+  ASSERT_TRUE(r.end) << "the ball was never dropped";
+  EXPECT_FALSE(r.inBoxDuring) << "entered their penalty area during their goal kick";
+  EXPECT_FALSE(r.jumped) << "the referee had to move our player";
+  EXPECT_TRUE(r.fouls.empty()) << r.fouls.front();
+  EXPECT_LT(r.closestAfter, 1.0) << "did not go for the ball in PlayOn";
+}
+
 }  // namespace
 }  // namespace roost::test
