@@ -1,10 +1,6 @@
 #include "roost/behavior/loader.hpp"
 
-#include "read_file.hpp"
-
-#include <libxml/parser.h>
 #include <libxml/tree.h>
-#include <libxml/xmlschemas.h>
 
 #include <cerrno>
 #include <charconv>
@@ -17,7 +13,9 @@
 #include <sstream>
 
 #include "nodes.hpp"
-#include "xml_errors.hpp"
+#include "roost/xml/document.hpp"
+#include "roost/xml/node.hpp"
+#include "roost/xml/schema.hpp"
 
 namespace roost::behavior {
 namespace {
@@ -30,56 +28,17 @@ using detail::Node;
 using detail::PriorityNode;
 using detail::SequenceNode;
 
-// The compiled schema, parsed once.
-class Schema {
- public:
-  static xmlSchemaPtr get() {
-    static Schema schema;
-    return schema.schema_;
-  }
-
- private:
-  Schema() {
-    detail::initXml();
-    std::vector<Diagnostic> ignored;
-    detail::XmlErrorCollector collector("behavior.xsd", ignored);
-    const std::string_view text = behaviorSchema();
-    xmlSchemaParserCtxtPtr parser = xmlSchemaNewMemParserCtxt(text.data(), static_cast<int>(text.size()));
-    if (parser != nullptr) {
-      schema_ = xmlSchemaParse(parser);
-      xmlSchemaFreeParserCtxt(parser);
-    }
-  }
-  ~Schema() {
-    if (schema_ != nullptr) xmlSchemaFree(schema_);
-  }
-  xmlSchemaPtr schema_ = nullptr;
-};
-
-struct DocFree {
-  void operator()(xmlDoc* doc) const { xmlFreeDoc(doc); }
-};
-using DocPtr = std::unique_ptr<xmlDoc, DocFree>;
-
-bool isElement(xmlNodePtr n, const char* name = nullptr) {
-  return n != nullptr && n->type == XML_ELEMENT_NODE &&
-         (name == nullptr || std::strcmp(reinterpret_cast<const char*>(n->name), name) == 0);
+// The compiled-in schema, compiled once (nullptr if it does not compile).
+const xml::Schema* schema() {
+  static const std::optional<xml::Schema> compiled =
+      xml::Schema::compile(behaviorSchema(), "behavior.xsd", [](const xml::Problem&) {});
+  return compiled ? &*compiled : nullptr;
 }
 
-std::string elementName(xmlNodePtr n) {
-  return reinterpret_cast<const char*>(n->name);
-}
+using xml::attribute;
 
-int lineOf(xmlNodePtr n) {
-  return static_cast<int>(xmlGetLineNo(n));
-}
-
-std::optional<std::string> attribute(xmlNodePtr n, const char* name) {
-  xmlChar* value = xmlGetNoNsProp(n, reinterpret_cast<const xmlChar*>(name));
-  if (value == nullptr) return std::nullopt;
-  std::string out(reinterpret_cast<const char*>(value));
-  xmlFree(value);
-  return out;
+bool isElement(const xmlNode* n, const char* name = nullptr) {
+  return n != nullptr && n->type == XML_ELEMENT_NODE && (name == nullptr || xml::is(n, name));
 }
 
 std::optional<double> parseFinite(std::string_view text) {
@@ -106,10 +65,10 @@ class Builder {
     data_->source = file_;
   }
 
-  std::unique_ptr<detail::TreeData> build(xmlNodePtr top, const LoadOptions& options) {
+  std::unique_ptr<detail::TreeData> build(const xmlNode* top, const LoadOptions& options) {
     int index = 0;
     Node* first = nullptr;
-    for (xmlNodePtr c = top->children; c != nullptr; c = c->next) {
+    for (const xmlNode* c = top->children; c != nullptr; c = c->next) {
       if (!isElement(c)) continue;
       Node* node = create(c, "", ++index);
       if (first == nullptr) first = node;
@@ -121,7 +80,7 @@ class Builder {
     if (!ok_) return nullptr;
 
     std::string rootName = options.root;
-    int rootLine = lineOf(top);
+    int rootLine = xml::line(top);
     if (rootName.empty()) rootName = attribute(top, "root").value_or("");
     if (rootName.empty() && first != nullptr) rootName = first->name;
     auto it = data_->byName.find(rootName);
@@ -153,25 +112,25 @@ class Builder {
     return std::string(detail::kindName(node.kind)) + " '" + node.name + "'";
   }
 
-  Expression expression(xmlNodePtr el, const char* attr, const std::string& owner) {
+  Expression expression(const xmlNode* el, const char* attr, const std::string& owner) {
     auto text = attribute(el, attr);
     if (!text) return {};
     std::string problem;
     auto parsed = Expression::parse(*text, registry_, problem);
     if (!parsed) {
-      error(lineOf(el), owner + ": " + attr + "=\"" + *text + "\": " + problem);
+      error(xml::line(el), owner + ": " + attr + "=\"" + *text + "\": " + problem);
       return {};
     }
     return std::move(*parsed);
   }
 
-  bool flag(xmlNodePtr el, const char* attr) {
+  bool flag(const xmlNode* el, const char* attr) {
     auto v = attribute(el, attr);
     return v && (*v == "true" || *v == "1");
   }
 
-  Node* create(xmlNodePtr el, const std::string& parent, int index) {
-    const std::string tag = elementName(el);
+  Node* create(const xmlNode* el, const std::string& parent, int index) {
+    const std::string tag(xml::name(el));
     std::unique_ptr<Node> node;
     if (tag == "leaf") {
       node = std::make_unique<LeafNode>();
@@ -184,12 +143,12 @@ class Builder {
     } else if (tag == "priority") {
       node = std::make_unique<PriorityNode>();
     } else {
-      error(lineOf(el),
+      error(xml::line(el),
             "unknown element <" + tag + ">, expected a behavior, leaf, sequence, loop or priority");
       return nullptr;
     }
     Node& n = *node;
-    n.line = lineOf(el);
+    n.line = xml::line(el);
     if (auto name = attribute(el, "name")) {
       n.name = *name;
     } else {
@@ -244,9 +203,9 @@ class Builder {
     return &n;
   }
 
-  std::optional<Edge> edge(xmlNodePtr el, const std::string& parent, int index) {
+  std::optional<Edge> edge(const xmlNode* el, const std::string& parent, int index) {
     Edge e;
-    e.line = lineOf(el);
+    e.line = xml::line(el);
     if (isElement(el, "use")) {
       e.ref = attribute(el, "ref").value_or("");
       if (e.ref.empty()) {
@@ -263,17 +222,17 @@ class Builder {
 
   // Anonymous children are named parent/kind#N, N counting all children of that parent (over every step and
   // slot).
-  std::vector<Edge> edges(xmlNodePtr el, const std::string& parent) {
+  std::vector<Edge> edges(const xmlNode* el, const std::string& parent) {
     std::vector<Edge> out;
     int& index = childCount_[parent];
-    for (xmlNodePtr c = el->children; c != nullptr; c = c->next) {
+    for (const xmlNode* c = el->children; c != nullptr; c = c->next) {
       if (!isElement(c) || isElement(c, "arg")) continue;
       if (auto e = edge(c, parent, ++index)) out.push_back(std::move(*e));
     }
     return out;
   }
 
-  void buildLeaf(LeafNode& n, xmlNodePtr el, const std::string& owner) {
+  void buildLeaf(LeafNode& n, const xmlNode* el, const std::string& owner) {
     const std::string type = attribute(el, "type").value_or("");
     n.type = registry_.findLeaf(type);
     if (n.type == nullptr) {
@@ -322,15 +281,15 @@ class Builder {
     }
   }
 
-  void buildBehavior(BehaviorNode& n, xmlNodePtr el, const std::string& owner) {
-    for (xmlNodePtr s = el->children; s != nullptr; s = s->next) {
+  void buildBehavior(BehaviorNode& n, const xmlNode* el, const std::string& owner) {
+    for (const xmlNode* s = el->children; s != nullptr; s = s->next) {
       if (!isElement(s, "step")) continue;
       BehaviorNode::StepDef step;
-      step.line = lineOf(s);
-      for (xmlNodePtr sl = s->children; sl != nullptr; sl = sl->next) {
+      step.line = xml::line(s);
+      for (const xmlNode* sl = s->children; sl != nullptr; sl = sl->next) {
         if (!isElement(sl, "slot")) continue;
         BehaviorNode::Slot slot;
-        slot.line = lineOf(sl);
+        slot.line = xml::line(sl);
         const std::string where = owner + " step " + std::to_string(n.steps.size() + 1) + " slot";
         slot.goalExpr = expression(sl, "goal", where);
         if (auto h = attribute(sl, "hysteresis")) {
@@ -341,18 +300,18 @@ class Builder {
             slot.hysteresis = *v;
           }
         }
-        for (xmlNodePtr a = sl->children; a != nullptr; a = a->next) {
+        for (const xmlNode* a = sl->children; a != nullptr; a = a->next) {
           if (!isElement(a, "arg")) continue;
           const std::string name = attribute(a, "name").value_or("");
           const std::string text = attribute(a, "value").value_or("");
           auto v = parseFinite(text);
           if (!v) {
-            error(lineOf(a),
+            error(xml::line(a),
                   where + ": goal argument '" + name + "' must be a finite number, got \"" + text + "\"");
             continue;
           }
           for (const GoalArg& g : slot.args) {
-            if (g.name == name) error(lineOf(a), where + ": goal argument '" + name + "' given twice");
+            if (g.name == name) error(xml::line(a), where + ": goal argument '" + name + "' given twice");
           }
           slot.args.push_back({name, *v});
         }
@@ -366,7 +325,7 @@ class Builder {
     if (n.steps.empty()) error(n.line, owner + " has no steps");
   }
 
-  void buildLoop(LoopNode& n, xmlNodePtr el, const std::string& owner) {
+  void buildLoop(LoopNode& n, const xmlNode* el, const std::string& owner) {
     n.whileExpr = expression(el, "while", owner);
     if (auto d = attribute(el, "duration")) {
       auto v = parseFinite(*d);
@@ -505,50 +464,23 @@ class Builder {
 
 LoadResult loadTreeString(std::string_view xml, const std::string& sourceName, const Registry& registry,
                           const LoadOptions& options) {
-  detail::initXml();
   LoadResult result;
-  if (xml.size() > static_cast<std::size_t>(std::numeric_limits<int>::max())) {
-    result.diagnostics.push_back({sourceName, 0, "file too large", false});
+  const auto doc = xml::parse(xml, sourceName, xml::collectInto(result.diagnostics));
+  if (!doc) return result;
+  const xmlNode* top = doc->root();
+  if (!isElement(top, "behaviors")) {
+    result.diagnostics.push_back(
+        {sourceName, xml::line(top),
+         "the document element must be <behaviors>, found <" + std::string(xml::name(top)) + ">", false});
     return result;
   }
-  DocPtr doc;
-  {
-    detail::XmlErrorCollector collector(sourceName, result.diagnostics);
-    doc.reset(xmlReadMemory(xml.data(), static_cast<int>(xml.size()), sourceName.c_str(), nullptr,
-                            XML_PARSE_NONET | XML_PARSE_BIG_LINES));
-  }
-  if (!doc) {
-    if (!hasErrors(result.diagnostics))
-      result.diagnostics.push_back({sourceName, 0, "not well-formed XML", false});
-    return result;
-  }
-  xmlNodePtr top = xmlDocGetRootElement(doc.get());
-  if (top == nullptr || !isElement(top, "behaviors")) {
-    result.diagnostics.push_back({sourceName, top ? lineOf(top) : 0,
-                                  "the document element must be <behaviors>" +
-                                      (top ? ", found <" + elementName(top) + ">" : std::string()),
-                                  false});
-    return result;
-  }
-  xmlSchemaPtr schema = Schema::get();
-  if (schema == nullptr) {
+  const xml::Schema* checker = schema();
+  if (checker == nullptr) {
     result.diagnostics.push_back(
         {sourceName, 0, "internal error: the compiled-in schema does not parse", false});
     return result;
   }
-  xmlSchemaValidCtxtPtr validator = xmlSchemaNewValidCtxt(schema);
-  int valid = 0;
-  {
-    detail::XmlErrorCollector collector(sourceName, result.diagnostics);
-    xmlSchemaSetValidStructuredErrors(validator, &detail::XmlErrorCollector::handle, &collector);
-    valid = xmlSchemaValidateDoc(validator, doc.get());
-  }
-  xmlSchemaFreeValidCtxt(validator);
-  if (valid != 0) {
-    if (!hasErrors(result.diagnostics))
-      result.diagnostics.push_back({sourceName, 0, "does not match the schema", false});
-    return result;
-  }
+  if (!checker->validate(*doc, xml::collectInto(result.diagnostics))) return result;
   Builder builder(sourceName, registry, result.diagnostics);
   auto data = builder.build(top, options);
   if (data) result.tree = std::make_unique<Tree>(std::move(data));
@@ -557,8 +489,12 @@ LoadResult loadTreeString(std::string_view xml, const std::string& sourceName, c
 
 LoadResult loadTreeFile(const std::string& path, const Registry& registry, const LoadOptions& options) {
   LoadResult result;
-  const auto text = detail::readWholeFile(path, result.diagnostics);
-  if (!text) return result;
+  std::string error;
+  const auto text = xml::readFile(path, &error);
+  if (!text) {
+    result.diagnostics.push_back({path, 0, "cannot read the file: " + error, false});
+    return result;
+  }
   return loadTreeString(*text, path, registry, options);
 }
 

@@ -1,8 +1,5 @@
 #include "roost/behavior/player_classes.hpp"
 
-#include "read_file.hpp"
-
-#include <libxml/parser.h>
 #include <libxml/tree.h>
 
 #include <cerrno>
@@ -13,29 +10,20 @@
 #include <set>
 #include <sstream>
 
-#include "xml_errors.hpp"
+#include "roost/xml/document.hpp"
+#include "roost/xml/node.hpp"
 
 namespace roost::behavior {
 namespace {
 
-std::optional<std::string> attribute(xmlNodePtr n, const char* name) {
-  xmlChar* value = xmlGetNoNsProp(n, reinterpret_cast<const xmlChar*>(name));
-  if (value == nullptr) return std::nullopt;
-  std::string out(reinterpret_cast<const char*>(value));
-  xmlFree(value);
-  return out;
-}
+using xml::attribute;
+using xml::is;
 
-bool is(xmlNodePtr n, const char* name) {
-  return n != nullptr && n->type == XML_ELEMENT_NODE &&
-         std::strcmp(reinterpret_cast<const char*>(n->name), name) == 0;
-}
-
-xmlNodePtr findElement(xmlNodePtr n, const char* name) {
+const xmlNode* findElement(const xmlNode* n, const char* name) {
   for (; n != nullptr; n = n->next) {
     if (is(n, name)) return n;
     if (n->type == XML_ELEMENT_NODE) {
-      if (xmlNodePtr found = findElement(n->children, name)) return found;
+      if (const xmlNode* found = findElement(n->children, name)) return found;
     }
   }
   return nullptr;
@@ -100,36 +88,25 @@ const PlayerClass* PlayerClasses::forUniform(int number) const {
 
 PlayerClassesResult parsePlayerClasses(std::string_view xml, const std::string& sourceName,
                                        const std::string& baseDir) {
-  detail::initXml();
   PlayerClassesResult result;
   auto fail = [&](int line, std::string message) {
     result.diagnostics.push_back({sourceName, line, std::move(message), false});
   };
-  xmlDocPtr doc = nullptr;
-  {
-    detail::XmlErrorCollector collector(sourceName, result.diagnostics);
-    doc = xmlReadMemory(xml.data(), static_cast<int>(std::min<std::size_t>(xml.size(), 1u << 30)),
-                        sourceName.c_str(), nullptr, XML_PARSE_NONET | XML_PARSE_BIG_LINES);
-  }
-  if (doc == nullptr) {
-    if (result.diagnostics.empty()) fail(0, "not well-formed XML");
-    return result;
-  }
-  xmlNodePtr top = findElement(xmlDocGetRootElement(doc), "player-classes");
+  const auto doc = xml::parse(xml, sourceName, xml::collectInto(result.diagnostics));
+  if (!doc) return result;
+  const xmlNode* top = findElement(doc->root(), "player-classes");
   if (top == nullptr) {
     fail(0, "no <player-classes> element");
-    xmlFreeDoc(doc);
     return result;
   }
   PlayerClasses classes;
   classes.defaultClass = attribute(top, "default").value_or("");
   std::set<int> taken;
-  for (xmlNodePtr c = top->children; c != nullptr; c = c->next) {
+  for (const xmlNode* c = top->children; c != nullptr; c = c->next) {
     if (c->type != XML_ELEMENT_NODE) continue;
-    const int line = static_cast<int>(xmlGetLineNo(c));
+    const int line = xml::line(c);
     if (!is(c, "class")) {
-      fail(line, std::string("unexpected <") + reinterpret_cast<const char*>(c->name) +
-                     "> in <player-classes>, expected <class>");
+      fail(line, "unexpected <" + std::string(xml::name(c)) + "> in <player-classes>, expected <class>");
       continue;
     }
     PlayerClass pc;
@@ -153,17 +130,20 @@ PlayerClassesResult parsePlayerClasses(std::string_view xml, const std::string& 
     classes.classes.push_back(std::move(pc));
   }
   if (!classes.defaultClass.empty() && classes.byName(classes.defaultClass) == nullptr) {
-    fail(static_cast<int>(xmlGetLineNo(top)), "default class '" + classes.defaultClass + "' is not defined");
+    fail(xml::line(top), "default class '" + classes.defaultClass + "' is not defined");
   }
-  xmlFreeDoc(doc);
   if (!hasErrors(result.diagnostics)) result.classes = std::move(classes);
   return result;
 }
 
 PlayerClassesResult loadPlayerClasses(const std::string& path) {
   PlayerClassesResult result;
-  const auto text = detail::readWholeFile(path, result.diagnostics);
-  if (!text) return result;
+  std::string error;
+  const auto text = xml::readFile(path, &error);
+  if (!text) {
+    result.diagnostics.push_back({path, 0, "cannot read the file: " + error, false});
+    return result;
+  }
   return parsePlayerClasses(*text, path, std::filesystem::path(path).parent_path().string());
 }
 

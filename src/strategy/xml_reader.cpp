@@ -3,22 +3,14 @@
 namespace roost::strategy::detail {
 
 XmlReader::XmlReader(std::string file, std::vector<Diagnostic>& out)
-    : out_(&out), reader_(std::move(file), [out = &out](xml::Problem p) {
-        out->push_back({std::move(p.file), p.line, std::move(p.message), p.warning});
-      }) {}
+    : out_(&out), reader_(std::move(file), xml::collectInto(out)) {}
 
 std::optional<xml::Document> XmlReader::parse(std::string_view text) const {
-  std::vector<Diagnostic>* out = out_;
-  return xml::parse(text, file(), [out](xml::Problem p) {
-    out->push_back({std::move(p.file), p.line, std::move(p.message), p.warning});
-  });
+  return xml::parse(text, file(), xml::collectInto(*out_));
 }
 
 std::optional<xml::Document> XmlReader::load() const {
-  std::vector<Diagnostic>* out = out_;
-  return xml::load(file(), [out](xml::Problem p) {
-    out->push_back({std::move(p.file), p.line, std::move(p.message), p.warning});
-  });
+  return xml::load(file(), xml::collectInto(*out_));
 }
 
 std::optional<std::string> XmlReader::readFile() const {

@@ -1,6 +1,6 @@
 #pragma once
 // The strategy's XML files (conf/strategy.xml, conf/plays/*.xml) read with the shared xml helper in the
-// collect style: every problem becomes a behavior::Diagnostic with file and line, like a tree's, and
+// collect style: every problem is kept (a behavior::Diagnostic is an xml::Problem) with file and line, and
 // reading goes on so that one load reports them all.
 
 #include <initializer_list>

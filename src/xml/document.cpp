@@ -1,70 +1,30 @@
 #include "roost/xml/document.hpp"
 
-#include <libxml/globals.h>
+#include "error_collector.hpp"
+
 #include <libxml/parser.h>
-#include <libxml/xmlerror.h>
 
 #include <cerrno>
 #include <cstring>
 #include <fstream>
 #include <limits>
-#include <mutex>
 #include <sstream>
 #include <vector>
 
 namespace roost::xml {
-namespace {
 
-constexpr std::size_t kMaxProblems = 50;  // a broken file can make libxml2 repeat itself
-
-// libxml2's errors while an object of this class is alive, kept here: the Report may throw, which must not
-// happen inside libxml2's C code, so it is called only after the parser returned.
-class ErrorCollector {
- public:
-  explicit ErrorCollector(const std::string& file)
-      : file_(file), previous_(xmlStructuredError), previousContext_(xmlStructuredErrorContext) {
-    xmlSetStructuredErrorFunc(this, &ErrorCollector::handle);
-  }
-  // Puts back whatever handler another part of the process had set.
-  ~ErrorCollector() { xmlSetStructuredErrorFunc(previousContext_, previous_); }
-  ErrorCollector(const ErrorCollector&) = delete;
-  ErrorCollector& operator=(const ErrorCollector&) = delete;
-
-  std::vector<Problem> problems;
-
- private:
-  static void handle(void* data, xmlErrorPtr error) {
-    auto* self = static_cast<ErrorCollector*>(data);
-    if (self == nullptr || error == nullptr || self->problems.size() >= kMaxProblems) return;
-    std::string message = error->message != nullptr ? error->message : "error";
-    while (!message.empty() && (message.back() == '\n' || message.back() == ' '))
-      message.pop_back();
-    self->problems.push_back(
-        {self->file_, error->line, "malformed XML: " + message, error->level == XML_ERR_WARNING});
-  }
-
-  const std::string& file_;
-  xmlStructuredErrorFunc previous_;
-  void* previousContext_;
-};
-
-void initParser() {
-  static std::once_flag once;
-  std::call_once(once, [] { xmlInitParser(); });
-}
-
-}  // namespace
+using detail::ErrorCollector;
 
 std::optional<Document> parse(std::string_view text, const std::string& file, const Report& report) {
   if (text.size() > static_cast<std::size_t>(std::numeric_limits<int>::max())) {
     report({file, 0, "the text is too large to parse (" + std::to_string(text.size()) + " bytes)", false});
     return std::nullopt;
   }
-  initParser();
+  detail::initParser();
   xmlDoc* doc = nullptr;
   std::vector<Problem> problems;
   {
-    ErrorCollector collector(file);
+    ErrorCollector collector(file, "malformed XML: ");
     doc = xmlReadMemory(text.data(), static_cast<int>(text.size()), file.c_str(), nullptr,
                         XML_PARSE_NONET | XML_PARSE_BIG_LINES);
     problems = std::move(collector.problems);

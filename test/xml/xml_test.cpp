@@ -11,6 +11,7 @@
 #include "roost/xml/document.hpp"
 #include "roost/xml/node.hpp"
 #include "roost/xml/reader.hpp"
+#include "roost/xml/schema.hpp"
 
 namespace roost::xml {
 namespace {
@@ -20,12 +21,7 @@ struct Collected {
   Report report() {
     return [this](Problem p) { problems.push_back(std::move(p)); };
   }
-  std::string text() const {
-    std::string out;
-    for (const auto& p : problems)
-      out += p.str() + "\n";
-    return out;
-  }
+  std::string text() const { return format(problems); }
 };
 
 const char* kGood =
@@ -63,7 +59,7 @@ TEST(XmlDocument, MalformedTextNamesTheLine) {
   ASSERT_FALSE(c.problems.empty());
   EXPECT_EQ(c.problems[0].file, "bad.xml");
   EXPECT_EQ(c.problems[0].line, 3);
-  EXPECT_EQ(c.problems[0].str().rfind("bad.xml:3: malformed XML: ", 0), 0u) << c.text();
+  EXPECT_EQ(c.problems[0].str().rfind("bad.xml:3: error: malformed XML: ", 0), 0u) << c.text();
 }
 
 TEST(XmlDocument, EmptyTruncatedAndBinaryTextAreErrors) {
@@ -112,7 +108,8 @@ TEST(XmlDocument, LoadsAFileAndNamesAMissingOne) {
   EXPECT_FALSE(load("/nonexistent/roost.xml", c.report()));
   ASSERT_EQ(c.problems.size(), 1u);
   EXPECT_EQ(c.problems[0].line, 0);
-  EXPECT_EQ(c.problems[0].str().rfind("/nonexistent/roost.xml: cannot read the file: ", 0), 0u) << c.text();
+  EXPECT_EQ(c.problems[0].str().rfind("/nonexistent/roost.xml: error: cannot read the file: ", 0), 0u)
+      << c.text();
   std::string error;
   EXPECT_FALSE(readFile("/nonexistent/roost.xml", &error));
   EXPECT_FALSE(error.empty());
@@ -168,19 +165,19 @@ TEST_F(XmlReaderTest, BadValuesAreErrorsAtTheLine) {
   EXPECT_EQ(r.required(e, "empty"), "");
   r.allowOnly(e, {"nan", "inf", "word", "empty", "big", "frac", "yes"});
   const std::vector<std::string> expected = {
-      "r.xml:2: <e>: 'nan' expects a finite number, got \"nan\"",
-      "r.xml:2: <e>: 'inf' expects a finite number, got \"inf\"",
-      "r.xml:2: <e>: 'word' expects a finite number, got \"3x\"",
-      "r.xml:2: <e>: 'empty' expects a finite number, got \"\"",
-      "r.xml:2: <e>: 'big' = 40 is outside [-30, 30]",
-      "r.xml:2: <e>: 'huge' expects a finite number, got \"1e999\"",
-      "r.xml:2: <e>: 'frac' expects a whole number, got \"2.5\"",
-      "r.xml:2: <e>: 'big' = 40 is outside [0, 10]",
-      "r.xml:2: <e>: 'yes' expects true or false, got \"yes\"",
-      "r.xml:2: <e> needs the attribute 'absent'",
-      "r.xml:2: <e> needs the attribute 'absent'",
-      "r.xml:2: <e> needs the attribute 'empty'",
-      "r.xml:2: <e>: unknown attribute 'huge' (allowed: nan, inf, word, empty, big, frac, yes)",
+      "r.xml:2: error: <e>: 'nan' expects a finite number, got \"nan\"",
+      "r.xml:2: error: <e>: 'inf' expects a finite number, got \"inf\"",
+      "r.xml:2: error: <e>: 'word' expects a finite number, got \"3x\"",
+      "r.xml:2: error: <e>: 'empty' expects a finite number, got \"\"",
+      "r.xml:2: error: <e>: 'big' = 40 is outside [-30, 30]",
+      "r.xml:2: error: <e>: 'huge' expects a finite number, got \"1e999\"",
+      "r.xml:2: error: <e>: 'frac' expects a whole number, got \"2.5\"",
+      "r.xml:2: error: <e>: 'big' = 40 is outside [0, 10]",
+      "r.xml:2: error: <e>: 'yes' expects true or false, got \"yes\"",
+      "r.xml:2: error: <e> needs the attribute 'absent'",
+      "r.xml:2: error: <e> needs the attribute 'absent'",
+      "r.xml:2: error: <e> needs the attribute 'empty'",
+      "r.xml:2: error: <e>: unknown attribute 'huge' (allowed: nan, inf, word, empty, big, frac, yes)",
   };
   ASSERT_EQ(c.problems.size(), expected.size()) << c.text();
   for (std::size_t i = 0; i < expected.size(); ++i)
@@ -197,9 +194,18 @@ TEST_F(XmlReaderTest, ErrorsWarningsAndLinesOfTheirOwn) {
   ASSERT_EQ(c.problems.size(), 4u);
   EXPECT_EQ(c.problems[0].str(), "r.xml:2: warning: unused");
   EXPECT_TRUE(c.problems[0].warning);
-  EXPECT_EQ(c.problems[1].str(), "r.xml:7: switch to an unknown state");
-  EXPECT_EQ(c.problems[2].str(), "r.xml: no plays");
-  EXPECT_EQ(c.problems[3].str(), "r.xml:2: <e>: unknown attribute 'a' (allowed: none)");
+  EXPECT_EQ(c.problems[1].str(), "r.xml:7: error: switch to an unknown state");
+  EXPECT_EQ(c.problems[2].str(), "r.xml: error: no plays");
+  EXPECT_EQ(c.problems[3].str(), "r.xml:2: error: <e>: unknown attribute 'a' (allowed: none)");
+}
+
+TEST(XmlProblem, FormatListsEveryProblemAndOnlyErrorsCount) {
+  std::vector<Problem> problems{{"a.xml", 3, "unused", true}};
+  EXPECT_FALSE(hasErrors(problems));
+  problems.push_back({"a.xml", 0, "cannot read the file: No such file", false});
+  EXPECT_TRUE(hasErrors(problems));
+  EXPECT_EQ(format(problems), "a.xml:3: warning: unused\na.xml: error: cannot read the file: No such file\n");
+  EXPECT_EQ(format({}), "");
 }
 
 TEST_F(XmlReaderTest, AThrowingReportStopsAtTheFirstProblem) {
@@ -209,11 +215,52 @@ TEST_F(XmlReaderTest, AThrowingReportStopsAtTheFirstProblem) {
     r.number(e, "x", 0, 1);
     FAIL() << "expected a throw";
   } catch (const std::runtime_error& error) {
-    EXPECT_STREQ(error.what(), "r.xml:2: <e>: 'x' expects a finite number, got \"oops\"");
+    EXPECT_STREQ(error.what(), "r.xml:2: error: <e>: 'x' expects a finite number, got \"oops\"");
   }
   // A throwing report is also safe for malformed text: it is called after libxml2 returned.
   EXPECT_THROW(parse("<a><b></a>", "t.xml", [](Problem p) { throw std::runtime_error(p.str()); }),
                std::runtime_error);
+}
+
+const char* kTeamSchema = R"(<xs:schema xmlns:xs="http://www.w3.org/2001/XMLSchema">
+  <xs:element name="team"><xs:complexType><xs:sequence>
+    <xs:element name="player" maxOccurs="unbounded"><xs:complexType>
+      <xs:attribute name="unum" type="xs:int" use="required"/>
+    </xs:complexType></xs:element>
+  </xs:sequence></xs:complexType></xs:element>
+</xs:schema>)";
+
+TEST(XmlSchema, ValidatesDocumentsAndNamesTheLineOfEachMismatch) {
+  Collected c;
+  const auto schema = Schema::compile(kTeamSchema, "team.xsd", c.report());
+  ASSERT_TRUE(schema) << c.text();
+  const auto good = parse("<team>\n<player unum=\"1\"/>\n</team>", "good.xml", c.report());
+  ASSERT_TRUE(good);
+  EXPECT_TRUE(schema->validate(*good, c.report()));
+  EXPECT_TRUE(c.problems.empty()) << c.text();
+  const auto bad =
+      parse("<team>\n<player unum=\"1\"/>\n<player unum=\"x\"/>\n<coach/>\n</team>", "bad.xml", c.report());
+  ASSERT_TRUE(bad);
+  EXPECT_FALSE(schema->validate(*bad, c.report()));
+  ASSERT_EQ(c.problems.size(), 2u) << c.text();
+  EXPECT_EQ(c.problems[0].line, 3);
+  EXPECT_EQ(c.problems[0].str().rfind("bad.xml:3: error: Element 'player', attribute 'unum': 'x'", 0), 0u)
+      << c.text();
+  EXPECT_EQ(c.problems[1].line, 4);
+  EXPECT_NE(c.problems[1].message.find("Element 'coach': This element is not expected"), std::string::npos);
+}
+
+TEST(XmlSchema, ASchemaThatDoesNotCompileIsReported) {
+  Collected c;
+  EXPECT_FALSE(
+      Schema::compile("<xs:schema xmlns:xs=\"http://www.w3.org/2001/XMLSchema\"><xs:bogus/></xs:schema>",
+                      "broken.xsd", c.report()));
+  ASSERT_FALSE(c.problems.empty());
+  EXPECT_EQ(c.problems[0].str().rfind("broken.xsd", 0), 0u) << c.text();
+  EXPECT_NE(c.text().find("schema: "), std::string::npos) << c.text();
+  c.problems.clear();
+  EXPECT_FALSE(Schema::compile("not xml", "text.xsd", c.report()));
+  EXPECT_FALSE(c.problems.empty());
 }
 
 }  // namespace

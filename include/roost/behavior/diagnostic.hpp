@@ -1,23 +1,13 @@
 #pragma once
-// A problem found in a tree file, named by file and line.
+// A problem found in a tree file, named by file and line: the shared xml::Problem, so that every XML file
+// of the project reports alike ("FILE:LINE: error: MESSAGE").
 
-#include <string>
-#include <vector>
+#include "roost/xml/problem.hpp"
 
 namespace roost::behavior {
 
-struct Diagnostic {
-  std::string file;
-  int line = 0;  // 0 when the problem is not tied to a line (e.g. the file cannot be read)
-  std::string message;
-  bool warning = false;
-
-  // "FILE:LINE: error: MESSAGE"
-  std::string str() const;
-};
-
-// All diagnostics, one per line.
-std::string format(const std::vector<Diagnostic>& diagnostics);
-bool hasErrors(const std::vector<Diagnostic>& diagnostics);
+using Diagnostic = xml::Problem;
+using xml::format;
+using xml::hasErrors;
 
 }  // namespace roost::behavior

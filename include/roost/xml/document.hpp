@@ -24,6 +24,7 @@ class Document {
   };
   Document(std::string file, xmlDoc* doc) : file_(std::move(file)), doc_(doc) {}
   friend std::optional<Document> parse(std::string_view, const std::string&, const Report&);
+  friend class Schema;
 
   std::string file_;
   std::unique_ptr<xmlDoc, Free> doc_;
