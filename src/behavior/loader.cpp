@@ -489,12 +489,8 @@ LoadResult loadTreeString(std::string_view xml, const std::string& sourceName, c
 
 LoadResult loadTreeFile(const std::string& path, const Registry& registry, const LoadOptions& options) {
   LoadResult result;
-  std::string error;
-  const auto text = xml::readFile(path, &error);
-  if (!text) {
-    result.diagnostics.push_back({path, 0, "cannot read the file: " + error, false});
-    return result;
-  }
+  const auto text = xml::readFile(path, xml::collectInto(result.diagnostics));
+  if (!text) return result;
   return loadTreeString(*text, path, registry, options);
 }
 

@@ -138,12 +138,8 @@ PlayerClassesResult parsePlayerClasses(std::string_view xml, const std::string& 
 
 PlayerClassesResult loadPlayerClasses(const std::string& path) {
   PlayerClassesResult result;
-  std::string error;
-  const auto text = xml::readFile(path, &error);
-  if (!text) {
-    result.diagnostics.push_back({path, 0, "cannot read the file: " + error, false});
-    return result;
-  }
+  const auto text = xml::readFile(path, xml::collectInto(result.diagnostics));
+  if (!text) return result;
   return parsePlayerClasses(*text, path, std::filesystem::path(path).parent_path().string());
 }
 

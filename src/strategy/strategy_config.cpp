@@ -31,6 +31,32 @@ Belief readBelief(XmlReader& r, const xmlNode* node, std::initializer_list<std::
   return b;
 }
 
+// Every child of `node` (called `parent` in errors) must be a <ROW state="...">, one for each game state;
+// `read` reads each.
+template <typename Read>
+void forEachStateRow(XmlReader& r, const xmlNode* node, const std::string& parent, const char* row,
+                     Read read) {
+  std::array<bool, kGameStates> seen{};
+  for (const xmlNode* e : XmlReader::elements(node)) {
+    if (!XmlReader::is(e, row)) {
+      r.error(e, "unexpected <" + XmlReader::name(e) + "> in " + parent + ", expected <" + row + ">");
+      continue;
+    }
+    const auto state = gameStateFromName(XmlReader::attribute(e, "state").value_or(""));
+    if (!state) {
+      r.error(e, std::string("<") + row + ">: state must be attack, stalemate or defense");
+      continue;
+    }
+    seen[static_cast<std::size_t>(*state)] = true;
+    read(e, *state);
+  }
+  for (int s = 0; s < kGameStates; ++s) {
+    if (!seen[static_cast<std::size_t>(s)])
+      r.error(node, parent + ": no <" + row + " state=\"" +
+                        std::string(gameStateName(static_cast<GameState>(s))) + "\">");
+  }
+}
+
 void readTransition(XmlReader& r, const xmlNode* node, GameStateConfig& c,
                     std::array<bool, kGameStates>& seen) {
   r.allowOnly(node, {"attribute"});
@@ -42,26 +68,10 @@ void readTransition(XmlReader& r, const xmlNode* node, GameStateConfig& c,
   if (seen[static_cast<std::size_t>(*attribute)])
     r.error(node, "<transition attribute=\"" + std::string(gameStateName(*attribute)) + "\"> is given twice");
   seen[static_cast<std::size_t>(*attribute)] = true;
-  std::array<bool, kGameStates> rows{};
-  for (const xmlNode* from : XmlReader::elements(node)) {
-    if (!XmlReader::is(from, "from")) {
-      r.error(from, "unexpected <" + XmlReader::name(from) + "> in <transition>, expected <from>");
-      continue;
-    }
-    const auto state = gameStateFromName(XmlReader::attribute(from, "state").value_or(""));
-    if (!state) {
-      r.error(from, "<from>: state must be attack, stalemate or defense");
-      continue;
-    }
-    rows[static_cast<std::size_t>(*state)] = true;
-    c.transition[static_cast<std::size_t>(*attribute)][static_cast<std::size_t>(*state)] =
+  forEachStateRow(r, node, "<transition>", "from", [&](const xmlNode* from, GameState state) {
+    c.transition[static_cast<std::size_t>(*attribute)][static_cast<std::size_t>(state)] =
         readBelief(r, from, {"state", "attack", "stalemate", "defense"});
-  }
-  for (int s = 0; s < kGameStates; ++s) {
-    if (!rows[static_cast<std::size_t>(s)])
-      r.error(node, "<transition>: no <from state=\"" +
-                        std::string(gameStateName(static_cast<GameState>(s))) + "\">");
-  }
+  });
 }
 
 void readLikelihood(XmlReader& r, const xmlNode* node, GameStateConfig& c) {
@@ -77,43 +87,29 @@ void readLikelihood(XmlReader& r, const xmlNode* node, GameStateConfig& c) {
     return;
   }
   const auto f = static_cast<Feature>(feature);
-  std::array<bool, kGameStates> rows{};
-  for (const xmlNode* given : XmlReader::elements(node)) {
-    if (!XmlReader::is(given, "given")) {
-      r.error(given, "unexpected <" + XmlReader::name(given) + "> in <likelihood>, expected <given>");
-      continue;
-    }
-    const auto state = gameStateFromName(XmlReader::attribute(given, "state").value_or(""));
-    if (!state) {
-      r.error(given, "<given>: state must be attack, stalemate or defense");
-      continue;
-    }
-    rows[static_cast<std::size_t>(*state)] = true;
-    std::vector<std::string> names{"state"};
-    for (int v = 0; v < featureValueCount(f); ++v)
-      names.emplace_back(featureValueName(f, v));
-    for (const xmlAttr* a = given->properties; a != nullptr; a = a->next) {
-      const std::string attr = reinterpret_cast<const char*>(a->name);
-      if (std::find(names.begin(), names.end(), attr) == names.end())
-        r.error(given, "<given>: unknown value '" + attr + "' of observation " + obs);
-    }
-    double sum = 0;
-    auto& row = c.likelihood[static_cast<std::size_t>(feature)][static_cast<std::size_t>(*state)];
-    row = {0, 0, 0};
-    for (int v = 0; v < featureValueCount(f); ++v) {
-      row[static_cast<std::size_t>(v)] =
-          r.number(given, names[static_cast<std::size_t>(v) + 1].c_str(), std::nullopt, 0, 1);
-      sum += row[static_cast<std::size_t>(v)];
-    }
-    if (std::abs(sum - 1) > kRowTolerance)
-      r.error(given, "<given>: P(" + obs + " | " + std::string(gameStateName(*state)) + ") sums to " +
-                         std::to_string(sum) + ", not 1");
-  }
-  for (int s = 0; s < kGameStates; ++s) {
-    if (!rows[static_cast<std::size_t>(s)])
-      r.error(node, "<likelihood observation=\"" + obs + "\">: no <given state=\"" +
-                        std::string(gameStateName(static_cast<GameState>(s))) + "\">");
-  }
+  forEachStateRow(r, node, "<likelihood observation=\"" + obs + "\">", "given",
+                  [&](const xmlNode* given, GameState state) {
+                    std::vector<std::string> names{"state"};
+                    for (int v = 0; v < featureValueCount(f); ++v)
+                      names.emplace_back(featureValueName(f, v));
+                    for (const xmlAttr* a = given->properties; a != nullptr; a = a->next) {
+                      const std::string attr = reinterpret_cast<const char*>(a->name);
+                      if (std::find(names.begin(), names.end(), attr) == names.end())
+                        r.error(given, "<given>: unknown value '" + attr + "' of observation " + obs);
+                    }
+                    double sum = 0;
+                    auto& row =
+                        c.likelihood[static_cast<std::size_t>(feature)][static_cast<std::size_t>(state)];
+                    row = {0, 0, 0};
+                    for (int v = 0; v < featureValueCount(f); ++v) {
+                      row[static_cast<std::size_t>(v)] =
+                          r.number(given, names[static_cast<std::size_t>(v) + 1].c_str(), std::nullopt, 0, 1);
+                      sum += row[static_cast<std::size_t>(v)];
+                    }
+                    if (std::abs(sum - 1) > kRowTolerance)
+                      r.error(given, "<given>: P(" + obs + " | " + std::string(gameStateName(state)) +
+                                         ") sums to " + std::to_string(sum) + ", not 1");
+                  });
 }
 
 void readGameState(XmlReader& r, const xmlNode* node, GameStateConfig& c) {

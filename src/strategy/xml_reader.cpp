@@ -14,10 +14,7 @@ std::optional<xml::Document> XmlReader::load() const {
 }
 
 std::optional<std::string> XmlReader::readFile() const {
-  std::string error;
-  auto text = xml::readFile(file(), &error);
-  if (!text) reader_.errorAt(0, "cannot read the file: " + error);
-  return text;
+  return xml::readFile(file(), xml::collectInto(*out_));
 }
 
 double XmlReader::number(const xmlNode* node, const char* attr, std::optional<double> fallback, double lo,

@@ -50,13 +50,16 @@ std::optional<Document> parse(std::string_view text, const std::string& file, co
 }
 
 std::optional<Document> load(const std::string& path, const Report& report) {
-  std::string error;
-  const auto text = readFile(path, &error);
-  if (!text) {
-    report({path, 0, "cannot read the file: " + error, false});
-    return std::nullopt;
-  }
+  const auto text = readFile(path, report);
+  if (!text) return std::nullopt;
   return parse(*text, path, report);
+}
+
+std::optional<std::string> readFile(const std::string& path, const Report& report) {
+  std::string error;
+  auto text = readFile(path, &error);
+  if (!text) report({path, 0, "cannot read the file: " + error, false});
+  return text;
 }
 
 std::optional<std::string> readFile(const std::string& path, std::string* error) {

@@ -13,7 +13,8 @@
 namespace roost::xml {
 namespace {
 
-std::string formatNumber(double v) {
+template <typename T>
+std::string formatNumber(T v) {
   std::ostringstream s;
   s << v;
   return s.str();
@@ -82,12 +83,15 @@ std::string Reader::required(const xmlNode* node, const char* attr) const {
   return *v;
 }
 
-std::optional<double> Reader::number(const xmlNode* node, const char* attr, double lo, double hi) const {
+// A number of type T within [lo, hi]: nullopt when absent, an error and nullopt when it is not one.
+template <typename T>
+std::optional<T> Reader::ranged(const xmlNode* node, const char* attr, T lo, T hi,
+                                const char* expected) const {
   const auto text = attribute(node, attr);
   if (!text) return std::nullopt;
-  double v = 0;
-  if (!parseWhole(*text, v) || !std::isfinite(v)) {
-    error(node, element(node) + ": '" + attr + "' expects a finite number, got \"" + *text + "\"");
+  T v{};
+  if (!parseWhole(*text, v) || !std::isfinite(static_cast<double>(v))) {
+    error(node, element(node) + ": '" + attr + "' expects " + expected + ", got \"" + *text + "\"");
     return std::nullopt;
   }
   if (v < lo || v > hi) {
@@ -98,36 +102,29 @@ std::optional<double> Reader::number(const xmlNode* node, const char* attr, doub
   return v;
 }
 
-double Reader::requiredNumber(const xmlNode* node, const char* attr, double lo, double hi) const {
+template <typename T>
+T Reader::requiredRanged(const xmlNode* node, const char* attr, T lo, T hi, const char* expected) const {
   if (!attribute(node, attr)) {
     missing(node, attr);
     return lo;
   }
-  return number(node, attr, lo, hi).value_or(lo);
+  return ranged(node, attr, lo, hi, expected).value_or(lo);
+}
+
+std::optional<double> Reader::number(const xmlNode* node, const char* attr, double lo, double hi) const {
+  return ranged(node, attr, lo, hi, "a finite number");
+}
+
+double Reader::requiredNumber(const xmlNode* node, const char* attr, double lo, double hi) const {
+  return requiredRanged(node, attr, lo, hi, "a finite number");
 }
 
 std::optional<int> Reader::integer(const xmlNode* node, const char* attr, int lo, int hi) const {
-  const auto text = attribute(node, attr);
-  if (!text) return std::nullopt;
-  int v = 0;
-  if (!parseWhole(*text, v)) {
-    error(node, element(node) + ": '" + attr + "' expects a whole number, got \"" + *text + "\"");
-    return std::nullopt;
-  }
-  if (v < lo || v > hi) {
-    error(node, element(node) + ": '" + attr + "' = " + *text + " is outside [" + std::to_string(lo) + ", " +
-                    std::to_string(hi) + "]");
-    return std::nullopt;
-  }
-  return v;
+  return ranged(node, attr, lo, hi, "a whole number");
 }
 
 int Reader::requiredInteger(const xmlNode* node, const char* attr, int lo, int hi) const {
-  if (!attribute(node, attr)) {
-    missing(node, attr);
-    return lo;
-  }
-  return integer(node, attr, lo, hi).value_or(lo);
+  return requiredRanged(node, attr, lo, hi, "a whole number");
 }
 
 std::optional<bool> Reader::boolean(const xmlNode* node, const char* attr) const {

@@ -156,6 +156,18 @@ TEST(StrategyConfig, ErrorsNameFileAndLine) {
                 .find("s.xml:3: error: <transition>: no <from state=\"stalemate\">"),
             std::string::npos);
   EXPECT_NE(
+      errorsOf("<strategy>\n<game-state>\n<likelihood observation=\"closer\">\n"
+               "<given state=\"attack\" us=\"0.7\" them=\"0.3\"/>\n<prior/>\n"
+               "</likelihood></game-state></strategy>")
+          .find(
+              "s.xml:5: error: unexpected <prior> in <likelihood observation=\"closer\">, expected <given>"),
+      std::string::npos);
+  EXPECT_NE(errorsOf("<strategy>\n<game-state>\n<likelihood observation=\"closer\">\n"
+                     "<given state=\"attack\" us=\"0.7\" them=\"0.3\"/>\n"
+                     "</likelihood></game-state></strategy>")
+                .find("s.xml:3: error: <likelihood observation=\"closer\">: no <given state=\"stalemate\">"),
+            std::string::npos);
+  EXPECT_NE(
       errorsOf("<strategy goalie=\"12\"/>").find("s.xml:1: error: <strategy>: 'goalie' = 12 is outside"),
       std::string::npos);
   EXPECT_NE(errorsOf("<strategy>\n<game-state floor=\"nan\"/></strategy>")

@@ -39,5 +39,7 @@ std::optional<Document> load(const std::string& path, const Report& report);
 
 // The file's bytes, or nullopt with the reason in *error.
 std::optional<std::string> readFile(const std::string& path, std::string* error = nullptr);
+// The file's bytes, or nullopt after reporting "cannot read the file: REASON" (line 0).
+std::optional<std::string> readFile(const std::string& path, const Report& report);
 
 }  // namespace roost::xml

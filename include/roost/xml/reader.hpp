@@ -49,6 +49,10 @@ class Reader {
 
  private:
   void missing(const xmlNode* node, const char* attr) const;
+  template <typename T>
+  std::optional<T> ranged(const xmlNode* node, const char* attr, T lo, T hi, const char* expected) const;
+  template <typename T>
+  T requiredRanged(const xmlNode* node, const char* attr, T lo, T hi, const char* expected) const;
 
   std::string file_;
   Report report_;
