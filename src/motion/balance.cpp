@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace roost::motion {
 
@@ -32,6 +33,49 @@ void BalanceFeedback::apply(robot::JointArray& targets, double weight) const {
     targets[index(hip3)] += weight * hipPitch_;
     targets[index(ankle5)] += weight * anklePitch_;
     targets[index(ankle6)] += weight * ankleRoll_;
+  }
+}
+
+namespace {
+constexpr double kStanceAccWeight = 0.05;  // per update: how fast the accelerometer pulls the estimate
+}  // namespace
+
+void StanceBalance::update(const Eigen::Vector3d& gyroDegPerSec, const Eigen::Vector3d& acc, double dt) {
+  if (!std::isfinite(dt) || dt < 0) dt = 0;
+  if (gyroDegPerSec.allFinite()) gyro_ = gyroDegPerSec * (robot::kPi / 180.0);
+  // Torso frame x right, y forward, z up: leaning forward tips the measured "up" towards -y; a positive
+  // gyro x tips the torso backwards, a positive gyro y rolls it to the right.
+  pitchRate_ = -gyro_.x();
+  pitch_ += dt * pitchRate_;
+  roll_ += dt * gyro_.y();
+  if (acc.allFinite() && acc.norm() > 1.0) {
+    const double pitchAcc = std::atan2(-acc.y(), acc.z());
+    const double rollAcc = std::atan2(-acc.x(), acc.z());
+    const double w = initialised_ ? kStanceAccWeight : 1.0;
+    pitch_ += w * (pitchAcc - pitch_);
+    roll_ += w * (rollAcc - roll_);
+    initialised_ = true;
+  }
+}
+
+void StanceBalance::reset() {
+  *this = StanceBalance{};
+}
+
+double StanceBalance::anklePitch(const StanceGains& g, double lean) const {
+  const double m = robot::degToRad(g.max);
+  return std::clamp(-g.p * (pitch_ - lean) - g.d * pitchRate_, -m, m);
+}
+
+void StanceBalance::apply(const StanceGains& g, double lean, robot::JointArray& targets,
+                          std::uint32_t joints) const {
+  const double c = anklePitch(g, lean);
+  const double m = robot::degToRad(g.max);
+  const double h = std::clamp(-g.hip * (pitch_ - lean), -m, m);
+  for (auto [hip, ankle] : {std::pair{robot::JointId::kLLeg3, robot::JointId::kLLeg5},
+                            std::pair{robot::JointId::kRLeg3, robot::JointId::kRLeg5}}) {
+    if (joints & (1u << robot::index(ankle))) targets[robot::index(ankle)] += c;
+    if (joints & (1u << robot::index(hip))) targets[robot::index(hip)] += h;
   }
 }
 

@@ -85,9 +85,25 @@ void MotionSystem::startScript(const std::string& name, bool mirrored, double no
   }
   player_.start(*script, now, out_.targets, mirrored);
   scriptActive_ = true;
+  settling_ = false;
   activeScript_ = name;
   activeMirrored_ = mirrored;
   ++activeRun_;
+}
+
+bool MotionSystem::isGetUp(const std::string& name) const {
+  return name == config_.getUpFront || name == config_.getUpBack;
+}
+
+void MotionSystem::updateSettling(const MotionInput& in, double dt) {
+  if (!settling_) return;
+  const double lean = robot::degToRad(config_.settleQuietLean);
+  const bool quiet = stance_.gyro().norm() < robot::degToRad(config_.settleQuietRate) &&
+                     std::abs(stance_.pitch()) < lean && std::abs(stance_.roll()) < lean;
+  quietFor_ = quiet ? quietFor_ + dt : 0;
+  if (quietFor_ >= config_.settleQuietTime - 1e-9 || in.time - settleStart_ >= config_.settleMaxTime) {
+    settling_ = false;
+  }
 }
 
 void MotionSystem::handleScriptRequest(const MotionRequest& r, const MotionInput& in) {
@@ -126,6 +142,8 @@ const MotionOutput& MotionSystem::step(const MotionInput& in, const MotionReques
   out_.error.clear();
 
   fall_.update(in.acc, dt);
+  stance_.update(in.gyroDegPerSec, in.acc, dt);
+  updateSettling(in, dt);
   const bool gettingUp = autoGetUpActive_ && player_.running();
   if (config_.autoGetUp && fall_.fallen() && !gettingUp) {
     const auto& name = fall_.state() == BodyState::kLyingFront ? config_.getUpFront : config_.getUpBack;
@@ -137,7 +155,14 @@ const MotionOutput& MotionSystem::step(const MotionInput& in, const MotionReques
       out_.error = "fallen, but get-up script '" + name + "' is not loaded";
     }
   } else if (!gettingUp) {
-    handleScriptRequest(r, in);
+    // While settling after a get-up, only another get-up may start (a kick waits like the walk does).
+    const bool deferred = settling_ && r.kind == MotionRequest::Kind::kScript && !isGetUp(r.script);
+    if (!deferred) {
+      handleScriptRequest(r, in);
+    } else if (scriptActive_ && !player_.running()) {
+      player_.stop();  // the finished get-up lets go: the settling stand posture takes over
+      scriptActive_ = false;
+    }
   }
 
   // The gait.
@@ -150,7 +175,7 @@ const MotionOutput& MotionSystem::step(const MotionInput& in, const MotionReques
       out_.error = "unknown gait '" + gaitName + "'";
     }
   }
-  const bool walkWanted = r.kind == MotionRequest::Kind::kWalk && !scriptActive_;
+  const bool walkWanted = r.kind == MotionRequest::Kind::kWalk && !scriptActive_ && !settling_;
   if (walkWanted || !gait_.idle()) gait_.step(dt, r.walk, walkWanted);
   const bool gaitActive = !gait_.idle();
   const auto& gains = gait_.gait().balance;
@@ -165,9 +190,18 @@ const MotionOutput& MotionSystem::step(const MotionInput& in, const MotionReques
   const std::uint32_t gaitOwned = gait_.frame().owned;
 
   // The posture for everything else.
-  if (!posture(r.posture)) out_.error = "unknown posture '" + r.posture + "'";
+  static const std::string kStand = "stand";
+  const std::string& postureName = settling_ ? kStand : r.posture;
+  if (!posture(postureName)) out_.error = "unknown posture '" + postureName + "'";
 
   const ScriptFrame* sf = scriptActive_ ? &player_.step(in.time, in.angles) : nullptr;
+  const bool getUpRunning = player_.running() && isGetUp(activeScript_);
+  if (wasGetUpRunning_ && !player_.running() && player_.finished()) {
+    settling_ = true;
+    settleStart_ = in.time;
+    quietFor_ = 0;
+  }
+  wasGetUpRunning_ = getUpRunning;
   if (autoGetUpActive_ && !player_.running()) {
     // The get-up is over: hand back to the request (a finished get-up does not hold its last pose).
     autoGetUpActive_ = false;
@@ -217,6 +251,14 @@ const MotionOutput& MotionSystem::step(const MotionInput& in, const MotionReques
     speedCaps_[i] = cap;
   }
   first_ = false;
+  if (sf && sf->lean) {
+    stance_.apply(config_.stance, *sf->lean, out_.targets, sf->owned);
+  } else if (settling_) {
+    std::uint32_t postureOwned = 0;
+    for (std::size_t i = 0; i < robot::kMaxJointCount; ++i)
+      if (out_.owner[i] == JointOwner::kPosture) postureOwned |= 1u << i;
+    stance_.apply(config_.stance, 0, out_.targets, postureOwned);
+  }
 
   const auto control = controller_.step(in.angles, out_.targets, speedCaps_);
   out_.velocity = control.velocity;

@@ -116,6 +116,10 @@ ScriptLine parseLine(const std::vector<Token>& words, const LineParser& p, int l
       const double deg = p.number(value, valueColumn, "tol");
       if (deg <= 0 || deg > 45) p.fail(valueColumn, "tol must be in (0, 45] deg");
       line.tolerance = robot::degToRad(deg);
+    } else if (key == "lean") {
+      const double deg = p.number(value, valueColumn, "lean");
+      if (deg < -45 || deg > 45) p.fail(valueColumn, "lean must be in [-45, 45] deg");
+      line.lean = robot::degToRad(deg);
     } else if (key == "speed") {
       const double degs = p.number(value, valueColumn, "speed");
       if (degs <= 0 || robot::degToRad(degs) > robot::kDefaultMaxSpeed + 1e-9) {
@@ -238,6 +242,7 @@ std::string formatScript(const MotionScript& script) {
     }
     out << "wait=" << line.wait << " tol=" << robot::radToDeg(line.tolerance);
     if (line.minTime > 0) out << " min=" << line.minTime;
+    if (line.lean) out << " lean=" << robot::radToDeg(*line.lean);
     out << "\n";
   }
   return out.str();

@@ -27,6 +27,7 @@ void ScriptPlayer::stop() {
 void ScriptPlayer::enterLine(std::size_t index, double now) {
   line_ = index;
   lineStart_ = now;
+  frame_.lean = script_.lines[index].lean;
   for (const auto& t : script_.lines[index].targets) {
     const auto i = robot::index(t.joint);
     frame_.targets[i] = t.angle;

@@ -52,6 +52,38 @@ TEST(Balance, FilterAndNaN) {
   EXPECT_DOUBLE_EQ(b.anklePitch(), 0.0);
 }
 
+// The torso 10 deg forward (gravity's "up" tipped towards -y) reads as a forward lean at once; held
+// against a lean of 0, the ankles get less pitch (the shanks tip back) and the hips, with a negative hip
+// gain (the shipped sign), more flexion; the gyro's pitch rate adds damping; NaN readings are ignored.
+TEST(StanceBalance, LeanEstimateAndCorrectionSigns) {
+  StanceBalance s;
+  const double lean = degToRad(10);
+  const Eigen::Vector3d acc(0, -9.81 * std::sin(lean), 9.81 * std::cos(lean));
+  s.update({0, 0, 0}, acc, 0.02);
+  EXPECT_NEAR(s.pitch(), lean, 1e-9);
+  EXPECT_NEAR(s.roll(), 0, 1e-9);
+  StanceGains g;
+  g.p = 0.5;
+  g.d = 0.1;
+  g.hip = -0.5;
+  g.max = 20;
+  EXPECT_NEAR(s.anklePitch(g, 0), -0.5 * lean, 1e-9);
+  EXPECT_NEAR(s.anklePitch(g, lean), 0, 1e-9);
+  robot::JointArray t{};
+  s.apply(g, 0, t, 1u << index(JointId::kLLeg5) | 1u << index(JointId::kLLeg3));
+  EXPECT_NEAR(t[index(JointId::kLLeg5)], -0.5 * lean, 1e-9);
+  EXPECT_NEAR(t[index(JointId::kLLeg3)], 0.5 * lean, 1e-9);
+  EXPECT_DOUBLE_EQ(t[index(JointId::kRLeg5)], 0.0);  // not in the mask
+  // Tipping backwards at 50 deg/s (gyro x > 0): the integrated lean drops and the rate term adds pitch.
+  s.update({50, 0, 0}, {std::nan(""), 0, 0}, 0.1);
+  EXPECT_NEAR(s.pitch(), lean - degToRad(5), 1e-9);
+  EXPECT_NEAR(s.pitchRate(), -degToRad(50), 1e-9);
+  EXPECT_NEAR(s.anklePitch(g, 0), -0.5 * (lean - degToRad(5)) + 0.1 * degToRad(50), 1e-9);
+  g.max = 1;
+  s.update({-1000, 0, 0}, acc, 0.02);
+  EXPECT_NEAR(s.anklePitch(g, 0), -degToRad(1), 1e-12);
+}
+
 TEST(FallDetector, UprightTiltedLying) {
   FallDetector f(1.0, 0.3);
   EXPECT_EQ(f.update({0, 0, 9.81}, 0.02), BodyState::kUpright);

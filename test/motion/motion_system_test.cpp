@@ -207,11 +207,22 @@ TEST(MotionSystem, FallStartsTheMatchingGetUp) {
     EXPECT_TRUE(m.scriptRunning()) << script;
     EXPECT_EQ(m.activeScript(), script);
     EXPECT_TRUE(m.gait().idle());
-    // Standing again: the get-up runs to its end, then the walk request is followed again.
+    // Standing again: the get-up runs to its end, the robot settles in the stand posture until its
+    // gyro and lean are quiet (here at once: 0.3 s), then the walk request is followed again.
     p.in.acc = {0, 0, 9.81};
     for (int i = 0; i < 1000 && m.scriptRunning(); ++i)
       p.cycle(m, walk);
     EXPECT_FALSE(m.scriptRunning());
+    EXPECT_TRUE(m.settling());
+    int settleCycles = 0;
+    for (; settleCycles < 200 && m.settling(); ++settleCycles) {
+      p.cycle(m, walk);
+      if (m.settling()) {
+        EXPECT_TRUE(m.gait().idle());
+      }
+    }
+    EXPECT_FALSE(m.settling());
+    EXPECT_NEAR(settleCycles, 0.3 / kDt, 1.5);
     p.cycle(m, walk);
     EXPECT_FALSE(m.gait().idle());
   }
@@ -223,6 +234,34 @@ TEST(MotionSystem, FallStartsTheMatchingGetUp) {
   for (int i = 0; i < 100; ++i)
     p.cycle(m, MotionRequest{});
   EXPECT_FALSE(m.scriptRunning());
+}
+
+// A robot still swaying after its get-up keeps settling (stand posture, no walk, a kick request waits)
+// until it is quiet, or at most settleMaxTime.
+TEST(MotionSystem, SettlingAfterAGetUpWaitsForQuietThenHandsOver) {
+  auto m = makeSystem();
+  Plant p;
+  MotionRequest up;
+  up.kind = Kind::kScript;
+  up.script = "getup_back";
+  for (int i = 0; i < 1000 && (i == 0 || m.scriptRunning()); ++i)
+    p.cycle(m, up);
+  ASSERT_FALSE(m.scriptRunning());
+  ASSERT_TRUE(m.settling());
+  MotionRequest kick;
+  kick.kind = Kind::kScript;
+  kick.script = "kick_left";
+  p.in.gyroDegPerSec = {40, 0, 0};  // swaying: never quiet
+  const double start = p.in.time;
+  while (m.settling() && p.in.time - start < 5) {
+    const auto& out = p.cycle(m, kick);
+    if (!m.settling()) break;  // the kick starts in the cycle the settling ends
+    EXPECT_FALSE(m.scriptActive());
+    EXPECT_EQ(out.owner[index(JointId::kLLeg4)], JointOwner::kPosture);
+  }
+  EXPECT_NEAR(p.in.time - start, MotionConfig{}.settleMaxTime, 2 * kDt);
+  EXPECT_TRUE(m.scriptRunning());
+  EXPECT_EQ(m.activeScript(), "kick_left");
 }
 
 TEST(MotionSystem, UnknownNamesAreReportedAndIgnored) {

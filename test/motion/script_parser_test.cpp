@@ -52,6 +52,10 @@ TEST(ScriptParser, TargetsWaitSpeedTolerance) {
   EXPECT_EQ(s.lines[1].sourceLine, 4);
   EXPECT_DOUBLE_EQ(s.lines[1].wait, kDefaultScriptWait);
   EXPECT_DOUBLE_EQ(s.lines[1].tolerance, kDefaultScriptTolerance);
+  EXPECT_FALSE(l.lean);
+  const auto leaning = parse("posture=stand lean=-4.5\n");
+  ASSERT_TRUE(leaning.lines[0].lean);
+  EXPECT_NEAR(*leaning.lines[0].lean, degToRad(-4.5), 1e-12);
 }
 
 TEST(ScriptParser, SymmetricNamesMirrorTheRightSide) {
@@ -101,6 +105,8 @@ TEST(ScriptParser, BadInputsNameLineAndColumn) {
   expectError("llj3=10@\n", 1, 9, "bad number");
   expectError("llj3=10 tol=0\n", 1, 13, "tol must be in");
   expectError("llj3=10 speed=1000\n", 1, 15, "speed must be in");
+  expectError("llj3=10 lean=50\n", 1, 14, "lean must be in [-45, 45] deg");
+  expectError("llj3=10 lean=nan\n", 1, 14, "");
   expectError("posture=fly\n", 1, 9, "unknown posture 'fly'");
   expectError("llj3=10\nmirror other\n", 2, 1, "only statement");
   expectError("mirror other\nllj3=10\n", 2, 1, "only statement");
@@ -131,13 +137,17 @@ TEST(ScriptParser, MirroredSwapsSidesAndSigns) {
 }
 
 TEST(ScriptParser, FormatRoundTrips) {
-  const auto s = parse("posture=stand llj3=40@50 wait=0.7 min=0.2 tol=4\nrlj6=-5\n");
+  const auto s = parse("posture=stand llj3=40@50 wait=0.7 min=0.2 tol=4 lean=3\nrlj6=-5\n");
   const auto again = parse(formatScript(s));
   ASSERT_EQ(again.lines.size(), s.lines.size());
   for (std::size_t l = 0; l < s.lines.size(); ++l) {
     EXPECT_NEAR(again.lines[l].wait, s.lines[l].wait, 1e-9);
     EXPECT_NEAR(again.lines[l].minTime, s.lines[l].minTime, 1e-9);
     EXPECT_NEAR(again.lines[l].tolerance, s.lines[l].tolerance, 1e-9);
+    ASSERT_EQ(again.lines[l].lean.has_value(), s.lines[l].lean.has_value());
+    if (s.lines[l].lean) {
+      EXPECT_NEAR(*again.lines[l].lean, *s.lines[l].lean, 1e-9);
+    }
     ASSERT_EQ(again.lines[l].targets.size(), s.lines[l].targets.size());
     for (std::size_t i = 0; i < s.lines[l].targets.size(); ++i) {
       EXPECT_EQ(again.lines[l].targets[i].joint, s.lines[l].targets[i].joint);

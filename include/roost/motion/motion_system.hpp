@@ -14,6 +14,9 @@
 // - When a joint changes hands (or the posture changes) its target fades from the last one to the new
 //   source over `blendTime` (smoothstep); scripts are not faded, their lines carry their own speeds.
 // - With autoGetUp, lying on the front or back for 0.3 s starts the matching get-up script at once.
+// - When a get-up script ends (started by autoGetUp or requested), the robot settles: it holds the stand
+//   posture with the ankles' lean feedback until it is quiet (MotionConfig::settle*); only then does a
+//   walk or another script start (the walk with its normal start ramp).
 
 #include <array>
 #include <cstdint>
@@ -82,6 +85,15 @@ struct MotionConfig {
   int robotType = 0;
   std::string getUpFront = "getup_front";
   std::string getUpBack = "getup_back";
+  // The ankles' lean feedback on script lines with `lean=` and while settling (balance.hpp).
+  StanceGains stance;
+  // After a get-up script ends, the robot holds the stand posture (lean feedback on) until the gyro and
+  // the lean have been quiet for settleQuietTime, at most settleMaxTime, before a walk or another script
+  // starts: a robot that has just risen still sways, and a walk started then tips it over.
+  double settleMaxTime = 2.0;    // s
+  double settleQuietTime = 0.3;  // s
+  double settleQuietRate = 20;   // deg/s, |gyro| below it counts as quiet
+  double settleQuietLean = 8;    // deg, |lean| and |roll| below it count as quiet
 };
 
 class MotionSystem {
@@ -106,6 +118,8 @@ class MotionSystem {
   const FallDetector& fallDetector() const { return fall_; }
   bool scriptActive() const { return scriptActive_; }  // running, or finished and holding
   bool scriptRunning() const { return player_.running(); }
+  bool settling() const { return settling_; }  // holding still after a get-up
+  const StanceBalance& stanceBalance() const { return stance_; }
   const std::string& activeScript() const { return activeScript_; }
   const MotionOutput& output() const { return out_; }
 
@@ -114,6 +128,8 @@ class MotionSystem {
   // The script to play for `name`: its per-type variant when loaded, else `name` itself (nullptr: neither).
   const MotionScript* findScript(const std::string& name) const;
   void handleScriptRequest(const MotionRequest& r, const MotionInput& in);
+  bool isGetUp(const std::string& name) const;
+  void updateSettling(const MotionInput& in, double dt);
   const robot::JointArray* posture(const std::string& name);
 
   MotionConfig config_;
@@ -134,6 +150,11 @@ class MotionSystem {
   std::uint32_t activeRun_ = 0;     // counts script starts: each start is a new source
   std::uint32_t requestedRun_ = 0;  // the request's scriptRun of the running script
   bool autoGetUpActive_ = false;
+  StanceBalance stance_;
+  bool settling_ = false;
+  double settleStart_ = 0;
+  double quietFor_ = 0;
+  bool wasGetUpRunning_ = false;
 
   std::string postureName_ = "stand";
   robot::JointArray postureTargets_{};

@@ -3,6 +3,7 @@
 // docs/motion.md.
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -24,6 +25,9 @@ struct ScriptLine {
   double wait = 0;       // s: the line ends after this long even if its targets are not reached
   double minTime = 0;    // s: the line lasts at least this long
   double tolerance = 0;  // rad: a target counts as reached within this
+  // rad, set by `lean=DEG`: during this line the ankles hold the torso at this forward lean (negative:
+  // backwards) and upright sideways, from the gyroscope and accelerometer (MotionSystem's StanceBalance).
+  std::optional<double> lean;
 };
 
 struct MotionScript {

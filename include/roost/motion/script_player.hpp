@@ -3,6 +3,7 @@
 // tolerance, and the line's min time has passed) or the line's wait is over; then the next line starts.
 
 #include <cstdint>
+#include <optional>
 
 #include "roost/motion/script.hpp"
 #include "roost/robot/joints.hpp"
@@ -13,6 +14,7 @@ struct ScriptFrame {
   robot::JointArray targets{};    // rad, for the joints in `owned`
   robot::JointArray speedCaps{};  // rad/s, 0 = none
   std::uint32_t owned = 0;        // bit i = the script has set joint i
+  std::optional<double> lean;     // the current line's `lean=` (rad), if it has one
 };
 
 class ScriptPlayer {
