@@ -164,13 +164,16 @@ BENCHMARK(BM_Match22)
     ->Args({0, 1})
     ->Args({1, 1})
     ->Args({0, 2})
+    ->Args({1, 2})
     ->Iterations(1)
     ->Unit(benchmark::kSecond)
     ->UseRealTime();
 
 // The floor in the same run: 22 Nao on the same kind of world, collision and dWorldStep only, wall time.
+// Args: ODE island threads, adaptive (1: the faster of the pool and one thread, as the server; 0: the pool).
 void BM_OdeFloor22(benchmark::State& state) {
-  roost::sim::Simulation sim(roost::sim::SimConfig{.threads = static_cast<unsigned>(state.range(0))});
+  roost::sim::Simulation sim(roost::sim::SimConfig{.threads = static_cast<unsigned>(state.range(0)),
+                                                   .adaptiveThreads = state.range(1) != 0});
   for (int i = 0; i < 22; ++i) {
     const auto a = sim.addAgent(0);
     sim.setTeam(a, i % 11 + 1, i < 11 ? roost::protocol::Side::kLeft : roost::protocol::Side::kRight,
@@ -184,7 +187,13 @@ void BM_OdeFloor22(benchmark::State& state) {
   state.counters["sim_s_per_wall_s"] =
       benchmark::Counter(static_cast<double>(state.iterations()) * 0.02, benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_OdeFloor22)->ArgNames({"threads"})->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_OdeFloor22)
+    ->ArgNames({"threads", "adaptive"})
+    ->Args({1, 0})
+    ->Args({2, 0})
+    ->Args({2, 1})
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 
 // One game log line of a 22-robot cycle (what the server formats every cycle; the full match log is ~95 MB).
 void BM_GameLogLine22(benchmark::State& state) {

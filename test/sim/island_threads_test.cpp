@@ -25,8 +25,9 @@ void add(Trace& t, double v) {
   t.bits.push_back(std::bit_cast<std::uint64_t>(v));
 }
 
-Trace run(unsigned threads) {
-  Simulation sim(SimConfig{.seed = 7, .threads = threads});
+// adaptive false: every step on the pool; true: the pool and the calling thread by turns, as fast.
+Trace run(unsigned threads, bool adaptive = false) {
+  Simulation sim(SimConfig{.seed = 7, .threads = threads, .adaptiveThreads = adaptive});
   std::vector<AgentId> ids;
   for (int p = 0; p < kPairs; ++p) {
     // Pairs 2.5 m apart along x, the two of a pair 0.3 m apart facing each other; pair 5 stands on the ball.
@@ -92,6 +93,10 @@ TEST(IslandThreads, TwoThreadsGiveTheSameBitsAsOne) {
   ASSERT_EQ(two.bits.size(), one.bits.size());
   EXPECT_EQ(firstDifference(two, one), one.bits.size());
   EXPECT_EQ(two.robotContacts, one.robotContacts);
+  // Switching between the pool and one thread (every 25 steps at first) changes nothing either.
+  const Trace adaptive = run(2, true);
+  ASSERT_EQ(adaptive.bits.size(), one.bits.size());
+  EXPECT_EQ(firstDifference(adaptive, one), one.bits.size());
 }
 
 }  // namespace

@@ -17,6 +17,12 @@
 // pool. The names are ODE 0.16's (step.cpp); test/sim/island_threads_test.cpp proves the result is the
 // same bits as one thread, run after run.
 //
+// Since both give the same bits, which one runs is only a question of speed, and the answer depends on the
+// machine's load: with a free core the pool is faster, on oversubscribed cores its hand-overs between
+// threads wait for the scheduler and one thread is faster. So with threads > 1 the stepper times its
+// steps and uses the faster: windows of kWindow steps, the first on the pool, the second in the calling
+// thread, then the faster one, with one window of the other every kProbeEvery windows to follow the load.
+//
 // The other order that thread timing changes is the collision space's: a geom that moves goes to the
 // front of its space's list (dGeomMoved), and the robots' spaces move in the order their islands were
 // stepped. restoreOrder() puts the top-level geoms back into one fixed order before each collision pass.
@@ -30,8 +36,9 @@ namespace roost::sim {
 
 class IslandStepper {
  public:
-  // threads 1: ODE's self-threaded implementation (everything in the calling thread).
-  IslandStepper(dWorldID world, unsigned threads);
+  // threads 1: ODE's self-threaded implementation (everything in the calling thread). adaptive: see above;
+  // false steps on the pool always.
+  IslandStepper(dWorldID world, unsigned threads, bool adaptive = true);
   ~IslandStepper();
   IslandStepper(const IslandStepper&) = delete;
   IslandStepper& operator=(const IslandStepper&) = delete;
@@ -40,13 +47,29 @@ class IslandStepper {
   void step(double dt);
 
   unsigned threads() const { return threads_; }
+  // Whether the last step ran on the pool (false for threads 1).
+  bool onPool() const { return onPool_; }
+
+  static constexpr int kWindow = 25;
+  static constexpr int kProbeEvery = 20;
 
  private:
+  void use(bool pool);
+  void chooseAfterWindow();
+
   dWorldID world_;
   unsigned threads_;
+  bool adaptive_;
+  dThreadingImplementationID single_ = nullptr;  // ODE's self-threaded implementation
   dThreadingImplementationID threading_ = nullptr;
   dThreadingThreadPoolID pool_ = nullptr;
-  dThreadingFunctionsInfo functions_{};
+  dThreadingFunctionsInfo singleFunctions_{};
+  dThreadingFunctionsInfo poolFunctions_{};
+  bool onPool_ = false;
+  double windowSeconds_ = 0;
+  int windowSteps_ = 0;
+  long windows_ = 0;
+  double meanStep_[2] = {-1, -1};  // seconds a step in one thread [0] and on the pool [1]; -1 untried
 };
 
 // Removes the given geoms from space and adds them back in this order, so that the space's list (and so

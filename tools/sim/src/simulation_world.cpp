@@ -56,7 +56,7 @@ Simulation::Impl::Impl(const SimConfig& c) : config(c) {
   addGoal(1);
   contacts = std::make_unique<ContactStep>(world, space);
 
-  stepper = std::make_unique<IslandStepper>(world, config.threads);
+  stepper = std::make_unique<IslandStepper>(world, config.threads, config.adaptiveThreads);
 }
 
 Simulation::Impl::~Impl() {

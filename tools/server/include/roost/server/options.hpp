@@ -23,7 +23,7 @@ struct ServerOptions {
   std::size_t maxFrameSize = 64u << 10;  // incoming frames; rcssserver3d agents send a few hundred bytes
   bool groundTruth = false;              // mypos, myorien, ballpos in See
   bool visionNoise = true;
-  unsigned threads = 1;  // ODE island threads (SimConfig::threads)
+  unsigned threads = 2;  // ODE island threads (SimConfig::threads; adaptive: the faster of the pool and one)
   int maxPlayersPerTeam = 11;
   bool printSummary = false;
   // Kick off by itself after this many simulated seconds in BeforeKickOff, at the start and at half

@@ -16,6 +16,9 @@ struct SimConfig {
   // gives the same bits as 1 (tools/sim/src/island_stepper.hpp says how, docs/sim.md why ODE's own
   // threading does not).
   unsigned threads = 1;
+  // With threads > 1: time the steps and use whichever of the pool and the calling thread is faster under
+  // the machine's load (island_stepper.hpp); false always uses the pool. Either way the same bits.
+  bool adaptiveThreads = true;
 };
 
 }  // namespace roost::sim
