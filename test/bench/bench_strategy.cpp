@@ -52,9 +52,11 @@ void BM_AssignRoles(benchmark::State& state) {
 BENCHMARK(BM_AssignRoles)->Arg(10)->Arg(5)->Arg(11);
 
 // One whole strategy cycle for 11 robots with the shipped conf/strategy.xml and conf/plays: observation,
-// Bayes step, play FSM and the role match of 10 field roles in their priority groups.
+// Bayes step, play FSM and the role match of 10 field roles in their priority groups. Argument 1: the
+// shipped role-match hysteresis; 0: none (every match afresh).
 void BM_StrategyCycle(benchmark::State& state) {
   auto config = roost::strategy::loadStrategyConfig(std::string(ROOST_SOURCE_DIR) + "/conf/strategy.xml");
+  if (state.range(0) == 0) config.config->hysteresis = roost::strategy::RoleHysteresis::none();
   auto plays = roost::strategy::loadPlayDirectory(config.config->playsDir);
   roost::strategy::TeamStrategy strategy(*config.config, std::move(plays.plays));
   const auto all = scenes(11, 64);
@@ -77,7 +79,7 @@ void BM_StrategyCycle(benchmark::State& state) {
     benchmark::DoNotOptimize(strategy.step(sit).roles.entries.size());
   }
 }
-BENCHMARK(BM_StrategyCycle);
+BENCHMARK(BM_StrategyCycle)->Arg(1)->Arg(0);
 
 }  // namespace
 
