@@ -2,10 +2,11 @@
 // MotionSystem::fromConf("conf") with autoGetUp on (the agent's default) and the agent's controller gain
 // (8, conf/agent.xml; ROOST_TRIAL_GAIN overrides), fed the simulator's perception every 20 ms cycle.
 //
-// BM_GetUpAfterFall/type:T/fall:F/trials:N: a Nao of type T is beamed (yaw varied by the seed) and walks;
-// after 2-3 s it is knocked over (the ball hits its torso 0.30 m up on consecutive cycles, repeated until
-// it lies), and the walk request stays on, so only the MotionSystem's fall detection and get-up get it up.
-// Falls F:
+// BM_GetUpAfterFall/type:T/fall:F/trials:1: one attempt per case by default, so that the ctest smoke run
+// (every case once) stays short; the figures in docs/motion.md are ROOST_TRIAL_N=20 runs. A Nao of type T is
+// beamed (yaw varied by the seed) and walks; after 2-3 s it is knocked over (the ball hits its torso 0.30 m
+// up on consecutive cycles, repeated until it lies), and the walk request stays on, so only the
+// MotionSystem's fall detection and get-up get it up. Falls F:
 //   0 forward walk, pushed from behind      1 backward walk, pushed from the front
 //   2 walking left, pushed from the right   3 walking right, pushed from the left
 //   4 turning left, pushed from a random side (seeded)
@@ -51,6 +52,7 @@ using trial::trialGain;
 using trial::yawOf;
 
 constexpr double kCycle = 0.02;
+bool sanityFailed = false;
 
 int traceLevel() {
   static const int level = [] {
@@ -300,13 +302,24 @@ void BM_GetUpAfterFall(benchmark::State& state) {
   state.counters["p90_s"] = pct(0.9);
   state.counters["worst_s"] = times.empty() ? 0 : times.back();
   state.counters["mean_best_upright"] = best;  // 2 = standing; for a tuning search
+  // The one case that has always worked (docs/motion.md: 20 of 20): a failure here is a regression, and
+  // the program's exit code says so (the ctest smoke run checks it).
+  if (type == 0 && fall == 0 && ok < trials) {
+    state.SkipWithError("type 0, forward fall: not up within 4 s");
+    sanityFailed = true;
+  }
 }
 BENCHMARK(BM_GetUpAfterFall)
     ->ArgNames({"type", "fall", "trials"})
-    ->ArgsProduct({{0, 1, 2, 3, 4}, {0, 1, 2, 3, 4, 5, 6, 7}, {20}})
+    ->ArgsProduct({{0, 1, 2, 3, 4}, {0, 1, 2, 3, 4, 5, 6, 7}, {1}})
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return sanityFailed ? 1 : 0;
+}

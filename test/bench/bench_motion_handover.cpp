@@ -1,7 +1,7 @@
 // The hand-over from a finished get-up to the walk, with the real agent in the loop: the integration
 // test MotionTest.GetsUpAfterBeingDroppedWhileWalking (get_up when fallen, else walk at full speed; the
 // walking robot lifted to 0.9 m and let go) replayed in process, with the drop swept over consecutive
-// cycles so that every phase of the gait and of the walk's start is hit. In the integration test the
+// cycles so that every phase of the gait is hit. In the integration test the
 // cycle the trainer's command lands in depends on the wall clock; here it is the parameter.
 //
 // Each run: a roost::agent::Player (the agent without its socket) reads a conf written like the
@@ -10,11 +10,14 @@
 // applies it (joint velocities, beam). At 5 s + k cycles the robot is placed upright 0.9 m up (what the
 // trainer's (agent (pos X Y 0.9)) does) and falls.
 //
-// BM_DropHandOver/type:T/drops:N: drops at cycles k = 0..N-1 after 5 s. Counters: fell (the torso went
+// BM_DropHandOver/type:T/drops:N: N drops (ROOST_TRIAL_N; 1 by default, for the ctest smoke run), the k-th
+// (k = 0..N-1) at 5 s + 7 k cycles (7 cycles = 0.14 s against the gait's 0.43 s cycle: the drops spread
+// over its phase and over 5-12 s of walking). Counters: fell (the torso went
 // below 0.2 m), up_in_8s (upright held 1 s, the hold starting within 8 s of the fall, the integration
 // test's criterion), stayed_up (of those, upright in every cycle from the hold's start to the end of the
-// run, 25 s), worst_up_s (the latest such start, s after the fall), and refalls (falls after the first
-// get-up, summed). ROOST_TRIAL_TRACE=1 prints each run; ROOST_TRIAL_END=S runs S s instead of 25.
+// run, 20 s after the drop), worst_up_s (the latest such start, s after the fall), and refalls (falls after
+// the first get-up, summed). ROOST_TRIAL_TRACE=1 prints each run (2: every 0.1 s); ROOST_TRIAL_END=S runs
+// S s after the drop instead of 20; ROOST_TRIAL_DROP=k runs only drop k.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -39,6 +42,7 @@ namespace {
 using namespace roost;
 
 constexpr double kCycle = 0.02;
+bool sanityFailed = false;
 
 int traceLevel() {
   static const int level = [] {
@@ -98,8 +102,8 @@ Run dropRun(const std::string& conf, int type, int dropCycle, double endTime) {
   options.unum = 1;
   options.sync = true;
   agent::Player player(options, agent::loadAgentConfig(conf));
-  const int drop = static_cast<int>(std::lround(5.0 / kCycle)) + dropCycle;
-  const int cycles = static_cast<int>(std::lround(endTime / kCycle));
+  const int drop = static_cast<int>(std::lround(5.0 / kCycle)) + 7 * dropCycle;
+  const int cycles = drop + static_cast<int>(std::lround(endTime / kCycle));
   std::string message;
   protocol::Action action;
   Run r;
@@ -165,8 +169,8 @@ Run dropRun(const std::string& conf, int type, int dropCycle, double endTime) {
     }
   }
   if (traceLevel() >= 1) {
-    std::fprintf(stderr, "type %d drop +%d cycles: %s fell %.2f up %.2f (%.2f s) %s, refalls %d\n", type,
-                 dropCycle, r.fell ? "" : "NO FALL", r.fellAt, r.upAt, r.upAt - r.fellAt,
+    std::fprintf(stderr, "type %d drop %d (t=%.2f): %s fell %.2f up %.2f (%.2f s) %s, refalls %d\n", type,
+                 dropCycle, drop * kCycle, r.fell ? "" : "NO FALL", r.fellAt, r.upAt, r.upAt - r.fellAt,
                  r.stayedUp ? "stayed up" : "LYING AGAIN", r.refalls);
   }
   return r;
@@ -177,7 +181,7 @@ void BM_DropHandOver(benchmark::State& state) {
   const char* n = std::getenv("ROOST_TRIAL_N");
   const int drops = n != nullptr ? std::atoi(n) : static_cast<int>(state.range(1));
   const char* end = std::getenv("ROOST_TRIAL_END");
-  const double endTime = end != nullptr ? std::atof(end) : 25.0;
+  const double endTime = end != nullptr ? std::atof(end) : 20.0;  // s after the drop
   const auto conf = writeConf(type);
   const char* only = std::getenv("ROOST_TRIAL_DROP");  // one drop cycle only (for a trace)
   int fell = 0, upIn8 = 0, stayed = 0, refalls = 0;
@@ -201,13 +205,23 @@ void BM_DropHandOver(benchmark::State& state) {
   state.counters["stayed_up"] = stayed;
   state.counters["worst_up_s"] = worst;
   state.counters["refalls"] = refalls;
+  // The integration test's case: a failure is a regression, reported in the exit code (the ctest smoke).
+  if (type == 0 && stayed < drops && only == nullptr) {
+    state.SkipWithError("type 0: a drop after which the robot was not up within 8 s and staying up");
+    sanityFailed = true;
+  }
 }
 BENCHMARK(BM_DropHandOver)
     ->ArgNames({"type", "drops"})
-    ->ArgsProduct({{0, 1, 2, 3, 4}, {25}})
+    ->ArgsProduct({{0, 1, 2, 3, 4}, {1}})
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return sanityFailed ? 1 : 0;
+}
