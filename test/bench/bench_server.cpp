@@ -192,6 +192,7 @@ BENCHMARK(BM_OdeFloor22)
     ->Args({1, 0})
     ->Args({2, 0})
     ->Args({2, 1})
+    ->MinTime(3)  // adaptive: long enough for its first two trial windows (25 steps each) not to dominate
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 

@@ -65,10 +65,14 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_flag("--summary", options.printSummary,
                "print a summary of the match on standard output at the end");
-  app.add_option("--threads", options.threads,
-                 "ODE island threads (the same bits for any count; 2 is faster with a free core)")
+  app.add_option(
+         "--threads", options.threads,
+         "ODE island threads (the same bits for any count; the faster of the pool and one thread is used)")
       ->check(CLI::Range(1, 16))
       ->capture_default_str();
+  app.add_flag(
+      "!--no-adaptive-threads", options.adaptiveThreads,
+      "with --threads > 1, step on the pool always instead of the faster of the pool and one thread");
   app.add_flag("--ground-truth", options.groundTruth, "add mypos, myorien and ballpos to See");
   app.add_flag("!--no-vision-noise", options.visionNoise, "turn off the noise of See");
   app.add_option("--max-frame", options.maxFrameSize, "largest accepted agent message (bytes)")

@@ -31,6 +31,7 @@ sim::SimConfig simConfig(const ServerOptions& options) {
   config.visionNoise = options.visionNoise;
   config.groundTruthVision = options.groundTruth;
   config.threads = options.threads;
+  config.adaptiveThreads = options.adaptiveThreads;
   return config;
 }
 

@@ -24,6 +24,7 @@ struct ServerOptions {
   bool groundTruth = false;              // mypos, myorien, ballpos in See
   bool visionNoise = true;
   unsigned threads = 2;  // ODE island threads (SimConfig::threads; adaptive: the faster of the pool and one)
+  bool adaptiveThreads = true;  // SimConfig::adaptiveThreads
   int maxPlayersPerTeam = 11;
   bool printSummary = false;
   // Kick off by itself after this many simulated seconds in BeforeKickOff, at the start and at half
