@@ -120,5 +120,29 @@ TEST(GoToBallFine, FarFromTheSpotItWalksAsBefore) {
   EXPECT_GT(w.request.walk.vx, 0.1);  // beyond the fine step's 0.1 m/s
 }
 
+TEST(GoToBallFine, KeepsTheFootForABallStraightAhead) {
+  test::SkillWorld w;
+  // Ball 1 m straight ahead, 1 cm to the left: the spot is for the left foot, 5.5 cm right of the ball's
+  // line, so the robot turns a little to the right.
+  settle(w, {-1, 0}, {0, 0.01});
+  GoToBall go;
+  go.onEnter(w.context);
+  w.resetRequest();
+  ASSERT_EQ(go.tick(w.context, {}), Status::Running);
+  EXPECT_LT(w.request.walk.omega, 0.0);
+  // The ball now 2 cm to the right: still the left foot's spot (further right), where a leaf that had
+  // chosen nothing yet takes the right foot's (to the left).
+  w.setBall(Eigen::Vector2d(0, -0.02));
+  w.stand(30);
+  w.resetRequest();
+  ASSERT_EQ(go.tick(w.context, {}), Status::Running);
+  EXPECT_LT(w.request.walk.omega, 0.0);
+  GoToBall fresh;
+  fresh.onEnter(w.context);
+  w.resetRequest();
+  ASSERT_EQ(fresh.tick(w.context, {}), Status::Running);
+  EXPECT_GT(w.request.walk.omega, 0.0);
+}
+
 }  // namespace
 }  // namespace roost::skills
