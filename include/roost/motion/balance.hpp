@@ -45,7 +45,7 @@ class BalanceFeedback {
 // and the body back over the feet; see the signs above), the hips `-hip * (pitch - lean)`.
 struct StanceGains {
   double p = 0.35;  // deg of ankle pitch per deg of lean error
-  double d = 0.06;  // deg of ankle pitch per deg/s of pitch rate
+  double d = 0.1;   // deg of ankle pitch per deg/s of pitch rate
   // The hips get -hip * (pitch - lean): with the shipped -0.5 they flex when the torso is too far
   // forward and stretch when it is too far back (measured: this sign holds more get-ups than none or
   // the opposite one, docs/motion.md).
