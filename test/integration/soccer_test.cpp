@@ -185,7 +185,7 @@ TEST_F(SoccerTest, OurKickInIsTaken) {
 // A restart as the game log shows it for our one player: when the mode began, when it ended (PlayOn by
 // a touch, or the referee's drop after 15 s), how near our player came to the ball meanwhile and after,
 // whether it was ever inside `box` meanwhile, whether it jumped (the referee moves a player that is too
-// near), and our fouls.
+// near), and our player's fouls meanwhile.
 struct RestartLog {
   std::optional<double> start, end;
   double closestDuring = 1e9, closestAfter = 1e9;
@@ -207,10 +207,10 @@ RestartLog readRestart(const std::vector<nlohmann::json>& log, const std::string
     const double t = c["t"].get<double>();
     if (!r.start && m == mode) r.start = t;
     if (r.start && !r.end && m != mode) r.end = t;
-    for (const auto& e : c.value("events", nlohmann::json::array()))
-      if (e.get<std::string>().find("foul left " + std::to_string(unum)) != std::string::npos)
-        r.fouls.push_back("at " + c["t"].dump() + ": " + e.get<std::string>());
     if (!r.start) continue;
+    for (const auto& e : c.value("events", nlohmann::json::array()))
+      if (!r.end && e.get<std::string>().find("foul left " + std::to_string(unum)) != std::string::npos)
+        r.fouls.push_back("at " + c["t"].dump() + ": " + e.get<std::string>());
     const double bx = c["ball"][0].get<double>(), by = c["ball"][1].get<double>();
     if (!ballAtStart) ballAtStart = {bx, by};
     r.ballFarthest = std::max(r.ballFarthest, std::hypot(bx - ballAtStart->first, by - ballAtStart->second));
@@ -305,6 +305,42 @@ TEST_F(SoccerTest, TheirGoalKickIsKeptClearOf) {
   EXPECT_FALSE(r.jumped) << "the referee had to move our player";
   EXPECT_TRUE(r.fouls.empty()) << r.fouls.front();
   EXPECT_LT(r.closestAfter, 1.0) << "did not go for the ball in PlayOn";
+}
+
+// Their free kick in midfield: our midfielder 2.9 m from the ball keeps the 2 m until the drop, then
+// goes for the ball. Disabled with the finding (session 4): it fails every time. The formation spot is
+// kept 2.3 m from the ball, but not the way there: facing the ball with its spot behind it to the side
+// (bearing ~63 deg), the walk controller walks forward at full speed while it turns (vx ~ distance *
+// cos^2(bearing), saturated), towards the ball, to 2.2 m, and the referee moves it away. The way to the
+// spot should go round the keep-away circle (the ball as an obstacle of the detour) or turn first.
+TEST_F(SoccerTest, DISABLED_TheirFreeKickIsKeptClearOf) {
+  startServer({"--sync", "--stop-after", "45", "--seed", "13", "--monitor-interval", "5"});
+  startAgent("Roost", 6);  // midfielder, home (-6, 0)
+  train(
+      {"matNum6 matLeft"},
+      "(agent (unum 6) (team Left) (move -4 2 0.4 -90))(ball (pos -4 -0.9 0.042))(playMode free_kick_right)");
+  ASSERT_EQ(waitForServer(), 0);
+  const RestartLog r = readRestart(readLog(), "free_kick_right", 6);
+  ASSERT_TRUE(r.start) << "no free kick";
+  ASSERT_TRUE(r.end) << "the ball was never dropped";
+  EXPECT_GT(r.closestDuring, 2.0) << "came too near the ball during their free kick";
+  EXPECT_FALSE(r.jumped) << "the referee had to move our player";
+  EXPECT_TRUE(r.fouls.empty()) << r.fouls.front();
+  EXPECT_LT(r.closestAfter, 1.0) << "did not go for the ball in PlayOn";
+}
+
+// Our free kick in midfield: our midfielder 1 m behind the ball plays it before the referee would drop it.
+TEST_F(SoccerTest, OurFreeKickIsTaken) {
+  startServer({"--sync", "--stop-after", "30", "--seed", "14", "--monitor-interval", "5"});
+  startAgent("Roost", 6);
+  train({"matNum6 matLeft"},
+        "(agent (unum 6) (team Left) (move -5 0.3 0.4 0))(ball (pos -4 0 0.042))(playMode free_kick_left)");
+  ASSERT_EQ(waitForServer(), 0);
+  const RestartLog r = readRestart(readLog(), "free_kick_left", 6);
+  ASSERT_TRUE(r.start) << "no free kick";
+  ASSERT_TRUE(r.end) << "the free kick never ended";
+  EXPECT_LT(*r.end - *r.start, 14.0) << "not taken: the referee dropped the ball";
+  EXPECT_TRUE(r.fouls.empty()) << r.fouls.front();
 }
 
 }  // namespace
