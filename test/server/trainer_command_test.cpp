@@ -105,5 +105,17 @@ TEST(TrainerCommand, BadSelectTimeAndScoreAreReported) {
   EXPECT_THAT(m.errors[6], HasSubstr("not a score"));
 }
 
+TEST(TrainerCommand, SynIsTheLockstepExtensionAndTakesNoArguments) {
+  const auto m = parseTrainerMessage("(ball (pos 1 2 0.042))(syn)");
+  ASSERT_TRUE(m.errors.empty()) << m.errors.front();
+  ASSERT_EQ(m.commands.size(), 2u);
+  EXPECT_TRUE(std::holds_alternative<BallCommand>(m.commands[0]));
+  EXPECT_TRUE(std::holds_alternative<SyncCommand>(m.commands[1]));
+  const auto bad = parseTrainerMessage("(syn now)");
+  ASSERT_EQ(bad.errors.size(), 1u);
+  EXPECT_THAT(bad.errors[0], HasSubstr("byte 0"));
+  EXPECT_TRUE(bad.commands.empty());
+}
+
 }  // namespace
 }  // namespace roost::server

@@ -398,8 +398,9 @@ int SoccerServer::run() {
       lastStep_ = Clock::now();  // the sync timeout counts from when the match starts stepping
       nextCycle = Clock::now() + kCycle;
     } else if (lockstep) {
-      handleNetwork(everyAgentSynced() ? std::chrono::milliseconds(0) : std::chrono::milliseconds(20));
-      if (everyAgentSynced()) {
+      const bool ready = everyAgentSynced() && !monitorsHoldTheStep();
+      handleNetwork(ready ? std::chrono::milliseconds(0) : std::chrono::milliseconds(20));
+      if (everyAgentSynced() && !monitorsHoldTheStep()) {
         stepAndSend();
       } else {
         dropSilentAgents();

@@ -108,6 +108,12 @@ void SoccerServer::applyTrainerCommand(net::ConnectionId id, const TrainerComman
   } else if (std::get_if<RequestFullStateCommand>(&command)) {
     auto it = monitors_.find(id);
     if (it != monitors_.end()) it->second.stream.requestFullState();
+  } else if (std::get_if<SyncCommand>(&command)) {
+    auto it = monitors_.find(id);
+    if (it == monitors_.end()) return;
+    if (!it->second.lockstep) log_->info("monitor {}: in lockstep with the simulation (sync mode)", id);
+    it->second.lockstep = true;
+    it->second.synced = true;
   } else if (std::get_if<KillSimCommand>(&command)) {
     event("killsim");
     stop();
@@ -178,7 +184,27 @@ void SoccerServer::sendToMonitors(std::optional<net::ConnectionId> only) {
     outgoing_.clear();
     m.stream.write(f, outgoing_);
     net_.send(id, outgoing_);
+    if (m.lockstep && options_.sync && !only) {
+      m.synced = false;
+      m.waitingSince = std::chrono::steady_clock::now();
+    }
   }
+}
+
+bool SoccerServer::monitorsHoldTheStep() {
+  bool hold = false;
+  for (auto& [id, m] : monitors_) {
+    if (!m.lockstep || m.synced) continue;
+    if (std::chrono::steady_clock::now() - m.waitingSince > options_.syncTimeout) {
+      log_->warn("monitor {}: no (syn) for {} ms in sync mode; no longer waited for", id,
+                 options_.syncTimeout.count());
+      m.lockstep = false;
+      m.synced = true;
+      continue;
+    }
+    hold = true;
+  }
+  return hold;
 }
 
 }  // namespace roost::server

@@ -150,6 +150,10 @@ TrainerCommand parseCommand(const sexp::Expr& cmd) {
   if (head == "dropBall") return DropBallCommand{};
   if (head == "reqfullstate") return RequestFullStateCommand{};
   if (head == "killsim") return KillSimCommand{};
+  if (head == "syn") {
+    requireSize(cmd, 1);
+    return SyncCommand{};
+  }
   if (head == "ball") {
     BallCommand b;
     for (auto it = cmd.first().next(); it; it = it.next()) {

@@ -62,10 +62,15 @@ class SoccerServer {
   struct MonitorSession {
     std::string peer;
     MonitorStream stream;
+    bool lockstep = false;  // sent (syn): sync mode waits for its (syn) after each frame it is sent
+    bool synced = true;
+    std::chrono::steady_clock::time_point waitingSince{};
   };
 
   void handleNetwork(std::chrono::milliseconds timeout);
   void handleMonitorFrame(net::ConnectionId id, const std::string& payload);
+  // Lockstep monitors (sync mode) that have not answered their last frame; silent ones are let go.
+  bool monitorsHoldTheStep();
   void applyTrainerCommand(net::ConnectionId id, const TrainerCommand& command);
   Session* findPlayer(protocol::Side side, int unum);
   // The agent a (select|kill|repos ...) command names, or the selected one; nullptr (and a warning) if none.

@@ -37,6 +37,9 @@ struct AgentCommand {
 };
 struct RequestFullStateCommand {};
 struct KillSimCommand {};
+// (syn): a Roost extension for trainers in sync mode (docs/monitor.md): from the first one on, the server
+// steps past each frame it sends this monitor only after the monitor's next (syn).
+struct SyncCommand {};
 // An agent named by (unum N) (team T); without them, the selected agent (select alone: the next one).
 struct AgentRef {
   int unum = 0;  // 0: not named
@@ -61,7 +64,7 @@ struct ScoreCommand {
 
 using TrainerCommand = std::variant<SetPlayModeCommand, KickOffCommand, DropBallCommand, BallCommand,
                                     AgentCommand, RequestFullStateCommand, KillSimCommand, SelectCommand,
-                                    KillCommand, ReposCommand, TimeCommand, ScoreCommand>;
+                                    KillCommand, ReposCommand, TimeCommand, ScoreCommand, SyncCommand>;
 
 struct TrainerMessage {
   std::vector<TrainerCommand> commands;
