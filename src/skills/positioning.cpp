@@ -44,6 +44,15 @@ std::optional<WalkTarget> Position::target(const Context& c, const Goal&) const 
   return makeTarget(spot, headingTowards(spot, ball).value_or(0.0));
 }
 
+std::optional<KeepOut> Position::keepOut(const Context& c) const {
+  const world::WorldModel& world = worldOf(c);
+  if (!(minBallDistance > 0) || !world.ball().known()) return std::nullopt;
+  KeepOut keep;
+  keep.centre = world.ball().position();
+  keep.radius = std::max(0.0, minBallDistance - 0.1);
+  return keep;
+}
+
 Eigen::Vector2d guardSpot(const world::Field& field, const Eigen::Vector2d& ball, const GuardParams& p) {
   const Eigen::Vector2d goal = field.ownGoal();
   Eigen::Vector2d dir = ball - goal;

@@ -50,6 +50,21 @@ WalkCommand walkToward(const world::Pose2& pose, const WalkTarget& target, const
   return out;
 }
 
+motion::WalkRequest keepOutOf(const world::Pose2& pose, const KeepOut& keep, motion::WalkRequest walk,
+                              const motion::WalkRequest& max) {
+  const Eigen::Vector2d local = pose.toLocal(keep.centre);
+  const double distance = local.norm();
+  if (!(distance > 1e-6) || distance >= keep.radius + keep.band) return walk;
+  const Eigen::Vector2d toward = local / distance;
+  Eigen::Vector2d v(walk.vx, walk.vy);
+  const double approach = v.dot(toward);
+  if (approach > 0) v -= approach * toward;
+  if (distance < keep.radius) v -= 0.5 * Eigen::Vector2d(max.vx, max.vy).cwiseProduct(toward);
+  walk.vx = std::clamp(v.x(), -max.vx, max.vx);
+  walk.vy = std::clamp(v.y(), -max.vy, max.vy);
+  return walk;
+}
+
 double walkTime(const WalkCommand& command, const motion::WalkRequest& max) {
   const double forward = max.vx > 0 ? command.distance / max.vx : 0.0;
   const double turnRate = max.omega > 0 ? max.omega : 1.0;

@@ -69,16 +69,18 @@ Status WalkToBase::tick(Context& c, const Goal& g) {
   const motion::WalkRequest max = maxWalkOf(c);
   WalkCommand command = walkToward(world.pose(), *t, max);
   if (command.arrived) return Status::Success;  // the request stays the agent's default stand
-  if (avoid) {
-    const Eigen::Vector2d way =
-        detour(world.pose().position, t->position, obstaclesOf(world), {avoidClearance, 0.15});
-    if (way != t->position) {
-      WalkTarget waypoint = *t;
-      waypoint.position = way;
-      waypoint.heading.reset();
-      command = walkToward(world.pose(), waypoint, max);
-    }
+  const auto keep = keepOut(c);
+  Eigen::Vector2d way = t->position;
+  // Round the keep-out disc first (it is larger than a robot), then round the robots on the way there.
+  if (keep) way = detour(world.pose().position, way, {{keep->centre, false}}, {keep->radius, 0.3});
+  if (avoid) way = detour(world.pose().position, way, obstaclesOf(world), {avoidClearance, 0.15});
+  if (way != t->position) {
+    WalkTarget waypoint = *t;
+    waypoint.position = way;
+    waypoint.heading.reset();
+    command = walkToward(world.pose(), waypoint, max);
   }
+  if (keep) command.walk = keepOutOf(world.pose(), *keep, command.walk, max);
   requestWalk(c, command.walk);
   return Status::Running;
 }

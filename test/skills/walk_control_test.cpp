@@ -104,5 +104,30 @@ TEST(WalkControl, ASmallRemainingErrorStillGetsARealStep) {
   EXPECT_NEAR(walkToward({{0, 0}, 0}, to(0, 0.03, 0.0, 0.01, 0.1), kMax, plain).walk.vy, 0.03, 1e-9);
 }
 
+// The robot at the origin facing +x, the ball 2.5 m ahead: inside the band of a 2.2 m disc.
+TEST(WalkControl, KeepOutTakesOutTheStepTowardsTheDiscAndKeepsTheRest) {
+  const KeepOut ball{{2.5, 0}, 2.2, 1.0};
+  const motion::WalkRequest walk = keepOutOf({{0, 0}, 0}, ball, {0.3, 0.1, 0.2}, kMax);
+  EXPECT_NEAR(walk.vx, 0, 1e-12);     // straight at the ball: removed
+  EXPECT_DOUBLE_EQ(walk.vy, 0.1);     // across: kept
+  EXPECT_DOUBLE_EQ(walk.omega, 0.2);  // turning: kept
+  const motion::WalkRequest away = keepOutOf({{0, 0}, 0}, ball, {-0.1, 0, 0}, kMax);
+  EXPECT_DOUBLE_EQ(away.vx, -0.1);  // away from it: kept
+}
+
+TEST(WalkControl, KeepOutStepsOutOfTheDiscAndIgnoresItBeyondTheBand) {
+  const KeepOut ball{{0, 1.0}, 2.2, 1.0};  // 1 m to the left: inside
+  const motion::WalkRequest out = keepOutOf({{0, 0}, 0}, ball, {0.3, 0, 0}, kMax);
+  EXPECT_LT(out.vy, 0);                   // steps right, away from the ball
+  EXPECT_NEAR(out.vx, 0.3, 1e-12);        // the forward part does not approach it
+  const KeepOut far{{0, 3.5}, 2.2, 1.0};  // beyond radius + band
+  const motion::WalkRequest free = keepOutOf({{0, 0}, 0}, far, {0.3, 0.1, 0}, kMax);
+  EXPECT_DOUBLE_EQ(free.vx, 0.3);
+  EXPECT_DOUBLE_EQ(free.vy, 0.1);
+  const KeepOut nan{{std::nan(""), 0}, 2.2, 1.0};
+  const motion::WalkRequest same = keepOutOf({{0, 0}, 0}, nan, {0.3, 0.1, 0}, kMax);
+  EXPECT_DOUBLE_EQ(same.vx, 0.3);
+}
+
 }  // namespace
 }  // namespace roost::skills

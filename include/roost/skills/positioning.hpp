@@ -38,6 +38,8 @@ class Position : public WalkToBase {
 
  protected:
   std::optional<WalkTarget> target(const behavior::Context& c, const behavior::Goal& g) const override;
+  // With min_ball_distance: the ball's disc of that radius less the margin the spot keeps (0.3 m).
+  std::optional<KeepOut> keepOut(const behavior::Context& c) const override;
 };
 
 struct GuardParams {

@@ -46,6 +46,19 @@ struct WalkCommand {
 WalkCommand walkToward(const world::Pose2& pose, const WalkTarget& target, const motion::WalkRequest& max,
                        const WalkGains& gains = {});
 
+// A disc the robot must stay out of (own field frame).
+struct KeepOut {
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  double radius = 0;  // m
+  double band = 1.0;  // m beyond the radius in which no step is made towards the centre
+};
+
+// The request with the part that walks towards `keep.centre` taken out while the robot is within the band,
+// and, inside the disc, replaced by a step straight out: the gait turns and steps at once, so a robot that
+// turns towards its way while walking would otherwise curve into the disc.
+motion::WalkRequest keepOutOf(const world::Pose2& pose, const KeepOut& keep, motion::WalkRequest walk,
+                              const motion::WalkRequest& max);
+
 // Rough time (s) to get there at full speed: distance over forward speed plus the turns over the turn rate.
 double walkTime(const WalkCommand& command, const motion::WalkRequest& max);
 

@@ -49,6 +49,9 @@ class WalkToBase : public behavior::Leaf {
   virtual std::optional<WalkTarget> target(const behavior::Context& c, const behavior::Goal& g) const = 0;
   // Confidence in the target itself (1 for a fixed point).
   virtual double targetConfidence(const world::WorldModel&) const { return 1.0; }
+  // A disc the walk must not enter (the ball at the opponents' restarts): the way bends round it and no
+  // step is made towards its centre while the robot is near its edge.
+  virtual std::optional<KeepOut> keepOut(const behavior::Context&) const { return std::nullopt; }
   WalkTarget makeTarget(const Eigen::Vector2d& p, std::optional<double> heading) const;
 };
 
