@@ -4,6 +4,8 @@
 #include <gmock/gmock.h>
 
 #include <cmath>
+#include <optional>
+#include <thread>
 
 #include "match_fixture.hpp"
 #include "roost/net/connection.hpp"
@@ -99,6 +101,43 @@ TEST_F(MonitorTest, TrainerMovesBallAndAgentAndSetsPlayModeAndTheLogShowsIt) {
   // The last cycles are PlayOn with the ball rolling towards +x from where the trainer put it.
   EXPECT_EQ(log.back()["mode"], "PlayOn");
   EXPECT_GT(log.back()["ball"][0].get<double>(), 5.0);
+}
+
+// A trainer in lockstep ((syn), docs/monitor.md): the server steps past each frame only after the trainer's
+// answer, so a command sent in answer to the frame of time T is applied before the step to T + 0.02, in
+// every run, however late the trainer reads (without the lockstep the server runs on meanwhile).
+TEST_F(MonitorTest, ATrainerInLockstepLandsItsCommandInTheNextCycle) {
+  startServer({"--sync", "--stop-after", "8", "--seed", "5", "--monitor-interval", "5"});
+  auto connected = net::Connection::connect("127.0.0.1", static_cast<std::uint16_t>(monitorPort_), 5s);
+  ASSERT_TRUE(connected) << connected.error();
+  std::optional<net::Connection> conn(std::move(*connected));
+  ASSERT_TRUE(conn->receiveFrame(10s).ok());  // the header and the scene, at once
+  ASSERT_TRUE(conn->sendFrame("(syn)").ok());
+  startAgent("Roost", 1);
+  double at = -1;
+  while (at < 0) {
+    const auto r = conn->receiveFrame(30s);
+    ASSERT_TRUE(r.ok()) << r.reason;
+    const auto t = r.payload.find("(time ");
+    const double now = t == std::string::npos ? 0.0 : std::stod(r.payload.substr(t + 6, 32));
+    if (now >= 3.0) {
+      at = now;
+      std::this_thread::sleep_for(200ms);  // a slow trainer: the server must wait for it
+      ASSERT_TRUE(conn->sendFrame("(ball (pos 3 2 0.042))(syn)").ok());
+    } else {
+      ASSERT_TRUE(conn->sendFrame("(syn)").ok());
+    }
+  }
+  conn.reset();  // closing ends the lockstep
+  ASSERT_EQ(waitForServer(), 0);
+  std::optional<double> movedAt;
+  for (const auto& cycle : readLog()) {
+    for (const auto& e : cycle.value("events", nlohmann::json::array()))
+      if (!movedAt && e.get<std::string>().rfind("trainer ball", 0) == 0) movedAt = cycle["t"].get<double>();
+  }
+  ASSERT_TRUE(movedAt) << "the game log shows no trainer ball command";
+  EXPECT_NEAR(at, 3.0, 1e-9);  // frames every 5 cycles: 3.00 s is one
+  EXPECT_NEAR(*movedAt, at + 0.02, 1e-9);
 }
 
 }  // namespace

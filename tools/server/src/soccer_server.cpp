@@ -237,7 +237,7 @@ void SoccerServer::handleNetwork(std::chrono::milliseconds timeout) {
     log_->info("{} connected", describe(s));
   }
   for (const net::IncomingFrame& frame : events.frames) {
-    if (monitors_.count(frame.id) && net_.isOpen(frame.id)) {
+    if (monitors_.count(frame.id)) {  // a trainer's last commands count even when it closed right after
       handleMonitorFrame(frame.id, frame.payload);
       continue;
     }
