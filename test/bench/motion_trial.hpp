@@ -15,6 +15,7 @@
 
 #include "roost/motion/motion_system.hpp"
 #include "roost/sim/simulation.hpp"
+#include "roost/train/fitness.hpp"
 
 namespace roost::trial {
 
@@ -41,13 +42,7 @@ inline motion::MotionSystem loadMotionSystem(const motion::MotionConfig& config)
 }
 
 inline motion::MotionInput inputFrom(const protocol::Perception& p, double fallbackTime) {
-  motion::MotionInput in;
-  in.time = p.time.value_or(fallbackTime);
-  for (std::size_t i = 0; i < robot::kHingeCount; ++i)
-    in.angles[i] = robot::degToRad(p.jointAnglesDeg[i].value_or(0));
-  if (p.gyroDegPerSec) in.gyroDegPerSec = *p.gyroDegPerSec;
-  if (p.acceleration) in.acc = *p.acceleration;
-  return in;
+  return train::motionInputFrom(p, fallbackTime);
 }
 
 inline double yawOf(const sim::AgentTruth& t) {

@@ -17,16 +17,6 @@ double yawOf(const sim::AgentTruth& t) {
   return std::atan2(forward.y(), forward.x());
 }
 
-motion::MotionInput inputFrom(const protocol::Perception& p, double fallbackTime) {
-  motion::MotionInput in;
-  in.time = p.time.value_or(fallbackTime);
-  for (std::size_t i = 0; i < robot::kHingeCount; ++i)
-    in.angles[i] = robot::degToRad(p.jointAnglesDeg[i].value_or(0));
-  if (p.gyroDegPerSec) in.gyroDegPerSec = *p.gyroDegPerSec;
-  if (p.acceleration) in.acc = *p.acceleration;
-  return in;
-}
-
 motion::WalkRequest fullRequest(const motion::Gait& gait, Task task) {
   motion::WalkRequest w;
   switch (task) {
@@ -44,6 +34,16 @@ motion::WalkRequest fullRequest(const motion::Gait& gait, Task task) {
 }
 
 }  // namespace
+
+motion::MotionInput motionInputFrom(const protocol::Perception& p, double fallbackTime) {
+  motion::MotionInput in;
+  in.time = p.time.value_or(fallbackTime);
+  for (std::size_t i = 0; i < robot::kHingeCount; ++i)
+    in.angles[i] = robot::degToRad(p.jointAnglesDeg[i].value_or(0));
+  if (p.gyroDegPerSec) in.gyroDegPerSec = *p.gyroDegPerSec;
+  if (p.acceleration) in.acc = *p.acceleration;
+  return in;
+}
 
 TrialResult runTrial(const FitnessConfig& config, const motion::Gait& gait, std::uint64_t seed,
                      bool countSelfCollisions) {
@@ -90,7 +90,7 @@ TrialResult runTrial(const FitnessConfig& config, const motion::Gait& gait, std:
         sim.setBall(ballStart);
       }
     }
-    const auto& out = motion.step(inputFrom(sim.perceive(a), c * 0.02), request);
+    const auto& out = motion.step(motionInputFrom(sim.perceive(a), c * 0.02), request);
     protocol::Action action;
     for (std::size_t i = 0; i < mc.jointCount; ++i)
       action.jointVelocities[i] = out.velocity[i];

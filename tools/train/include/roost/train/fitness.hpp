@@ -20,9 +20,16 @@
 #include <vector>
 
 #include "roost/motion/gait.hpp"
+#include "roost/motion/motion_system.hpp"
+#include "roost/protocol/perception.hpp"
 #include "roost/train/config.hpp"
 
 namespace roost::train {
+
+// The motion layer's input from a perception as the simulator writes it, for in-process trials without a
+// world model: joint angles in radians (a missing one 0), gyro and accelerometer as sent, the perception's
+// time or else `fallbackTime`.
+motion::MotionInput motionInputFrom(const protocol::Perception& p, double fallbackTime);
 
 struct TrialResult {
   double fitness = 0;
