@@ -52,7 +52,7 @@ using trial::trialGain;
 using trial::yawOf;
 
 constexpr double kCycle = 0.02;
-bool sanityFailed = false;
+using trial::sanityFailed;
 
 int traceLevel() {
   static const int level = [] {
@@ -318,8 +318,5 @@ BENCHMARK(BM_GetUpAfterFall)
 }  // namespace
 
 int main(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return sanityFailed ? 1 : 0;
+  return roost::trial::runBenchmarks(argc, argv);
 }

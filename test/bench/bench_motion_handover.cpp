@@ -42,7 +42,7 @@ namespace {
 using namespace roost;
 
 constexpr double kCycle = 0.02;
-bool sanityFailed = false;
+using trial::sanityFailed;
 
 int traceLevel() {
   static const int level = [] {
@@ -220,8 +220,5 @@ BENCHMARK(BM_DropHandOver)
 }  // namespace
 
 int main(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return sanityFailed ? 1 : 0;
+  return roost::trial::runBenchmarks(argc, argv);
 }

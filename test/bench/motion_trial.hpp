@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include <benchmark/benchmark.h>
 #include <Eigen/Geometry>
 
 #include "roost/motion/motion_system.hpp"
@@ -53,6 +54,17 @@ inline double yawOf(const sim::AgentTruth& t) {
 inline double tiltDeg(const sim::AgentTruth& t) {
   const Eigen::Vector3d up = t.torsoOrientation * Eigen::Vector3d::UnitZ();
   return robot::radToDeg(std::acos(std::clamp(up.z(), -1.0, 1.0)));
+}
+
+// A trial whose one always-working case failed sets this; runBenchmarks then exits non-zero, so the ctest
+// smoke run of the benchmark fails on a regression.
+inline bool sanityFailed = false;
+
+inline int runBenchmarks(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return sanityFailed ? 1 : 0;
 }
 
 }  // namespace roost::trial
