@@ -128,6 +128,30 @@ void BM_Perceive(benchmark::State& state) {
 }
 BENCHMARK(BM_Perceive)->Unit(benchmark::kMicrosecond);
 
+// What roost-server's perception costs a 22-robot cycle, all 22 perceptions (CPU time): see:1 a cycle with
+// See (every third), see:0 one without. The ball is set each time, as a step would, so that what the
+// cameras could see is gathered anew every cycle; gather:1 sets it before each perception, so that it is
+// gathered for every observer (as before session 5).
+void BM_Perceive22(benchmark::State& state) {
+  Simulation sim(roost::sim::SimConfig{.visionInterval = state.range(0) != 0 ? 1 : 0});
+  const bool perObserver = state.range(1) != 0;
+  const auto ids = standingRobots(sim, 22);
+  for (auto _ : state) {
+    sim.setBall(sim.ballPosition());
+    for (AgentId a : ids) {
+      if (perObserver) sim.setBall(sim.ballPosition());
+      benchmark::DoNotOptimize(sim.perceive(a));
+    }
+  }
+}
+BENCHMARK(BM_Perceive22)
+    ->ArgNames({"see", "gather"})
+    ->Args({0, 0})
+    ->Args({1, 0})
+    ->Args({1, 1})
+    ->MeasureProcessCPUTime()
+    ->Unit(benchmark::kMicrosecond);
+
 void BM_See(benchmark::State& state) {
   Simulation sim(roost::sim::SimConfig{.visionInterval = 1});
   const auto ids = standingRobots(sim, 1);

@@ -3,9 +3,22 @@
 #include <unistd.h>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <random>
 
 namespace roost::test {
+
+std::string firstLogDifference(const std::string& a, const std::string& b) {
+  std::size_t line = 1, start = 0;
+  for (std::size_t i = 0; i < a.size() && i < b.size(); ++i) {
+    if (a[i] != b[i]) return "line " + std::to_string(line) + ": " + a.substr(start, 300);
+    if (a[i] == '\n') {
+      ++line;
+      start = i + 1;
+    }
+  }
+  return a.size() == b.size() ? "" : "one log is longer, after line " + std::to_string(line);
+}
 
 void MatchFixture::SetUp() {
   std::random_device rd;
@@ -68,6 +81,11 @@ std::vector<nlohmann::json> MatchFixture::readLog() const {
   for (std::string line; std::getline(in, line);)
     cycles.push_back(nlohmann::json::parse(line));
   return cycles;
+}
+
+std::string MatchFixture::readLogText() const {
+  std::ifstream in(logPath_);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 }  // namespace roost::test

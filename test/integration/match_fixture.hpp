@@ -15,6 +15,9 @@
 
 namespace roost::test {
 
+// The first line where two game logs differ, for a readable failure ("" when they are the same).
+std::string firstLogDifference(const std::string& a, const std::string& b);
+
 class MatchFixture : public ::testing::Test {
  protected:
   void SetUp() override;
@@ -28,6 +31,7 @@ class MatchFixture : public ::testing::Test {
   void waitForJoin(const std::string& team, int unum);
   int waitForServer(std::chrono::seconds timeout = std::chrono::seconds(120));
   std::vector<nlohmann::json> readLog() const;
+  std::string readLogText() const;
 
   std::filesystem::path dir_;
   std::filesystem::path logPath_;

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
+#include <tuple>
 
 #include "roost/server/scene.hpp"
 
@@ -79,7 +80,8 @@ std::uint16_t SoccerServer::monitorPort() const {
 
 std::string SoccerServer::describe(const Session& s) const {
   std::string text = "agent " + std::to_string(s.connection) + " (" + s.peer;
-  if (s.stage == Stage::kPlaying) text += ", " + s.team + " #" + std::to_string(s.unum);
+  if (s.stage == Stage::kJoining || s.stage == Stage::kPlaying)
+    text += ", " + s.team + " #" + std::to_string(s.unum);
   return text + ")";
 }
 
@@ -94,7 +96,7 @@ void SoccerServer::dropSession(net::ConnectionId id, const std::string& reason) 
   Session& s = it->second;
   log_->info("{} left: {}", describe(s), reason);
   if (s.agent) sim_.removeAgent(*s.agent);
-  if (s.stage == Stage::kPlaying) {
+  if (s.agent && s.stage == Stage::kPlaying) {
     pendingEvents_.push_back("leave " + std::string(protocol::sideName(s.side)) + " " +
                              std::to_string(s.unum));
   }
@@ -112,9 +114,8 @@ void SoccerServer::handleScene(Session& s, const protocol::SceneRequest& scene) 
     return;
   }
   s.robotType = std::get<int>(type);
-  s.agent = sim_.addAgent(s.robotType);
   s.stage = Stage::kAwaitInit;
-  log_->info("{}: robot type {} created", describe(s), s.robotType);
+  log_->info("{}: robot type {} asked for", describe(s), s.robotType);
 }
 
 void SoccerServer::handleInit(Session& s, const protocol::InitRequest& init) {
@@ -122,7 +123,7 @@ void SoccerServer::handleInit(Session& s, const protocol::InitRequest& init) {
     refuse(s, "(init) before (scene)");
     return;
   }
-  if (s.stage == Stage::kPlaying) {
+  if (s.stage == Stage::kJoining || s.stage == Stage::kPlaying) {
     log_->warn("{}: a second (init) is ignored", describe(s));
     return;
   }
@@ -145,7 +146,8 @@ void SoccerServer::handleInit(Session& s, const protocol::InitRequest& init) {
   }
   std::vector<int> taken;
   for (const auto& [id, other] : sessions_) {
-    if (other.stage == Stage::kPlaying && other.side == side) taken.push_back(other.unum);
+    if ((other.stage == Stage::kJoining || other.stage == Stage::kPlaying) && other.side == side)
+      taken.push_back(other.unum);
   }
   if (static_cast<int>(taken.size()) >= options_.maxPlayersPerTeam) {
     refuse(s, "team '" + init.teamName + "' already has " + std::to_string(taken.size()) + " players");
@@ -167,10 +169,7 @@ void SoccerServer::handleInit(Session& s, const protocol::InitRequest& init) {
   s.unum = unum;
   s.side = side;
   s.team = init.teamName;
-  s.stage = Stage::kPlaying;
-  sim_.setTeam(*s.agent, unum, side, init.teamName);
-  pendingEvents_.push_back("join " + std::string(protocol::sideName(side)) + " " + std::to_string(unum) +
-                           " " + init.teamName + " type " + std::to_string(s.robotType));
+  s.stage = Stage::kJoining;
   log_->info("{} joined the {} team", describe(s), protocol::sideName(side));
   // On stdout too, so that launch scripts and tests can wait for a player to be in the match.
   fmt::print(stdout, "roost-server: {} #{} joined the {} team\n", init.teamName, unum,
@@ -199,25 +198,74 @@ void SoccerServer::handleFrame(Session& s, const std::string& payload) {
   if (action_.init) handleInit(s, *action_.init);
   if (!net_.isOpen(s.connection)) return;
   if (s.agent) {
-    sim_.setJointVelocities(*s.agent, action_);
-    if (action_.say) sim_.say(*s.agent, *action_.say);  // heard by everyone in range after the next step
-    if (action_.beam && s.stage == Stage::kPlaying) {
-      const auto& b = *action_.beam;
-      if (!std::isfinite(b.x) || !std::isfinite(b.y) || !std::isfinite(b.rotDeg)) {
-        log_->warn("{}: beam with a non-finite value ignored", describe(s));
-      } else if (!sim_.beam(*s.agent, b.x, b.y, b.rotDeg) &&
-                 s.beamRefusedInMode != referee_.modeStartCycle()) {
-        // Ignored, as rcssserver3d does; logged once per play mode and agent (league agents beam every
-        // cycle).
-        s.beamRefusedInMode = referee_.modeStartCycle();
-        const std::string text = fmt::format("beam refused {} {} in {}", protocol::sideName(s.side), s.unum,
-                                             protocol::playModeName(sim_.game().playMode));
-        log_->info("{}: {}", describe(s), text);
-        beamEvents_.push_back(text);
-      }
+    applyAction(s, action_);
+  } else {  // kept until the robot is in the world
+    for (std::size_t j = 0; j < action_.jointVelocities.size(); ++j)
+      if (action_.jointVelocities[j]) s.pending.jointVelocities[j] = action_.jointVelocities[j];
+    if (s.stage == Stage::kJoining) {
+      if (action_.beam) s.pending.beam = action_.beam;
+      if (action_.say) s.pending.say = action_.say;
     }
   }
   if (action_.syn) s.synced = true;
+  // Answered at once, also when (init) came in the same frame (the robot enters only at the next step).
+  if (action_.scene && !s.agent) sendWithoutBody(s);
+}
+
+void SoccerServer::applyAction(Session& s, const protocol::Action& action) {
+  sim_.setJointVelocities(*s.agent, action);
+  if (action.say) s.say = *action.say;  // said in (side, unum) order just before the step
+  if (!action.beam || s.stage != Stage::kPlaying) return;
+  const auto& b = *action.beam;
+  if (!std::isfinite(b.x) || !std::isfinite(b.y) || !std::isfinite(b.rotDeg)) {
+    log_->warn("{}: beam with a non-finite value ignored", describe(s));
+  } else if (!sim_.beam(*s.agent, b.x, b.y, b.rotDeg) && s.beamRefusedInMode != referee_.modeStartCycle()) {
+    // Ignored, as rcssserver3d does; logged once per play mode and agent (league agents beam every cycle).
+    s.beamRefusedInMode = referee_.modeStartCycle();
+    const std::string text = fmt::format("beam refused {} {} in {}", protocol::sideName(s.side), s.unum,
+                                         protocol::playModeName(sim_.game().playMode));
+    log_->info("{}: {}", describe(s), text);
+    beamEvents_.push_back(text);
+  }
+}
+
+void SoccerServer::sendWithoutBody(Session& s) {
+  outgoing_.clear();
+  if (auto error = protocol::writePerception(sim_.perceiveWithoutBody(s.robotType), outgoing_)) {
+    log_->error("{}: cannot write the perception: {}", describe(s), *error);
+    return;
+  }
+  net_.send(s.connection, outgoing_);
+}
+
+std::vector<SoccerServer::Session*> SoccerServer::inPlayerOrder(Stage stage) {
+  std::vector<Session*> out;
+  for (auto& [id, s] : sessions_)
+    if (s.stage == stage && net_.isOpen(id)) out.push_back(&s);
+  std::sort(out.begin(), out.end(), [](const Session* a, const Session* b) {
+    return std::tie(a->side, a->unum) < std::tie(b->side, b->unum);
+  });
+  return out;
+}
+
+void SoccerServer::enterJoiningRobots() {
+  std::vector<std::string> joins;
+  for (Session* s : inPlayerOrder(Stage::kJoining)) {
+    s->agent = sim_.addPlayer(s->robotType, s->unum, s->side, s->team);
+    s->stage = Stage::kPlaying;
+    joins.push_back("join " + std::string(protocol::sideName(s->side)) + " " + std::to_string(s->unum) + " " +
+                    s->team + " type " + std::to_string(s->robotType));
+    applyAction(*s, s->pending);
+    s->pending = {};
+  }
+  pendingEvents_.insert(pendingEvents_.begin(), joins.begin(), joins.end());
+}
+
+void SoccerServer::sayInOrder() {
+  for (Session* s : inPlayerOrder(Stage::kPlaying)) {
+    if (s->say) sim_.say(*s->agent, *s->say);  // heard by everyone in range after the step
+    s->say.reset();
+  }
 }
 
 void SoccerServer::handleNetwork(std::chrono::milliseconds timeout) {
@@ -258,9 +306,11 @@ void SoccerServer::handleNetwork(std::chrono::milliseconds timeout) {
 bool SoccerServer::everyAgentSynced() const {
   bool any = false;
   for (const auto& [id, s] : sessions_) {
-    if (!s.agent) continue;
+    if (s.stage == Stage::kAwaitScene) continue;
     any = true;
-    if (!s.synced) return false;
+    // An agent's (init) comes before the next step, so the cycle a robot enters in does not depend on
+    // how long its process took to answer.
+    if (s.stage == Stage::kAwaitInit || !s.synced) return false;
   }
   return any;
 }
@@ -269,16 +319,20 @@ void SoccerServer::dropSilentAgents() {
   const auto now = Clock::now();
   std::vector<net::ConnectionId> silent;
   for (const auto& [id, s] : sessions_) {
-    if (s.agent && !s.synced && now - std::max(lastStep_, s.lastHeard) > options_.syncTimeout)
+    if (s.stage != Stage::kAwaitScene && (s.stage == Stage::kAwaitInit || !s.synced) &&
+        now - std::max(lastStep_, s.lastHeard) > options_.syncTimeout)
       silent.push_back(id);
   }
   for (const auto id : silent) {
     refuse(sessions_.at(id),
-           "no (syn) for " + std::to_string(options_.syncTimeout.count()) + " ms in sync mode");
+           std::string(sessions_.at(id).stage == Stage::kAwaitInit ? "no (init)" : "no (syn)") + " for " +
+               std::to_string(options_.syncTimeout.count()) + " ms in sync mode");
   }
 }
 
 void SoccerServer::stepAndSend() {
+  enterJoiningRobots();
+  sayInOrder();
   sim_.step();
   referee_.update();
   if (options_.kickOffAfter && sim_.game().playMode == protocol::PlayMode::kBeforeKickOff &&
@@ -297,7 +351,9 @@ void SoccerServer::stepAndSend() {
   lastStep_ = Clock::now();
   for (auto& [id, s] : sessions_) {
     s.synced = false;
-    if (!s.agent || !net_.isOpen(id)) continue;
+    if (!net_.isOpen(id)) continue;
+    if (s.stage == Stage::kAwaitInit) sendWithoutBody(s);  // real-time mode: until its (init) comes
+    if (!s.agent) continue;
     const protocol::Perception perception = sim_.perceive(*s.agent);
     outgoing_.clear();
     if (auto error = protocol::writePerception(perception, outgoing_)) {
@@ -363,19 +419,15 @@ bool SoccerServer::stopTimeReached() const {
          (options_.stopAfter && sim_.time() - sim_.config().startTime >= *options_.stopAfter - 1e-9);
 }
 
-bool SoccerServer::anyRobot() const {
+bool SoccerServer::anyAgent() const {
   return std::any_of(sessions_.begin(), sessions_.end(),
-                     [](const auto& s) { return s.second.agent.has_value(); });
+                     [](const auto& s) { return s.second.stage != Stage::kAwaitScene; });
 }
 
 int SoccerServer::playersJoined() const {
-  return static_cast<int>(std::count_if(sessions_.begin(), sessions_.end(),
-                                        [](const auto& s) { return s.second.stage == Stage::kPlaying; }));
-}
-
-bool SoccerServer::anyRobotAwaitingInit() const {
-  return std::any_of(sessions_.begin(), sessions_.end(),
-                     [](const auto& s) { return s.second.agent && s.second.stage != Stage::kPlaying; });
+  return static_cast<int>(std::count_if(sessions_.begin(), sessions_.end(), [](const auto& s) {
+    return s.second.stage == Stage::kJoining || s.second.stage == Stage::kPlaying;
+  }));
 }
 
 int SoccerServer::run() {
@@ -384,14 +436,14 @@ int SoccerServer::run() {
   auto nextCycle = started + kCycle;
   bool hadRobot = false;
   while (!stopRequested_.load() && !stopTimeReached()) {
-    hadRobot = hadRobot || anyRobot();
+    hadRobot = hadRobot || anyAgent();
     // Sync mode without robots: wait for the first one (up to --sync-wait), else step in real time.
     const bool lockstep =
-        options_.sync && (anyRobot() || (!hadRobot && Clock::now() - started < options_.syncWait));
-    // Robots that still have to send their init are stepped (they wait for a perception first); once
-    // every robot present has joined, nothing is stepped until the rest of the players are in.
+        options_.sync && (anyAgent() || (!hadRobot && Clock::now() - started < options_.syncWait));
+    // Nothing is stepped until every player is in: agents that sent (scene) have had their first
+    // perception without a step, so the join phase takes no cycle, however long the processes take.
     const bool awaitingPlayers = options_.sync && options_.waitForPlayers > 0 &&
-                                 playersJoined() < options_.waitForPlayers && !anyRobotAwaitingInit() &&
+                                 playersJoined() < options_.waitForPlayers &&
                                  Clock::now() - started < options_.syncWait;
     if (awaitingPlayers) {
       handleNetwork(std::chrono::milliseconds(20));

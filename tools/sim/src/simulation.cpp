@@ -21,17 +21,32 @@ const SimConfig& Simulation::config() const {
   return impl_->config;
 }
 
-AgentId Simulation::addAgent(int robotType) {
+AgentId Simulation::Impl::add(int robotType, std::uint32_t slot, std::uint64_t stream) {
   const robot::BodyModel& model = robot::BodyModel::forType(robotType);
   ensureOde();
-  const AgentId id = impl_->nextId++;
+  const AgentId id = nextId++;
   auto state = std::make_unique<AgentState>(
-      id, robotType,
-      std::make_unique<NaoBody>(impl_->world, impl_->space, model, uprightPose(spawnPoint(id), 0)),
-      impl_->config.seed);
+      id, robotType, std::make_unique<NaoBody>(world, space, model, uprightPose(spawnPoint(slot), 0)),
+      config.seed, stream);
   for (int k = 0; k < 3; ++k)
     state->cameraOffset[k] = state->rng.uniform(-0.005, 0.005);
-  impl_->agents.push_back(std::move(state));
+  agents.push_back(std::move(state));
+  ++version;
+  return id;
+}
+
+AgentId Simulation::addAgent(int robotType) {
+  const AgentId id = impl_->nextId;
+  return impl_->add(robotType, id, id);
+}
+
+AgentId Simulation::addPlayer(int robotType, int unum, protocol::Side side, const std::string& teamName) {
+  if (side == protocol::Side::kUnknown || unum < 1) {
+    throw std::invalid_argument("simulation: a player needs a side and a uniform number >= 1 (got " +
+                                std::to_string(unum) + ")");
+  }
+  const AgentId id = impl_->add(robotType, playerSlot(side, unum), playerStream(side, unum));
+  setTeam(id, unum, side, teamName);
   return id;
 }
 
@@ -40,6 +55,7 @@ void Simulation::removeAgent(AgentId id) {
   const auto it = std::find_if(list.begin(), list.end(), [id](const auto& a) { return a->id == id; });
   if (it == list.end()) throw std::out_of_range("simulation: no agent with id " + std::to_string(id));
   list.erase(it);
+  ++impl_->version;
   auto& contacts = impl_->robotContacts;
   contacts.erase(std::remove_if(contacts.begin(), contacts.end(),
                                 [id](const RobotContact& c) { return c.a == id || c.b == id; }),
@@ -63,6 +79,7 @@ void Simulation::setTeam(AgentId id, int unum, protocol::Side side, const std::s
   a.side = side;
   a.team = teamName;
   a.identityPending = true;
+  ++impl_->version;
   if (side == protocol::Side::kLeft && impl_->game.teamLeft.empty()) impl_->game.teamLeft = teamName;
   if (side == protocol::Side::kRight && impl_->game.teamRight.empty()) impl_->game.teamRight = teamName;
 }
@@ -85,6 +102,7 @@ bool Simulation::beam(AgentId id, double x, double y, double rotDeg) {
   }
   a.body->placeTorso(uprightPose({x, y, kBeamHeight}, rotDeg));
   a.previousTorsoVelocity.setZero();
+  ++impl_->version;
   return true;
 }
 
@@ -95,6 +113,7 @@ void Simulation::place(AgentId id, const Eigen::Vector3d& torsoPosition, double 
   }
   a.body->placeTorso(uprightPose(torsoPosition, yawDeg));
   a.previousTorsoVelocity.setZero();
+  ++impl_->version;
 }
 
 void Simulation::move(AgentId id, const Eigen::Vector3d& torsoPosition) {
@@ -106,6 +125,7 @@ void Simulation::move(AgentId id, const Eigen::Vector3d& torsoPosition) {
   pose.translation() = torsoPosition;
   a.body->placeTorso(pose);
   a.previousTorsoVelocity.setZero();
+  ++impl_->version;
 }
 
 double Simulation::lowestPointZ(AgentId id) const {
@@ -120,6 +140,7 @@ void Simulation::setPosture(AgentId id, const robot::JointArray& angles) {
     }
   }
   impl_->agent(id).body->setPosture(angles);
+  ++impl_->version;
 }
 
 void Simulation::setJointVelocity(AgentId id, JointId joint, double velocity) {
@@ -172,6 +193,7 @@ void Simulation::step() {
                  -physics::kBallAngularDrag * w[2]);
 
   s.stepPhysics();
+  ++s.version;
   for (auto& a : s.agents) {
     auto& loads = a->body->footLoads();
     loads[0].footPose = a->body->pose(BodyPartId::kLFoot);
@@ -212,6 +234,7 @@ void Simulation::step() {
 void Simulation::stepPhysicsOnly() {
   ensureOde();
   impl_->stepPhysics();
+  ++impl_->version;
 }
 
 std::uint64_t Simulation::cycle() const {
@@ -274,6 +297,7 @@ void Simulation::setBall(const Eigen::Vector3d& position, const Eigen::Vector3d&
   dBodySetPosition(impl_->ball, position.x(), position.y(), position.z());
   dBodySetLinearVel(impl_->ball, velocity.x(), velocity.y(), velocity.z());
   dBodySetAngularVel(impl_->ball, 0, 0, 0);
+  ++impl_->version;
 }
 
 std::optional<Simulation::BallTouch> Simulation::lastBallTouch() const {

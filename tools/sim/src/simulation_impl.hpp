@@ -18,6 +18,7 @@
 #include "roost/sim/physics.hpp"
 #include "roost/sim/rng.hpp"
 #include "roost/sim/simulation.hpp"
+#include "roost/sim/vision.hpp"
 
 namespace roost::sim {
 
@@ -37,8 +38,10 @@ struct Utterance {
 };
 
 struct AgentState {
-  AgentState(AgentId agentId, int type, std::unique_ptr<NaoBody> naoBody, std::uint64_t seed)
-      : id(agentId), robotType(type), body(std::move(naoBody)), rng(Rng::derive(seed, agentId)) {}
+  // stream: the agent's random stream (Rng::derive with the seed).
+  AgentState(AgentId agentId, int type, std::unique_ptr<NaoBody> naoBody, std::uint64_t seed,
+             std::uint64_t stream)
+      : id(agentId), robotType(type), body(std::move(naoBody)), rng(Rng::derive(seed, stream)) {}
 
   AgentId id;
   int robotType;
@@ -57,8 +60,11 @@ struct AgentState {
 
 // Torso pose of a robot standing upright at position, facing yawDeg in the field (0 = +x).
 Eigen::Isometry3d uprightPose(const Eigen::Vector3d& position, double yawDeg);
-// A spawn point off the pitch of its own for every agent.
-Eigen::Vector3d spawnPoint(AgentId id);
+// A spawn point off the pitch of its own for every agent (slot: its id, or playerSlot()).
+Eigen::Vector3d spawnPoint(AgentId slot);
+// Spawn slot and random stream of a player, from its side and uniform number alone.
+std::uint32_t playerSlot(protocol::Side side, int unum);
+std::uint64_t playerStream(protocol::Side side, int unum);
 
 struct Simulation::Impl {
   explicit Impl(const SimConfig& c);
@@ -69,6 +75,8 @@ struct Simulation::Impl {
   void addGoal(double sign);
   // Collision and one dWorldStep; the same bits whatever config.threads is.
   void stepPhysics();
+  // A new robot at the spawn point of slot with the random stream given (addAgent, addPlayer).
+  AgentId add(int robotType, std::uint32_t slot, std::uint64_t stream);
   AgentState& agent(AgentId id);
   const AgentState& agent(AgentId id) const { return const_cast<Impl*>(this)->agent(id); }
 
@@ -93,6 +101,13 @@ struct Simulation::Impl {
   std::vector<RobotContact> robotContacts;  // of the last step
   std::vector<Utterance> said;              // this cycle, heard after the next step
   std::vector<Utterance> heard;             // said in the cycle before the last step
+
+  // What every camera could see (VisibleWorld, built once for all observers of a state): rebuilt when
+  // version, bumped by every call that moves, adds or removes something, has changed.
+  std::uint64_t version = 0;
+  std::optional<std::uint64_t> visibleVersion;
+  VisibleWorld visible;
+  std::vector<AgentId> visibleIds;  // the agent of each visible.robots entry
 };
 
 }  // namespace roost::sim

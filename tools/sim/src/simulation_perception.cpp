@@ -1,4 +1,5 @@
 #include <cmath>
+#include <stdexcept>
 #include <string>
 #include <utility>
 
@@ -36,25 +37,33 @@ std::vector<protocol::HeardMessage> Simulation::Impl::hear(const AgentState& lis
 }
 
 protocol::Vision Simulation::Impl::vision(AgentState& observer) {
-  VisibleWorld world;
-  const dReal* b = dBodyGetPosition(ball);
-  world.ball = Eigen::Vector3d(b[0], b[1], b[2]);
-  for (const auto& other : agents) {
-    if (other->side == protocol::Side::kUnknown) continue;
-    VisibleRobot r;
-    r.team = other->team;
-    r.unum = other->unum;
-    r.self = other.get() == &observer;
-    const std::pair<protocol::PlayerPart, BodyPartId> parts[] = {
-        {protocol::PlayerPart::kHead, BodyPartId::kHead},
-        {protocol::PlayerPart::kRLowerArm, BodyPartId::kRLowerArm},
-        {protocol::PlayerPart::kLLowerArm, BodyPartId::kLLowerArm},
-        {protocol::PlayerPart::kRFoot, BodyPartId::kRFoot},
-        {protocol::PlayerPart::kLFoot, BodyPartId::kLFoot}};
-    for (const auto& [seen, part] : parts)
-      r.parts.emplace_back(seen, other->body->pose(part).translation());
-    world.robots.push_back(std::move(r));
+  if (visibleVersion != version) {
+    VisibleWorld& world = visible;
+    world.robots.clear();
+    visibleIds.clear();
+    const dReal* b = dBodyGetPosition(ball);
+    world.ball = Eigen::Vector3d(b[0], b[1], b[2]);
+    for (const auto& other : agents) {
+      if (other->side == protocol::Side::kUnknown) continue;
+      VisibleRobot r;
+      r.team = other->team;
+      r.unum = other->unum;
+      const std::pair<protocol::PlayerPart, BodyPartId> parts[] = {
+          {protocol::PlayerPart::kHead, BodyPartId::kHead},
+          {protocol::PlayerPart::kRLowerArm, BodyPartId::kRLowerArm},
+          {protocol::PlayerPart::kLLowerArm, BodyPartId::kLLowerArm},
+          {protocol::PlayerPart::kRFoot, BodyPartId::kRFoot},
+          {protocol::PlayerPart::kLFoot, BodyPartId::kLFoot}};
+      for (const auto& [seen, part] : parts)
+        r.parts.emplace_back(seen, other->body->pose(part).translation());
+      world.robots.push_back(std::move(r));
+      visibleIds.push_back(other->id);
+    }
+    visibleVersion = version;
   }
+  VisibleWorld& world = visible;
+  for (std::size_t i = 0; i < world.robots.size(); ++i)
+    world.robots[i].self = visibleIds[i] == observer.id;
   VisionParams params;
   params.noise = config.visionNoise;
   const Eigen::Vector3d error = config.visionNoise ? observer.cameraOffset : Eigen::Vector3d::Zero();
@@ -70,6 +79,34 @@ protocol::Vision Simulation::Impl::vision(AgentState& observer) {
   return v;
 }
 
+namespace {
+
+protocol::GameState gameState(const GameStatus& game) {
+  protocol::GameState gs;
+  gs.scoreLeft = game.scoreLeft;
+  gs.scoreRight = game.scoreRight;
+  gs.gameTime = game.gameTime;
+  gs.playMode = game.playMode;
+  gs.playModeName = std::string(protocol::playModeName(game.playMode));
+  return gs;
+}
+
+}  // namespace
+
+protocol::Perception Simulation::perceiveWithoutBody(int robotType) const {
+  if (robotType < 0 || robotType > 4) {
+    throw std::invalid_argument("simulation: robot type " + std::to_string(robotType) + " is outside 0-4");
+  }
+  protocol::Perception p;
+  p.time = time();
+  p.gameState = gameState(impl_->game);
+  p.gyroDegPerSec = Eigen::Vector3d::Zero();
+  p.acceleration = Eigen::Vector3d(0, 0, -physics::kGravity);
+  for (std::size_t j = 0; j < robot::jointCountForType(robotType); ++j)
+    p.jointAnglesDeg[j] = 0.0;
+  return p;
+}
+
 protocol::Perception Simulation::perceive(AgentId id) {
   Impl& s = *impl_;
   AgentState& a = s.agent(id);
@@ -77,17 +114,12 @@ protocol::Perception Simulation::perceive(AgentId id) {
   protocol::Perception p;
   p.time = time();
 
-  protocol::GameState gs;
+  protocol::GameState gs = gameState(s.game);
   if (a.identityPending) {
     gs.unum = a.unum;
     gs.side = a.side;
     a.identityPending = false;
   }
-  gs.scoreLeft = s.game.scoreLeft;
-  gs.scoreRight = s.game.scoreRight;
-  gs.gameTime = s.game.gameTime;
-  gs.playMode = s.game.playMode;
-  gs.playModeName = std::string(protocol::playModeName(s.game.playMode));
   p.gameState = gs;
 
   const Eigen::Isometry3d torso = body.pose(BodyPartId::kTorso);

@@ -23,9 +23,21 @@ Eigen::Isometry3d uprightPose(const Eigen::Vector3d& position, double yawDeg) {
 }
 
 // Spawn points off the pitch behind the -y touch line, 2 m apart, so that robots never pile up.
-Eigen::Vector3d spawnPoint(AgentId id) {
-  const auto slot = static_cast<int>(id % (kSpawnColumns * 4));
-  return {-14.0 + 2.0 * (slot % kSpawnColumns), -11.5 - 1.5 * (slot / kSpawnColumns), kBeamHeight};
+Eigen::Vector3d spawnPoint(AgentId slot) {
+  const auto s = static_cast<int>(slot % (kSpawnColumns * 4));
+  return {-14.0 + 2.0 * (s % kSpawnColumns), -11.5 - 1.5 * (s / kSpawnColumns), kBeamHeight};
+}
+
+// The left team in the first row, the right team in the second (uniform numbers above 15 further out).
+std::uint32_t playerSlot(protocol::Side side, int unum) {
+  const auto u = static_cast<std::uint32_t>(unum - 1);
+  const std::uint32_t row = (side == protocol::Side::kRight ? 1 : 0) + 2 * (u / kSpawnColumns);
+  return row * kSpawnColumns + u % kSpawnColumns;
+}
+
+// Far from the streams of addAgent's ids (0, 1, ...).
+std::uint64_t playerStream(protocol::Side side, int unum) {
+  return (side == protocol::Side::kRight ? 2ull : 1ull) << 32 | static_cast<std::uint32_t>(unum);
 }
 
 Simulation::Impl::Impl(const SimConfig& c) : config(c) {

@@ -43,12 +43,18 @@ class SoccerServer {
   void stop() { stopRequested_.store(true); }
 
  private:
-  enum class Stage { kAwaitScene, kAwaitInit, kPlaying };
+  // kAwaitInit: (scene) taken, answered at once with a perception without a robot (no step); kJoining:
+  // (init) accepted, the robot enters the world at the start of the next step, with the others of that
+  // cycle in (side, unum) order; kPlaying: the robot is in the world. So neither the robots' order in the
+  // world nor their random streams depend on connection order (docs/sim.md, determinism).
+  enum class Stage { kAwaitScene, kAwaitInit, kJoining, kPlaying };
   struct Session {
     net::ConnectionId connection = 0;
     std::string peer;
     Stage stage = Stage::kAwaitScene;
-    std::optional<sim::AgentId> agent;  // the robot, once (scene) made one
+    std::optional<sim::AgentId> agent;  // the robot, once in the world (kPlaying)
+    protocol::Action pending;           // joint velocities, beam and say sent before the robot exists
+    std::optional<std::string> say;     // this cycle's, said just before the step in (side, unum) order
     int robotType = 0;
     int unum = 0;
     protocol::Side side = protocol::Side::kUnknown;
@@ -81,6 +87,15 @@ class SoccerServer {
   void handleFrame(Session& session, const std::string& payload);
   void handleScene(Session& session, const protocol::SceneRequest& scene);
   void handleInit(Session& session, const protocol::InitRequest& init);
+  // Joint velocities, say and beam of one frame for a robot in the world.
+  void applyAction(Session& session, const protocol::Action& action);
+  // The robots of the agents that sent (init) since the last step, in (side, unum) order, with what they
+  // asked for meanwhile; then every say of the cycle in that order.
+  void enterJoiningRobots();
+  void sayInOrder();
+  void sendWithoutBody(Session& session);
+  // Sessions in the given stage, by side then uniform number.
+  std::vector<Session*> inPlayerOrder(Stage stage);
   void dropSession(net::ConnectionId id, const std::string& reason);
   void refuse(Session& session, const std::string& reason);
   bool everyAgentSynced() const;
@@ -88,9 +103,8 @@ class SoccerServer {
   void stepAndSend();
   void recordCycle();  // the game log line and the match summary of the cycle just stepped
   bool stopTimeReached() const;
-  bool anyRobot() const;
+  bool anyAgent() const;  // a session that has sent (scene)
   int playersJoined() const;
-  bool anyRobotAwaitingInit() const;
   std::string describe(const Session& session) const;
 
   ServerOptions options_;

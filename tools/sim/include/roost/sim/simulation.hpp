@@ -52,6 +52,12 @@ class Simulation {
   // A new Nao of type 0-4 (std::invalid_argument otherwise), standing at a spawn point of its own off the
   // pitch until it beams. Ids are never reused.
   AgentId addAgent(int robotType = 0);
+  // A player of a team, as addAgent then setTeam, except that its spawn point and its random stream (beam
+  // and vision noise, camera calibration) are keyed by (side, unum) and the seed instead of by its id, so
+  // they do not depend on the order players are added in. roost-server adds players this way, in (side,
+  // unum) order (docs/sim.md, determinism). std::invalid_argument for a type outside 0-4, a side kUnknown
+  // or unum < 1.
+  AgentId addPlayer(int robotType, int unum, protocol::Side side, const std::string& teamName);
   void removeAgent(AgentId id);
   bool hasAgent(AgentId id) const;
   std::vector<AgentId> agents() const;  // in the order they were added
@@ -104,6 +110,10 @@ class Simulation {
   // What the agent's perceptors report after the last step: time, GS, GYR, ACC, HJ, FRP, and See on every
   // visionInterval-th cycle. GS carries unum and side the first time after setTeam.
   protocol::Perception perceive(AgentId id);
+  // What an agent whose robot is not in the world yet (it has sent (scene), not yet (init)) is told: time
+  // and GS as perceive() gives them (without unum and side), every hinge of the type at 0 deg, GYR 0 and
+  // ACC +9.81 on z, no FRP, no See. roost-server answers (scene) with it at once, without a step.
+  protocol::Perception perceiveWithoutBody(int robotType) const;
 
   // --- ground truth (for the game log, the referee, tests) --------------------------------------------
   AgentTruth truth(AgentId id) const;
