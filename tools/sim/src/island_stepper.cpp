@@ -1,5 +1,6 @@
 #include "island_stepper.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstring>
 #include <stdexcept>
@@ -99,7 +100,10 @@ void IslandStepper::chooseAfterWindow() {
     next = true;
   } else {
     const bool poolFaster = meanStep_[1] <= meanStep_[0];
-    next = windows_ % kProbeEvery == 0 ? !poolFaster : poolFaster;
+    // A clear winner is checked less often: each trial window of the slower one costs its difference.
+    const double slower = std::max(meanStep_[0], meanStep_[1]), faster = std::min(meanStep_[0], meanStep_[1]);
+    const long probeEvery = slower > kClearGap * faster ? kProbeEveryClear : kProbeEvery;
+    next = windows_ % probeEvery == 0 ? !poolFaster : poolFaster;
   }
   if (next != onPool_) use(next);
 }

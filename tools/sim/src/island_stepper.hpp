@@ -21,7 +21,8 @@
 // machine's load: with a free core the pool is faster, on oversubscribed cores its hand-overs between
 // threads wait for the scheduler and one thread is faster. So with threads > 1 the stepper times its
 // steps and uses the faster: windows of kWindow steps, the first on the pool, the second in the calling
-// thread, then the faster one, with one window of the other every kProbeEvery windows to follow the load.
+// thread, then the faster one, with one window of the other every kProbeEvery windows (kProbeEveryClear
+// when the gap is clear) to follow the load.
 //
 // The other order that thread timing changes is the collision space's: a geom that moves goes to the
 // front of its space's list (dGeomMoved), and the robots' spaces move in the order their islands were
@@ -52,6 +53,11 @@ class IslandStepper {
 
   static constexpr int kWindow = 25;
   static constexpr int kProbeEvery = 20;
+  // When one is more than kClearGap times faster than the other, the trial comes every kProbeEveryClear
+  // windows (on an idle machine the pool steps 22 robots in 3.7 ms, one thread in 5.5 ms: a trial every
+  // 20 windows cost 0.09 ms a step on average).
+  static constexpr double kClearGap = 1.25;
+  static constexpr int kProbeEveryClear = 80;
 
  private:
   void use(bool pool);
