@@ -66,6 +66,22 @@ void BallTracker::inflatePosition(double variance) {
   p_(1, 1) += variance;
 }
 
+void BallTracker::moveWithPose(const Pose2& from, const Pose2& to,
+                               const Eigen::Matrix2d& extraPositionCovariance) {
+  if (!known_) return;
+  const double turn = to.heading - from.heading;
+  const double c = std::cos(turn), s = std::sin(turn);
+  Eigen::Matrix4d r = Eigen::Matrix4d::Zero();
+  r.topLeftCorner<2, 2>() << c, -s, s, c;
+  r.bottomRightCorner<2, 2>() = r.topLeftCorner<2, 2>();
+  const Eigen::Vector2d position = to.toField(from.toLocal(x_.head<2>()));
+  x_ = r * x_;
+  x_.head<2>() = position;
+  p_ = r * p_ * r.transpose();
+  p_.topLeftCorner<2, 2>() += extraPositionCovariance;
+  gateMisses_ = 0;
+}
+
 Eigen::Vector2d BallTracker::restingPosition() const {
   if (params_.drag <= 1e-9) return position();
   return position() + velocity() / params_.drag;

@@ -1,5 +1,7 @@
 #include "roost/world/player_tracker.hpp"
 
+#include <cmath>
+
 #include <Eigen/Dense>
 
 namespace roost::world {
@@ -34,6 +36,20 @@ void PlayerTracker::ageOut(double now) {
   for (auto* team : {&mates_, &others_}) {
     for (auto& p : *team) {
       if (p && now - p->lastSeen > params_.maxAge) p.reset();
+    }
+  }
+}
+
+void PlayerTracker::moveWithPose(const Pose2& from, const Pose2& to, double since,
+                                 const Eigen::Matrix2d& extraCovariance) {
+  const double turn = to.heading - from.heading;
+  Eigen::Matrix2d r;
+  r << std::cos(turn), -std::sin(turn), std::sin(turn), std::cos(turn);
+  for (auto* team : {&mates_, &others_}) {
+    for (auto& p : *team) {
+      if (!p || !p->fromVision || !(p->lastSeen > since)) continue;
+      p->position = to.toField(from.toLocal(p->position));
+      p->covariance = r * p->covariance * r.transpose() + extraCovariance;
     }
   }
 }

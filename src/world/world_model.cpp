@@ -36,6 +36,7 @@ void WorldModel::notifyBeam(double x, double y, double rotDeg) {
   const double sx = 0.05 / std::sqrt(3.0), sr = degToRad(10) / std::sqrt(3.0);
   Pose2 pose{{std::clamp(x, -15.0, 0.0), std::clamp(y, -10.0, 10.0)}, degToRad(rotDeg)};
   localizer_.reset(pose, Eigen::Vector3d(sx * sx * 4, sx * sx * 4, sr * sr * 4).asDiagonal());
+  poseConfirmedAt_ = time_;
 }
 
 const UpdateReport& WorldModel::update(const protocol::Perception& p) {
@@ -240,10 +241,29 @@ void WorldModel::readVision(const protocol::Vision& vision) {
   const double noiseScale = fall == FallState::kUpright   ? 1.0
                             : fall == FallState::kFalling ? config_.fallingVisionNoiseScale
                                                           : config_.fallenVisionNoiseScale;
+  const bool hadPose = localizer_.initialized();
+  const Pose2 before = localizer_.pose();
   report_.localization = localizer_.update(landmarks_, lines_, field_, noiseScale);
+  if (report_.localization.reinitialized && hadPose) carryAlong(before);
+  if (report_.localization.reinitialized ||
+      (report_.localization.landmarksAccepted > 0 && localizer_.disagreementFrames() == 0)) {
+    poseConfirmedAt_ = time_;
+  }
   naive_.set(localizer_.lastTriangulation());  // the same triangulation, not computed twice
   readBall(vision);
   readPlayers(vision);
+}
+
+void WorldModel::carryAlong(const Pose2& before) {
+  // What was seen since the landmarks last confirmed the pose was placed on the field with the old estimate:
+  // its place relative to the robot is what was measured, so it moves with the pose. Older sightings and
+  // teammates' messages are in field coordinates of their own and stay.
+  const Pose2& after = localizer_.pose();
+  const Eigen::Matrix2d extra = localizer_.covariance().topLeftCorner<2, 2>();
+  if (ball_.known() && ballLastSeen_ && *ballLastSeen_ > poseConfirmedAt_) {
+    ball_.moveWithPose(before, after, extra);
+  }
+  players_.moveWithPose(before, after, poseConfirmedAt_, extra);
 }
 
 void WorldModel::readBall(const protocol::Vision& vision) {

@@ -6,6 +6,8 @@
 
 #include <Eigen/Core>
 
+#include "roost/world/pose2.hpp"
+
 namespace roost::world {
 
 class BallTracker {
@@ -31,6 +33,10 @@ class BallTracker {
   bool update(const Eigen::Vector2d& position, const Eigen::Matrix2d& covariance);
   // Negative information: the ball should have been in view but was not seen.
   void inflatePosition(double variance);
+  // The robot's own pose estimate jumped from `from` to `to` (the localizer restarted after a kidnap), and
+  // what the filter holds was seen relative to the robot: the ball keeps its place relative to the robot,
+  // its velocity turns with it, and extraPositionCovariance (the new pose's uncertainty) is added.
+  void moveWithPose(const Pose2& from, const Pose2& to, const Eigen::Matrix2d& extraPositionCovariance);
   void forget() { known_ = false; }
 
   bool known() const { return known_; }

@@ -9,6 +9,8 @@
 
 #include <Eigen/Core>
 
+#include "roost/world/pose2.hpp"
+
 namespace roost::world {
 
 struct TrackedPlayer {
@@ -37,6 +39,10 @@ class PlayerTracker {
   void observe(bool teammate, int id, const Eigen::Vector2d& position, const Eigen::Matrix2d& covariance,
                double time, bool fallen, bool fromVision);
   void ageOut(double now);
+  // The robot's own pose estimate jumped from `from` to `to` (a restart after a kidnap): players whose latest
+  // news is a sighting later than `since` were placed with the wrong pose and move with it (their place
+  // relative to the robot kept, extraCovariance added); those from say messages or older sightings stay.
+  void moveWithPose(const Pose2& from, const Pose2& to, double since, const Eigen::Matrix2d& extraCovariance);
   void clear();
 
   const TrackedPlayer* find(bool teammate, int id) const;

@@ -10,6 +10,7 @@
 // report.rejected (perceptor, value, allowed range), and the filters stay untouched by it.
 
 #include <array>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -124,6 +125,9 @@ class WorldModel {
   void readFallOdometry();
   void predict(double dt);
   void readVision(const protocol::Vision& vision);
+  // The localizer restarted away from `before`: the ball and players seen since the pose was last confirmed
+  // move with it.
+  void carryAlong(const Pose2& before);
   void readBall(const protocol::Vision& vision);
   void readPlayers(const protocol::Vision& vision);
   void readHear(const protocol::HeardMessage& heard);
@@ -150,6 +154,8 @@ class WorldModel {
   std::optional<double> gameTime_;
   std::optional<protocol::PlayMode> playMode_;
   std::optional<double> ballLastSeen_;
+  // Time of the latest vision frame whose landmarks agreed with the pose (or that restarted it).
+  double poseConfirmedAt_ = -std::numeric_limits<double>::infinity();
   std::optional<Eigen::Vector3d> ballSeenEgo_;
   std::optional<Odometry> odometry_;
 
