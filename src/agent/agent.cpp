@@ -4,11 +4,46 @@
 #include <spdlog/spdlog.h>
 
 #include <cstdio>
+#include <string_view>
 
 #include "roost/agent/cycle_cpu.hpp"
 #include "roost/net/connection.hpp"
 
 namespace roost::agent {
+
+namespace {
+
+// --record: the server's messages and our replies, one per line each, in two files.
+class Recorder {
+ public:
+  explicit Recorder(const std::string& path) {
+    if (path.empty()) return;
+    in_ = std::fopen(path.c_str(), "w");
+    out_ = std::fopen((path + ".replies").c_str(), "w");
+  }
+  ~Recorder() {
+    if (in_) std::fclose(in_);
+    if (out_) std::fclose(out_);
+  }
+  Recorder(const Recorder&) = delete;
+  Recorder& operator=(const Recorder&) = delete;
+  bool failed(const std::string& path) const { return !path.empty() && (!in_ || !out_); }
+  void message(std::string_view text) { line(in_, text); }
+  void reply(std::string_view text) { line(out_, text); }
+
+ private:
+  static void line(std::FILE* f, std::string_view text) {
+    if (!f) return;
+    // A line a message: newlines (never sent by the servers) would split it, so they become spaces.
+    for (const char c : text)
+      std::fputc(c == '\n' ? ' ' : c, f);
+    std::fputc('\n', f);
+  }
+  std::FILE* in_ = nullptr;
+  std::FILE* out_ = nullptr;
+};
+
+}  // namespace
 
 int runAgent(const AgentOptions& options, const AgentConfig& config) {
   const std::string name = "agent " + options.player.team + " #" + std::to_string(options.player.unum);
@@ -41,6 +76,11 @@ int runAgent(const AgentOptions& options, const AgentConfig& config) {
       if (on) std::fprintf(stderr, "%s\n", cpu.report().c_str());
     }
   } cpuReport{cpu, options.cpuReport};
+  Recorder recorder(options.recordPath);
+  if (recorder.failed(options.recordPath)) {
+    logger->error("cannot write the record {}", options.recordPath);
+    return 1;
+  }
   auto connection = net::Connection::connect(options.host, options.port, options.connectTimeout);
   if (!connection) {
     logger->error("cannot connect to the server: {}", connection.error());
@@ -65,6 +105,8 @@ int runAgent(const AgentOptions& options, const AgentConfig& config) {
     const double before = options.cpuReport ? CycleCpu::threadSeconds() : 0.0;
     const std::string reply = player.onMessage(message.payload);
     if (options.cpuReport) cpu.add(CycleCpu::threadSeconds() - before);
+    recorder.message(message.payload);
+    recorder.reply(reply);
     if (reply.empty()) continue;
     if (auto sent = connection->sendFrame(reply); !sent.ok()) {
       if (sent.status == net::Status::kClosed) {

@@ -19,6 +19,10 @@ struct AgentOptions {
   std::chrono::milliseconds serverTimeout{30000};
   // At exit print CycleCpu::report() (the thread CPU time of each cycle) on standard error.
   bool cpuReport = false;
+  // Write every server message to this file, one per line, and every reply to the same name plus
+  // ".replies", one per line (an empty line where nothing was sent): a match to replay offline
+  // (bench_agent's BM_AgentReplay, docs/agent-log.md).
+  std::string recordPath;
 };
 
 // Returns the process exit status: 0 when the server closed the connection, 1 when it could not be

@@ -59,6 +59,8 @@ int main(int argc, char** argv) {
                "log the behavior trace of every tick (with --log-level debug)");
   app.add_flag("--cpu-report", options.cpuReport,
                "at exit print the median, 99th percentile and maximum CPU time of a cycle");
+  app.add_option("--record", options.recordPath,
+                 "write every server message to FILE and every reply to FILE.replies, one per line");
   app.add_option("--server-timeout", serverTimeout, "exit when the server is silent this long (s)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
