@@ -13,11 +13,14 @@
 //   5 forward walk, lifted to 0.9 m and dropped (the integration test's fall)
 //   6 stepping in place, thrown sideways (lying on a side)
 //   7 forward walk, pushed from behind, then the referee moves the lying robot beside the field
+// Play runs (PlayOn) all the time, with roost-server's self-collision foul judged by its own Referee
+// (trial::SelfCollisionReferee: parts of the robot overlapping >= 4 cm freeze those limbs' joints for 1 s),
+// as in a match; ROOST_TRIAL_SELF_COLLISION=0 switches the rule off (the figures before session 6).
 // Success: the torso's up axis within 25 deg of vertical and its centre above 0.3 m, held for 0.5 s, the
 // hold starting within 4 s of the moment the fall detector first reported lying (= the get-up's start).
 // Counters: successes, attempts, mean/worst time to upright of the successes (from the get-up's start),
-// p50/p90 of those times, and up_eventually: up (held 0.5 s) at any time in the attempt's 20 s, retries
-// included.
+// p50/p90 of those times, up_eventually: up (held 0.5 s) at any time in the attempt's 20 s, retries
+// included, fouled: attempts with a self-collision foul from the fall on, and fouls: those fouls summed.
 //
 // Environment: ROOST_TRIAL_TRACE=1 prints every attempt (the accelerometer when the get-up starts, each
 // script started, the outcome); ROOST_TRIAL_TRACE=2 also a line every 0.2 s. ROOST_TRIAL_CONF=DIR reads
@@ -147,6 +150,7 @@ struct Attempt {
   bool upEventually = false;  // up within the 20 s of the attempt, retries included
   double timeToUp = 0;        // s from the get-up's start to the upright hold
   int scripts = 0;            // get-up scripts started
+  int fouls = 0;              // self-collision fouls from the fall on
   double best = 0;  // highest (torso height / 0.36, capped at 1) + up axis z after the get-up's start: 2 = up
 };
 
@@ -157,6 +161,9 @@ Attempt attempt(int type, int fall, std::uint64_t seed) {
   const auto a = sim.addAgent(type);
   sim.setTeam(a, 1, protocol::Side::kLeft, "Roost");
   sim.beam(a, rng.uniform(-5, -2), rng.uniform(-2, 2), rng.uniform(-180, 180));
+  trial::SelfCollisionReferee referee(sim);
+  int foulsBeforeFall = 0;
+  std::vector<std::pair<robot::BodyPartId, robot::BodyPartId>> overlapping;  // for the trace
   auto motion = makeSystem(type);
   MotionRequest req;
   const double pushAt = 2 + rng.uniform(2, 3);
@@ -185,7 +192,10 @@ Attempt attempt(int type, int fall, std::uint64_t seed) {
     if (toppling && fallDir == -2 && t - pushAt < kCycle) {
       sim.place(a, {truth.torsoPosition.x(), truth.torsoPosition.y(), 0.9}, robot::radToDeg(yawOf(truth)));
     }
-    if (!r.fell && truth.torsoPosition.z() < 0.2) r.fell = true;
+    if (!r.fell && truth.torsoPosition.z() < 0.2) {
+      r.fell = true;
+      foulsBeforeFall = referee.fouls();
+    }
     if (r.fell && fc.refereeMove && !moved && motion.fallDetector().fallen()) {
       // The referee puts the lying robot just outside the touch line.
       sim.move(
@@ -225,6 +235,22 @@ Attempt attempt(int type, int fall, std::uint64_t seed) {
       lastRunLine = -1;
     }
     sim.step();
+    referee.update();
+    r.fouls = r.fell ? referee.fouls() - foulsBeforeFall : 0;
+    if (traceLevel() >= 1 && trial::selfCollisionRule()) {  // where each overlap >= 4 cm starts and ends
+      const auto pairs = sim.selfCollisions(a, 0.04);
+      if (pairs != overlapping) {
+        std::string what;
+        for (const auto& [p, q] : pairs) {
+          what.append(" ").append(robot::bodyPartName(p)).append("/").append(robot::bodyPartName(q));
+        }
+        std::fprintf(stderr, "    t=%.2f overlap >= 4 cm:%s (%s line %zu)\n", t,
+                     pairs.empty() ? " none" : what.c_str(),
+                     motion.scriptRunning() ? motion.activeScript().c_str() : "-",
+                     motion.scriptPlayer().lineIndex());
+        overlapping = pairs;
+      }
+    }
     if (traceLevel() >= 3 && c % 10 == 0) {
       std::fprintf(stderr, "    t=%.2f z=%.3f tilt=%.1f ball %.2f %.2f %.2f\n", t,
                    sim.truth(a).torsoPosition.z(), tiltDeg(sim.truth(a)), sim.ballPosition().x(),
@@ -234,9 +260,11 @@ Attempt attempt(int type, int fall, std::uint64_t seed) {
     const auto after = sim.truth(a);
     const double tt = (c + 1) * kCycle - getUpStart;
     if (traceLevel() >= 2 && c % 10 == 0) {
-      std::fprintf(stderr, "    t=%.2f z=%.3f tilt=%.1f %s line=%zu\n", tt, after.torsoPosition.z(),
-                   tiltDeg(after), motion.scriptRunning() ? motion.activeScript().c_str() : "-",
-                   motion.scriptPlayer().lineIndex());
+      const Eigen::Vector3d u = motion.fallDetector().up();
+      std::fprintf(stderr, "    t=%.2f z=%.3f tilt=%.1f up-in-torso %.2f %.2f %.2f %s line=%zu fouls=%d\n",
+                   tt, after.torsoPosition.z(), tiltDeg(after), u.x(), u.y(), u.z(),
+                   motion.scriptRunning() ? motion.activeScript().c_str() : "-",
+                   motion.scriptPlayer().lineIndex(), r.fouls);
     }
     const bool up = tiltDeg(after) < 25 && after.torsoPosition.z() > 0.3;
     if (tt <= 4.0) {
@@ -257,9 +285,10 @@ Attempt attempt(int type, int fall, std::uint64_t seed) {
     }
   }
   if (traceLevel() >= 1) {
-    std::fprintf(stderr, "type %d fall %d seed %llu: %s%s (%.2f s, %d get-up scripts)\n", type, fall,
-                 static_cast<unsigned long long>(seed), r.fell ? "" : "NO FALL ", r.success ? "UP" : "miss",
-                 r.timeToUp, r.scripts);
+    std::fprintf(stderr,
+                 "type %d fall %d seed %llu: %s%s (%.2f s, %d get-up scripts, %d self-collision fouls)\n",
+                 type, fall, static_cast<unsigned long long>(seed), r.fell ? "" : "NO FALL ",
+                 r.success ? "UP" : "miss", r.timeToUp, r.scripts, r.fouls);
   }
   return r;
 }
@@ -269,16 +298,18 @@ void BM_GetUpAfterFall(benchmark::State& state) {
   const int fall = static_cast<int>(state.range(1));
   const char* n = std::getenv("ROOST_TRIAL_N");
   const int trials = n != nullptr ? std::atoi(n) : static_cast<int>(state.range(2));
-  int ok = 0, fell = 0, eventually = 0;
+  int ok = 0, fell = 0, eventually = 0, fouled = 0, fouls = 0;
   double best = 0;
   std::vector<double> times;
   for (auto _ : state) {
-    ok = fell = eventually = 0;
+    ok = fell = eventually = fouled = fouls = 0;
     times.clear();
     for (int i = 0; i < trials; ++i) {
       const auto r = attempt(type, fall, static_cast<std::uint64_t>(i + 1));
       if (r.fell) ++fell;
       if (r.upEventually) ++eventually;
+      if (r.fouls > 0) ++fouled;
+      fouls += r.fouls;
       best += r.best / trials;
       if (!r.success) continue;
       ++ok;
@@ -297,6 +328,8 @@ void BM_GetUpAfterFall(benchmark::State& state) {
   state.counters["up_eventually"] = eventually;
   state.counters["fell"] = fell;
   state.counters["attempts"] = trials;
+  state.counters["fouled"] = fouled;
+  state.counters["fouls"] = fouls;
   state.counters["mean_s"] = times.empty() ? 0 : sum / times.size();
   state.counters["p50_s"] = pct(0.5);
   state.counters["p90_s"] = pct(0.9);

@@ -15,6 +15,8 @@
 #include <Eigen/Geometry>
 
 #include "roost/motion/motion_system.hpp"
+#include "roost/protocol/play_mode.hpp"
+#include "roost/sim/referee.hpp"
 #include "roost/sim/simulation.hpp"
 #include "roost/train/fitness.hpp"
 
@@ -55,6 +57,47 @@ inline double tiltDeg(const sim::AgentTruth& t) {
   const Eigen::Vector3d up = t.torsoOrientation * Eigen::Vector3d::UnitZ();
   return robot::radToDeg(std::acos(std::clamp(up.z(), -1.0, 1.0)));
 }
+
+// roost-server's self-collision foul in a trial: the server's own Referee in PlayOn (rcssserver3d's rule,
+// naosoccersim.rb's figures: two parts of one robot overlapping >= 4 cm freeze the joints of the limbs
+// involved for 1 s, and no new foul for 2 s after that), with the positional fouls switched off (a robot
+// alone on the field would only risk "incapable", after 15 s on the ground). Call update() after every
+// Simulation::step(); with ROOST_TRIAL_TRACE set it prints the referee's events. ROOST_TRIAL_SELF_COLLISION=0
+// switches the rule off (the figures before session 6).
+inline bool selfCollisionRule() {
+  const char* v = std::getenv("ROOST_TRIAL_SELF_COLLISION");
+  return v == nullptr || std::atoi(v) != 0;
+}
+
+class SelfCollisionReferee {
+ public:
+  explicit SelfCollisionReferee(sim::Simulation& sim) : on_(selfCollisionRule()), referee_(sim, config()) {
+    if (on_) referee_.setPlayMode(protocol::PlayMode::kPlayOn);
+  }
+  void update() {
+    if (!on_) return;
+    referee_.update();
+    static const bool trace = std::getenv("ROOST_TRIAL_TRACE") != nullptr;
+    for (const auto& e : referee_.takeEvents()) {
+      if (e.foul == "self_collision") ++fouls_;
+      if (trace) std::fprintf(stderr, "  referee t=%.2f: %s\n", e.time, e.describe().c_str());
+    }
+  }
+  int fouls() const { return fouls_; }
+
+ private:
+  static sim::RefereeConfig config() {
+    sim::RefereeConfig c;
+    c.halfTime = 1e6;  // (the FoulJudge counts its times in int cycles)
+    c.fouls.notStandingMaxTime = c.fouls.goalieNotStandingMaxTime = 1e6;
+    c.fouls.groundMaxTime = c.fouls.goalieGroundMaxTime = 1e6;
+    c.fouls.useCharging = false;
+    return c;
+  }
+  bool on_;
+  sim::Referee referee_;
+  int fouls_ = 0;
+};
 
 // A trial whose one always-working case failed sets this; runBenchmarks then exits non-zero, so the ctest
 // smoke run of the benchmark fails on a regression.
