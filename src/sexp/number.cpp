@@ -40,7 +40,7 @@ NumberResult<T> parseInteger(std::string_view text) {
 
 }  // namespace
 
-NumberResult<double> parseDouble(std::string_view text) {
+NumberResult<double> parseDoubleGeneral(std::string_view text) {
   if (text.empty()) return {0.0, kEmpty};
   std::string_view body = text;
   bool negative = false;
