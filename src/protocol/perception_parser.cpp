@@ -41,8 +41,14 @@ std::optional<PlayerPart> partByName(std::string_view name) {
 
 class Reader {
  public:
-  Reader(Perception& out, ParseReport& report, Vision& spareVision, std::vector<SeenPlayer>& playerPool)
-      : out_(out), report_(report), spareVision_(spareVision), playerPool_(playerPool) {}
+  using JointOrder = std::array<std::uint8_t, robot::kMaxJointCount>;
+  Reader(Perception& out, ParseReport& report, Vision& spareVision, std::vector<SeenPlayer>& playerPool,
+         JointOrder& jointOrder)
+      : out_(out),
+        report_(report),
+        spareVision_(spareVision),
+        playerPool_(playerPool),
+        jointOrder_(jointOrder) {}
 
   void perceptor(Expr e) {
     if (!e.isList() || e.head().empty()) {
@@ -110,7 +116,15 @@ class Reader {
     }
     if (!nameAt) return issueAt(e, "HJ: missing (n NAME)");
     if (!angle) return issueAt(e, "HJ: missing (ax ANGLE)");
-    const auto id = robot::jointByPerceptor(name);
+    // The joint in this place of the previous message, else a search (and the place remembered).
+    std::optional<robot::JointId> id;
+    const std::size_t place = hingeJoints_++;
+    if (place < jointOrder_.size() && robot::kJoints[jointOrder_[place]].perceptor == name) {
+      id = robot::kJoints[jointOrder_[place]].id;
+    } else {
+      id = robot::jointByPerceptor(name);
+      if (id && place < jointOrder_.size()) jointOrder_[place] = static_cast<std::uint8_t>(robot::index(*id));
+    }
     if (!id) return issueAt(nameAt, "HJ: unknown joint " + quoted(name));
     out_.jointAnglesDeg[robot::index(*id)] = *angle;
     return {};
@@ -371,6 +385,8 @@ class Reader {
   ParseReport& report_;
   Vision& spareVision_;
   std::vector<SeenPlayer>& playerPool_;
+  JointOrder& jointOrder_;
+  std::size_t hingeJoints_ = 0;  // HJ perceptors read so far in this message
 };
 
 void reset(Perception& p, Vision& spareVision) {
@@ -394,7 +410,7 @@ bool PerceptionParser::parse(std::string_view message, Perception& out) {
     report_.error = Issue{doc_.error().offset, doc_.error().message};
     return false;
   }
-  Reader reader(out, report_, spareVision_, playerPool_);
+  Reader reader(out, report_, spareVision_, playerPool_, jointOrder_);
   for (const Expr e : doc_.root())
     reader.perceptor(e);
   return true;

@@ -73,6 +73,25 @@ TEST(PerceptionOrder, PerceptorsInAnyOrderGiveTheSamePerception) {
   }
 }
 
+// The parser remembers the previous message's joint order; a message in another order, or with a joint
+// left out, still puts every angle on its own joint.
+TEST(PerceptionOrder, HingeJointsInAnotherOrderThanTheMessageBefore) {
+  PerceptionParser parser;
+  Perception p;
+  ASSERT_TRUE(parser.parse("(HJ (n hj1) (ax 1))(HJ (n hj2) (ax 2))(HJ (n raj1) (ax 3))", p));
+  ASSERT_TRUE(parser.parse("(HJ (n raj1) (ax 4))(HJ (n hj1) (ax 5))", p));
+  EXPECT_EQ(p.jointAnglesDeg[robot::index(JointId::kRArm1)], 4.0);
+  EXPECT_EQ(p.jointAnglesDeg[robot::index(JointId::kHead1)], 5.0);
+  EXPECT_FALSE(p.jointAnglesDeg[robot::index(JointId::kHead2)].has_value());
+  ASSERT_TRUE(parser.parse("(HJ (n raj1) (ax 6))(HJ (n hj2) (ax 7))(HJ (n hj1) (ax 8))", p));
+  EXPECT_EQ(p.jointAnglesDeg[robot::index(JointId::kRArm1)], 6.0);
+  EXPECT_EQ(p.jointAnglesDeg[robot::index(JointId::kHead2)], 7.0);
+  EXPECT_EQ(p.jointAnglesDeg[robot::index(JointId::kHead1)], 8.0);
+  ASSERT_TRUE(parser.parse("(HJ (n nope) (ax 1))(HJ (n hj1) (ax 9))", p));
+  EXPECT_EQ(p.jointAnglesDeg[robot::index(JointId::kHead1)], 9.0);
+  EXPECT_EQ(parser.report().warnings.size(), 1u);
+}
+
 TEST(PerceptionOrder, VisionObjectsInAnyOrder) {
   Perception p;
   const auto report = parsePerception(

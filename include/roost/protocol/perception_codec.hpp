@@ -43,6 +43,9 @@ class PerceptionParser {
   // with their part vectors, reused so that a warmed parser fed the same Perception allocates nothing.
   Vision spareVision_;
   std::vector<SeenPlayer> playerPool_;
+  // The joint of the k-th HJ of the previous message (index of robot::kJoints): the servers send the joints
+  // in the same order every cycle, so one name comparison finds the joint instead of a search of the table.
+  std::array<std::uint8_t, robot::kMaxJointCount> jointOrder_{};
 };
 
 // One-shot form of PerceptionParser::parse.
