@@ -151,11 +151,13 @@ void WorldModel::readBody(const protocol::Perception& p, double dt) {
 }
 
 void WorldModel::readFallOdometry() {
-  const auto moved = fallOdometry_.update(body_);
   const FallState fall = body_.fall().state();
+  const bool leaning = body_.orientation().tiltAngle() > degToRad(config_.leanOdometryFromDeg);
+  // Upright and not leaning (most cycles) the displacement is not used: FallOdometry skips the kinematics.
+  const auto moved = fallOdometry_.update(body_, fall != FallState::kUpright || leaning);
   if (fall == FallState::kUpright) {
     // Leaning but not yet "falling": kept aside, it becomes part of the fall if one follows.
-    if (moved && body_.orientation().tiltAngle() > degToRad(config_.leanOdometryFromDeg)) {
+    if (moved && leaning) {
       lean_ += *moved;
     } else {
       lean_.setZero();
