@@ -25,16 +25,26 @@ bool inView(const protocol::Polar& polar, const VisionParams& params) {
          std::abs(polar.verticalDeg) <= params.halfFovDeg;
 }
 
-std::optional<std::pair<Eigen::Vector3d, Eigen::Vector3d>> clipToView(const Eigen::Vector3d& a,
-                                                                      const Eigen::Vector3d& b,
-                                                                      const VisionParams& params) {
-  const double c = std::cos(robot::degToRad(params.halfFovDeg));
-  const double s = std::sin(robot::degToRad(params.halfFovDeg));
-  // Inside where n . p >= 0 for every plane (all through the camera centre).
-  const Eigen::Vector3d normals[] = {{c, s, 0}, {-c, s, 0}, {0, s, -c}, {0, s, c}};
+namespace {
+
+// The four planes of the view (all through the camera centre): inside where n . p >= 0 for every one.
+struct ViewPlanes {
+  explicit ViewPlanes(const VisionParams& params) {
+    const double c = std::cos(robot::degToRad(params.halfFovDeg));
+    const double s = std::sin(robot::degToRad(params.halfFovDeg));
+    normals[0] = Eigen::Vector3d(c, s, 0);
+    normals[1] = Eigen::Vector3d(-c, s, 0);
+    normals[2] = Eigen::Vector3d(0, s, -c);
+    normals[3] = Eigen::Vector3d(0, s, c);
+  }
+  Eigen::Vector3d normals[4];
+};
+
+std::optional<std::pair<Eigen::Vector3d, Eigen::Vector3d>> clip(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                                                const ViewPlanes& planes) {
   double t0 = 0, t1 = 1;
   const Eigen::Vector3d d = b - a;
-  for (const Eigen::Vector3d& n : normals) {
+  for (const Eigen::Vector3d& n : planes.normals) {
     const double fa = n.dot(a);
     const double fd = n.dot(d);
     if (std::abs(fd) < 1e-15) {
@@ -52,6 +62,14 @@ std::optional<std::pair<Eigen::Vector3d, Eigen::Vector3d>> clipToView(const Eige
   return std::make_pair(Eigen::Vector3d(a + t0 * d), Eigen::Vector3d(a + t1 * d));
 }
 
+}  // namespace
+
+std::optional<std::pair<Eigen::Vector3d, Eigen::Vector3d>> clipToView(const Eigen::Vector3d& a,
+                                                                      const Eigen::Vector3d& b,
+                                                                      const VisionParams& params) {
+  return clip(a, b, ViewPlanes(params));
+}
+
 protocol::Polar addNoise(const protocol::Polar& polar, Rng& rng, const VisionParams& params) {
   protocol::Polar noisy = polar;
   noisy.distance += polar.distance / 100.0 * rng.normal(0, params.distanceSigma);
@@ -65,29 +83,38 @@ protocol::Vision see(const Eigen::Isometry3d& camera, const Eigen::Vector3d& cam
   const Eigen::Isometry3d toCamera = camera.inverse();
   const auto local = [&](const Eigen::Vector3d& p) -> Eigen::Vector3d { return toCamera * p + cameraError; };
   const auto noisy = [&](const protocol::Polar& p) { return params.noise ? addNoise(p, rng, params) : p; };
+  // A point behind the camera (y < 0) has a horizontal angle beyond +-90 deg, so with a field of view
+  // narrower than that it is out of view without its polar coordinates (most of the field, for most
+  // robots: this skips their atan2 and acos). Nothing else changes, the noise included.
+  const bool skipBehind = params.halfFovDeg < 90;
+  const auto inViewAt = [&](const Eigen::Vector3d& p, protocol::Polar& polar) {
+    if (skipBehind && p.y() < 0) return false;
+    polar = toPolar(p);
+    return inView(polar, params);
+  };
 
   protocol::Vision v;
+  protocol::Polar polar;
   for (const field::LandmarkSpec& l : field::landmarks()) {
-    const protocol::Polar polar = toPolar(local(l.position));
-    if (inView(polar, params)) v.landmarks.push_back({l.id, noisy(polar)});
+    if (inViewAt(local(l.position), polar)) v.landmarks.push_back({l.id, noisy(polar)});
   }
-  const protocol::Polar ball = toPolar(local(world.ball));
-  if (inView(ball, params)) v.ball = noisy(ball);
+  if (inViewAt(local(world.ball), polar)) v.ball = noisy(polar);
 
   for (const VisibleRobot& r : world.robots) {
     protocol::SeenPlayer seen;
-    seen.team = r.team;
-    seen.id = r.unum;
     for (const auto& [part, position] : r.parts) {
       if (r.self && part == protocol::PlayerPart::kHead) continue;
-      const protocol::Polar polar = toPolar(local(position));
-      if (inView(polar, params)) seen.parts.push_back({part, noisy(polar)});
+      if (inViewAt(local(position), polar)) seen.parts.push_back({part, noisy(polar)});
     }
-    if (!seen.parts.empty()) v.players.push_back(std::move(seen));
+    if (seen.parts.empty()) continue;
+    seen.team = r.team;
+    seen.id = r.unum;
+    v.players.push_back(std::move(seen));
   }
 
+  const ViewPlanes planes(params);
   for (const field::LineSpec& line : field::lines()) {
-    const auto clipped = clipToView(local(line.a), local(line.b), params);
+    const auto clipped = clip(local(line.a), local(line.b), planes);
     if (!clipped) continue;
     const protocol::Polar begin = toPolar(clipped->first), end = toPolar(clipped->second);
     if (begin.distance < params.minDistance && end.distance < params.minDistance) continue;
