@@ -40,7 +40,8 @@ struct ViewPlanes {
   Eigen::Vector3d normals[4];
 };
 
-std::optional<std::pair<Eigen::Vector3d, Eigen::Vector3d>> clip(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+std::optional<std::pair<Eigen::Vector3d, Eigen::Vector3d>> clip(const Eigen::Vector3d& a,
+                                                                const Eigen::Vector3d& b,
                                                                 const ViewPlanes& planes) {
   double t0 = 0, t1 = 1;
   const Eigen::Vector3d d = b - a;
