@@ -23,14 +23,14 @@ class Reader {
     const std::string_view h = e.head();
     Problem p;
     if (const auto id = robot::jointByEffector(h)) {
-      double v;
+      double v = 0;
       p = readNumbers(e, h, &v, 1);
       if (!p) out_.jointVelocities[robot::index(*id)] = v;
     } else if (h == "syn") {
       p = checkArity(e, 1, "syn");
       if (!p) out_.syn = true;
     } else if (h == "beam") {
-      double v[3];
+      double v[3]{};
       p = readNumbers(e, "beam", v, 3);
       if (!p) out_.beam = BeamRequest{v[0], v[1], v[2]};
     } else if (h == "say") {
@@ -69,7 +69,7 @@ class Reader {
     SceneRequest s;
     s.path = path.unescaped();
     if (e.size() == 3) {
-      int type;
+      int type = 0;
       if (auto p = readInt(e[2], "scene type", type)) return p;
       if (type < 0 || type > 4)
         return issueAt(e[2], "scene: robot type " + std::to_string(type) + " not in 0-4");

@@ -12,7 +12,7 @@ using namespace detail;
 Problem readPolarList(Expr list, std::string_view context, Polar& out) {
   if (!list.isList() || list.head() != "pol")
     return issueAt(list, std::string(context) + ": expected (pol D H V)");
-  double v[3];
+  double v[3]{};
   if (auto p = readNumbers(list, context, v, 3)) return p;
   out = Polar{v[0], v[1], v[2]};
   return {};
@@ -90,7 +90,7 @@ class Reader {
     if (auto p = checkArity(e, 2, "time")) return p;
     const Expr now = e[1];
     if (now.head() != "now") return issueAt(now, "time: expected (now T)");
-    double t;
+    double t = 0;
     if (auto p = readNumbers(now, "time (now)", &t, 1)) return p;
     out_.time = t;
     return {};
@@ -107,7 +107,7 @@ class Reader {
         if (auto p = readName(c, "HJ (n)", name)) return p;
         nameAt = c[1];
       } else if (h == "ax") {
-        double v;
+        double v = 0;
         if (auto p = readNumbers(c, "HJ (ax)", &v, 1)) return p;
         angle = v;
       } else {
@@ -148,7 +148,7 @@ class Reader {
         }
         named = true;
       } else if (c.head() == names.key) {
-        double v[3];
+        double v[3]{};
         if (auto p = readNumbers(c, names.keyContext, v, 3)) return p;
         value = Eigen::Vector3d(v[0], v[1], v[2]);
       } else {
@@ -167,7 +167,7 @@ class Reader {
     for (Expr c = e.first().next(); c; c = c.next()) {
       if (auto p = expectTagged(c, "FRP")) return p;
       const std::string_view h = c.head();
-      double v[3];
+      double v[3]{};
       if (h == "n") {
         std::string_view name;
         if (auto p = readName(c, "FRP (n)", name)) return p;
@@ -232,7 +232,7 @@ class Reader {
       if (auto p = expectTagged(c, "GS")) return p;
       const std::string_view h = c.head();
       if (h == "unum") {
-        int v;
+        int v = 0;
         if (auto p = checkArity(c, 2, "GS (unum)")) return p;
         if (auto p = readInt(c[1], "GS (unum)", v)) return p;
         gs.unum = v;
@@ -247,13 +247,13 @@ class Reader {
           return issueAt(c[1], "GS (team): expected left or right, found " + quoted(side));
         }
       } else if (h == "sl" || h == "sr") {
-        int v;
+        int v = 0;
         const std::string_view context = h == "sl" ? "GS (sl)" : "GS (sr)";
         if (auto p = checkArity(c, 2, context)) return p;
         if (auto p = readInt(c[1], context, v)) return p;
         (h == "sl" ? gs.scoreLeft : gs.scoreRight) = v;
       } else if (h == "t") {
-        double t;
+        double t = 0;
         if (auto p = readNumbers(c, "GS (t)", &t, 1)) return p;
         gs.gameTime = t;
       } else if (h == "pm") {
@@ -321,13 +321,13 @@ class Reader {
       return {};
     }
     if (h == "mypos" || h == "ballpos") {
-      double x[3];
+      double x[3]{};
       if (auto p = readNumbers(obj, h, x, 3)) return p;
       (h == "mypos" ? v.myPos : v.ballPos) = Eigen::Vector3d(x[0], x[1], x[2]);
       return {};
     }
     if (h == "myorien") {
-      double d;
+      double d = 0;
       if (auto p = readNumbers(obj, "See myorien", &d, 1)) return p;
       v.myOrienDeg = d;
       return {};
