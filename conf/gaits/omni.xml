@@ -48,17 +48,25 @@
   </pattern>
 
   <!-- Sideways (vy > 0 is to the left): the hips roll the airborne leg outwards on the side of travel,
-       -cos(x) on both hips, +-12 degrees; the ankles keep the soles flat. While stepping sideways the arms
-       abduct 10 degrees more (the lower arms otherwise touch the swinging thighs). -->
+       -cos(x - 30) on both hips, +-13.5 degrees, leading the lift by 30 degrees; the ankles take back 0.85
+       of the hip roll, so the soles tilt a little onto their outer edge towards the side of travel. While
+       stepping sideways the stance is 2 degrees wider per leg (the feet's targets then stay 6 cm apart, the
+       gait unit test) and the arms abduct 10 degrees more (the lower arms otherwise touch the swinging
+       thighs). At the agent's controller gain 8 this walks 0.16 m/s sideways on types 0, 2 and 4 (the
+       earlier +-12 deg, -cos(x), full ankle compensation: 0.127; variants in docs/motion.md). -->
   <pattern input="vy" scale="signed">
-    <joint name="llj2"><term amp="12" phase="-90"/></joint>
-    <joint name="rlj2"><term amp="12" phase="90"/></joint>
-    <joint name="llj6"><term amp="-12" phase="-90"/></joint>
-    <joint name="rlj6"><term amp="-12" phase="90"/></joint>
+    <joint name="llj2"><term amp="13.5" phase="-60"/></joint>
+    <joint name="rlj2"><term amp="13.5" phase="120"/></joint>
+    <joint name="llj6"><term amp="-11.475" phase="-60"/></joint>
+    <joint name="rlj6"><term amp="-11.475" phase="120"/></joint>
   </pattern>
   <pattern input="vy" scale="abs">
     <joint name="laj2"><term offset="10"/></joint>
     <joint name="raj2"><term offset="-10"/></joint>
+    <joint name="llj2"><term offset="2"/></joint>
+    <joint name="rlj2"><term offset="-2"/></joint>
+    <joint name="llj6"><term offset="-2"/></joint>
+    <joint name="rlj6"><term offset="2"/></joint>
   </pattern>
 
   <!-- Turning (omega > 0 turns left). The hip yaw-pitch joints only open the feet outwards (lj1 <= 0), so

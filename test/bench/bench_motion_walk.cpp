@@ -20,6 +20,8 @@
 // Environment: ROOST_TRIAL_CONF=DIR reads DIR/gaits and DIR/motions instead of the repository's conf;
 // ROOST_TRIAL_GAIN=G sets the controller gain (the agent's is 8). BM_Direction/dir:D: 10 s of full sideways
 // (D=0 left, 1 right) or turning (2 left, 3 right) request; counters: speed (m/s) or turn rate (deg/s).
+// ROOST_TRIAL_TYPE=T walks a robot of type T (0-4) instead of type 0; ROOST_TRIAL_SEED=S runs BM_Direction
+// and BM_Curve with seed S (the beam yaw) instead of 1.
 
 #include <benchmark/benchmark.h>
 
@@ -61,6 +63,16 @@ MotionSystem makeSystem(bool balance) {
   return trial::loadMotionSystem(config);
 }
 
+int robotType() {
+  const char* t = std::getenv("ROOST_TRIAL_TYPE");
+  return t != nullptr ? std::clamp(std::atoi(t), 0, 4) : 0;
+}
+
+std::uint64_t directionSeed() {
+  const char* s = std::getenv("ROOST_TRIAL_SEED");
+  return s != nullptr ? static_cast<std::uint64_t>(std::max(1, std::atoi(s))) : 1;
+}
+
 struct Lcg {
   std::uint64_t s;
   double uniform(double lo, double hi) {
@@ -85,7 +97,7 @@ RunResult walkRun(std::uint64_t seed, bool balance, double seconds, const Reques
                   const EventFn& event = {}) {
   Lcg rng{seed * 104729 + 17};
   sim::Simulation sim(sim::SimConfig{.seed = seed});
-  const auto a = sim.addAgent(0);
+  const auto a = sim.addAgent(robotType());
   sim.setTeam(a, 1, protocol::Side::kLeft, "Roost");
   sim.beam(a, -3, 0, rng.uniform(-20, 20));
   auto motion = makeSystem(balance);
@@ -160,7 +172,7 @@ void BM_Direction(benchmark::State& state) {
   const std::array<WalkRequest, 4> requests{{{0, 0.16, 0}, {0, -0.16, 0}, {0, 0, 0.9}, {0, 0, -0.9}}};
   RunResult r;
   for (auto _ : state) {
-    r = walkRun(1, true, 10, [&](double) { return requests[static_cast<std::size_t>(dir)]; });
+    r = walkRun(directionSeed(), true, 10, [&](double) { return requests[static_cast<std::size_t>(dir)]; });
   }
   state.counters["vx_m_s"] = r.moved.x() / 10;
   state.counters["vy_m_s"] = r.moved.y() / 10;
@@ -205,7 +217,7 @@ void BM_Curve(benchmark::State& state) {
     // ROOST_CURVE_OMEGA: the turn request (rad/s) instead of 0.15 (v / omega = 2 m).
     const char* w = std::getenv("ROOST_CURVE_OMEGA");
     const double omega = w != nullptr ? std::atof(w) : 0.15;
-    r = walkRun(1, true, seconds, [&](double) { return WalkRequest{0.3, 0, omega}; });
+    r = walkRun(directionSeed(), true, seconds, [&](double) { return WalkRequest{0.3, 0, omega}; });
     // The first second is the start (amplitude ramp, request rate limit): leave it out of the fit.
     const std::vector<Eigen::Vector2d> steady(r.path.begin() + 50, r.path.end());
     c = fitCircle(steady);
