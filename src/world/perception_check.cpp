@@ -46,18 +46,25 @@ std::optional<std::string> checkPolar(std::string_view what, const protocol::Pol
   return std::nullopt;
 }
 
+// The element's name ("HJ llj3", "FRP lf c") is built only for a message: these run for every joint and
+// foot of every cycle.
 std::optional<std::string> checkJoint(robot::JointId id, double degrees, const PerceptionLimits& limits) {
   const auto& spec = robot::joint(id);
+  if (std::isfinite(degrees) && degrees >= spec.minDeg - limits.jointToleranceDeg &&
+      degrees <= spec.maxDeg + limits.jointToleranceDeg) {
+    return std::nullopt;
+  }
   const std::string what = "HJ " + std::string(spec.perceptor);
   if (auto bad = checkFinite(what, degrees)) return bad;
-  if (degrees < spec.minDeg - limits.jointToleranceDeg || degrees > spec.maxDeg + limits.jointToleranceDeg) {
-    return what + ": angle " + str(degrees) + " deg outside the joint range [" + str(spec.minDeg) + ", " +
-           str(spec.maxDeg) + "]";
-  }
-  return std::nullopt;
+  return what + ": angle " + str(degrees) + " deg outside the joint range [" + str(spec.minDeg) + ", " +
+         str(spec.maxDeg) + "]";
 }
 
 std::optional<std::string> checkForce(const protocol::ForceResistance& f, const PerceptionLimits& limits) {
+  if (f.center.allFinite() && f.center.norm() <= limits.maxCenterOfPressure && f.force.allFinite() &&
+      f.force.norm() <= limits.maxForce) {
+    return std::nullopt;
+  }
   const std::string what = "FRP " + f.name;
   if (auto bad = checkVector(what + " c", f.center, limits.maxCenterOfPressure)) return bad;
   if (auto bad = checkVector(what + " f", f.force, limits.maxForce)) return bad;
