@@ -55,6 +55,17 @@ AgentConfig loadAgentConfig(const std::string& path) {
       config.strategyFile = (std::filesystem::path(config.confDir) / xml.requiredAttribute(node, "file"))
                                 .lexically_normal()
                                 .string();
+    } else if (isElement(node, "get-up")) {
+      for (const auto& [attribute, name] :
+           {std::pair{"front", &config.getUpFront}, std::pair{"back", &config.getUpBack}}) {
+        const auto script = xml.attribute(node, attribute);
+        if (!script) continue;
+        const auto file = std::filesystem::path(config.confDir) / "motions" / (*script + ".mot");
+        if (script->empty() || !std::filesystem::is_regular_file(file))
+          xml.fail(node,
+                   fmt::format("<get-up {}>: no motion script '{}' ({})", attribute, *script, file.string()));
+        *name = *script;
+      }
     } else if (isElement(node, "player-classes")) {
       // Read by the behavior module (docs/behavior.md): which tree each player class plays.
     } else {

@@ -62,6 +62,8 @@ motion::MotionSystem Player::makeMotionSystem() {
   mc.jointCount = robot::jointCountForType(robotType_);
   mc.robotType = robotType_;  // plays NAME_typeT.mot for this body where the team ships one
   mc.gain = config_.controllerGain;
+  if (!config_.getUpFront.empty()) mc.getUpFront = config_.getUpFront;
+  if (!config_.getUpBack.empty()) mc.getUpBack = config_.getUpBack;
   std::vector<std::string> errors;
   auto system = motion::MotionSystem::fromConf(config_.confDir, mc, errors);
   for (const auto& e : errors)

@@ -80,6 +80,35 @@ TEST(AgentConfig, UnlistedPlayersGetDistinctHomePositionsOnTheOwnHalf) {
   EXPECT_EQ(spots.size(), 11u);
 }
 
+TEST(AgentConfig, ShippedConfigurationGetsUpFromTheBackWithAScriptThatExists) {
+  const auto config = loadAgentConfig(std::string(ROOST_SOURCE_DIR) + "/conf/agent.xml");
+  EXPECT_EQ(config.getUpBack, "getup_back_type4");
+  EXPECT_TRUE(config.getUpFront.empty()) << "motion's default";
+  EXPECT_TRUE(std::filesystem::is_regular_file(std::filesystem::path(config.confDir) / "motions" /
+                                               (config.getUpBack + ".mot")));
+}
+
+TEST(AgentConfig, ReadsTheGetUpScriptsAndRejectsOnesThatDoNotExist) {
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("roost_config_getup_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir / "motions");
+  std::ofstream(dir / "motions" / "rise.mot") << "posture=stand wait=1\n";
+  std::ofstream(dir / "agent.xml") << "<agent>\n<get-up front=\"rise\" back=\"rise\"/>\n</agent>\n";
+  const auto config = loadAgentConfig((dir / "agent.xml").string());
+  EXPECT_EQ(config.getUpFront, "rise");
+  EXPECT_EQ(config.getUpBack, "rise");
+  std::ofstream(dir / "agent.xml") << "<agent>\n\n<get-up back=\"nosuch\"/>\n</agent>\n";
+  try {
+    loadAgentConfig((dir / "agent.xml").string());
+    ADD_FAILURE() << "expected an error";
+  } catch (const ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("agent.xml:3:"), std::string::npos) << what;
+    EXPECT_NE(what.find("'nosuch'"), std::string::npos) << what;
+  }
+  std::filesystem::remove_all(dir);
+}
+
 TEST(AgentConfig, ErrorsNameFileAndLine) {
   const std::string text = "<agent>\n<players>\n<player unum=\"12\" x=\"-1\"/>\n</players>\n</agent>\n";
   TempFile file(text);

@@ -26,6 +26,9 @@ struct AgentConfig {
   double controllerGain = 8.0;  // gamma of v = gamma * (target - angle), 1/s
   std::map<int, PlayerConfig> players;
   std::string strategyFile;  // <strategy file="...">, resolved; empty: no team strategy (docs/strategy.md)
+  // <get-up front="..." back="...">: the scripts motion's automatic get-up plays (motion::MotionConfig's
+  // getUpFront / getUpBack; a NAME_typeT variant still wins for its body type); empty: motion's defaults.
+  std::string getUpFront, getUpBack;
 
   // The player entry for a uniform number; a default player (type 0, beamed apart on the own half) when the
   // file has none for it.
