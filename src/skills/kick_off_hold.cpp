@@ -7,9 +7,8 @@ namespace roost::skills {
 
 namespace {
 
-bool anotherPlayerAtTheBall(const world::WorldModel& world, double distance, double maxAge) {
-  if (!world.ball().known()) return false;
-  const Eigen::Vector2d ball = world.ball().position();
+bool anotherPlayerNear(const world::WorldModel& world, const Eigen::Vector2d& ball, double distance,
+                       double maxAge) {
   for (const bool mates : {true, false}) {
     for (const auto& p : mates ? world.players().teammates() : world.players().opponents()) {
       if (mates && p.id == world.unum()) continue;
@@ -21,6 +20,22 @@ bool anotherPlayerAtTheBall(const world::WorldModel& world, double distance, dou
 }
 
 }  // namespace
+
+bool KickOffHold::touchedByAnother(const world::WorldModel& world) {
+  if (!world.ball().known()) return false;
+  const double now = world.time();
+  recent_.push_back({now, world.ball().position(), world.ball().restingPosition()});
+  while (now - recent_.front().time > params_.jumpWindow)
+    recent_.pop_front();
+  if ((recent_.back().rest - recent_.front().rest).norm() <= params_.restJump) return false;
+  // Somebody else was at the ball somewhere along the window, and this agent was not at it now.
+  const auto own = ballLocal(world);
+  if (own && own->norm() <= params_.touchDistance) return false;
+  for (const auto& s : recent_) {
+    if (anotherPlayerNear(world, s.position, params_.touchDistance, params_.maxPlayerAge)) return true;
+  }
+  return false;
+}
 
 void KickOffHold::update(const world::WorldModel& world) {
   const auto mode = world.playMode();
@@ -35,11 +50,10 @@ void KickOffHold::update(const world::WorldModel& world) {
     if (inOurKickOff_) {
       holding_ = nearBall_;
       since_ = world.time();
+      recent_.clear();
     }
     inOurKickOff_ = false;
-    if (holding_ && (world.time() - since_ > params_.maxHold ||
-                     anotherPlayerAtTheBall(world, params_.touchDistance, params_.maxPlayerAge)))
-      holding_ = false;
+    if (holding_ && (world.time() - since_ > params_.maxHold || touchedByAnother(world))) holding_ = false;
     return;
   }
   inOurKickOff_ = false;

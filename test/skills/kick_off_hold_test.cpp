@@ -33,7 +33,7 @@ TEST(KickOffHold, TheTakerIsHeldOnceOurKickOffTurnsIntoPlayOn) {
   EXPECT_TRUE(hold.holding());
 }
 
-TEST(KickOffHold, EndsWhenAnotherPlayerIsAtTheBall) {
+TEST(KickOffHold, EndsWhenAnotherPlayerMovesTheBall) {
   test::SkillWorld w(protocol::Side::kLeft, 9);
   KickOffHold hold;
   w.place({-0.4, 0}, 0);  // the ball 0.4 m ahead: in view with the head straight
@@ -44,16 +44,44 @@ TEST(KickOffHold, EndsWhenAnotherPlayerIsAtTheBall) {
   w.setBall(Eigen::Vector2d(2, 0));
   run(w, hold, 30);
   ASSERT_TRUE(hold.holding());
-  // An opponent 1 m from the ball does not count; one at it does.
+  // An opponent 1 m from the ball does not count, nor one that stands at it without touching it (session
+  // 4's full matches: the hold ended so, and the taker committed the kick-off foul).
   w.others = {{"Other", 9, {3, 0}}};
   run(w, hold, 30);
   EXPECT_TRUE(hold.holding());
   w.others = {{"Other", 9, {2.15, 0.1}}};
-  run(w, hold, 30);
+  run(w, hold, 100);
+  EXPECT_TRUE(hold.holding()) << "standing at the ball is no touch";
+  // It kicks: the ball rolls away from it.
+  for (int i = 1; i <= 10; ++i) {
+    w.setBall(Eigen::Vector2d(2 + 0.08 * i, 0));
+    run(w, hold, 1);
+  }
+  run(w, hold, 10);
   EXPECT_FALSE(hold.holding());
 }
 
-TEST(KickOffHold, ATeammateAtTheBallEndsItToo) {
+TEST(KickOffHold, ABallMovedWithNobodyElseAtItIsNoTouch) {
+  test::SkillWorld w(protocol::Side::kLeft, 9);
+  KickOffHold hold;
+  w.place({-0.4, 0}, 0);
+  w.setBall(Eigen::Vector2d(0, 0));
+  w.mode = PlayMode::kKickOffLeft;
+  run(w, hold, 150);
+  w.mode = PlayMode::kPlayOn;
+  w.setBall(Eigen::Vector2d(2, 0));
+  run(w, hold, 30);
+  ASSERT_TRUE(hold.holding());
+  w.others = {{"Other", 9, {3.5, 1.5}}};  // 1.5 m away
+  for (int i = 1; i <= 10; ++i) {
+    w.setBall(Eigen::Vector2d(2 + 0.08 * i, 0));
+    run(w, hold, 1);
+  }
+  run(w, hold, 30);
+  EXPECT_TRUE(hold.holding());
+}
+
+TEST(KickOffHold, ATeammateMovingTheBallEndsItToo) {
   test::SkillWorld w(protocol::Side::kRight, 9);
   KickOffHold hold;
   w.place({-0.4, 0}, 0);  // the ball 0.4 m ahead: in view with the head straight
@@ -61,10 +89,15 @@ TEST(KickOffHold, ATeammateAtTheBallEndsItToo) {
   w.mode = PlayMode::kKickOffRight;  // ours: we play right
   run(w, hold, 150);
   w.mode = PlayMode::kPlayOn;
-  run(w, hold, 10);
-  ASSERT_TRUE(hold.holding());
-  w.others = {{test::SkillWorld::kTeam, 10, {0.1, 0.2}}};
+  w.setBall(Eigen::Vector2d(0.6, 0));
   run(w, hold, 30);
+  ASSERT_TRUE(hold.holding());
+  w.others = {{test::SkillWorld::kTeam, 10, {0.7, 0.2}}};
+  for (int i = 1; i <= 10; ++i) {
+    w.setBall(Eigen::Vector2d(0.6 + 0.08 * i, 0.05 * i));
+    run(w, hold, 1);
+  }
+  run(w, hold, 10);
   EXPECT_FALSE(hold.holding());
 }
 
@@ -90,7 +123,7 @@ TEST(KickOffHold, NobodyElseIsHeldAndTheirKickOffHoldsNobody) {
 
 TEST(KickOffHold, EndsAfterMaxHoldAndWithAnotherMode) {
   test::SkillWorld w(protocol::Side::kLeft, 9);
-  KickOffHold hold({0.45, 0.3, 2.0, 0.5});  // at most 2 s
+  KickOffHold hold({0.45, 0.4, 2.0, 0.5});  // at most 2 s
   w.place({-0.4, 0}, 0);                    // the ball 0.4 m ahead: in view with the head straight
   w.setBall(Eigen::Vector2d(0, 0));
   w.mode = PlayMode::kKickOffLeft;
