@@ -114,6 +114,7 @@ bool Document::parse(std::string_view text) {
         break;
       }
       case kClose: {
+      close:  // also straight from an atom or a ')' followed by ')', without another dispatch
         if (depth == 0) return fail(p - begin, "unexpected ')' without a matching '('");
         *slot = 0;
         nodes[list].length = children;
@@ -122,7 +123,10 @@ bool Document::parse(std::string_view text) {
         children = f.children;
         slot = f.slot;
         ++p;
-        if (p < end && *p == ' ') ++p;
+        if (p < end) {
+          if (*p == ')') goto close;
+          if (*p == ' ') ++p;
+        }
         break;
       }
       case kAtomByte: {
@@ -137,7 +141,10 @@ bool Document::parse(std::string_view text) {
         *slot = idx;
         slot = &n.next;
         ++children;
-        if (p < end && *p == ' ') ++p;  // the usual separator, without another dispatch
+        if (p < end) {
+          if (*p == ')') goto close;  // the usual ends of an atom, without another dispatch
+          if (*p == ' ') ++p;
+        }
         break;
       }
       case kQuote: {
