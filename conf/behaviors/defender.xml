@@ -15,7 +15,11 @@
 
   <!-- One child per play mode class; getting up preempts everything, even a committed kick. -->
   <priority name="body" preempt="always">
-    <leaf name="recover" type="get_up" when="fallen" commit="true"/>
+    <!-- From the back: getup_back_type4 on every body type we field (0, 2, 4). roost-server's referee
+         freezes a robot's limbs for 1 s when they overlap >= 4 cm (the self-collision foul), and getup_back's
+         arm push (line 6) puts the lower arms into the shanks every time: it never got up in a match
+         (docs/soccer.md, session 5). -->
+    <leaf name="recover" type="get_up" when="fallen" commit="true" back_script="getup_back_type4"/>
     <!-- BeforeKickOff and after a goal the agent beams to its home; GameOver: nothing more to do. -->
     <leaf name="wait_for_kick_off" type="stand" when="before_kick_off or goal_scored or game_over"/>
     <!-- Their kick-off: own half, outside the centre circle. Their kick-in, corner, goal kick, free kick:
@@ -46,29 +50,27 @@
     <leaf name="find_ball" type="walk" omega="0.8"/>
   </priority>
 
-  <!-- The kick-off: approach the kick spot and kick; an approach that has not led to a kick within 10 s
-       (the referee drops the ball after 15 s) gives way to walking the ball on, which is a touch too. -->
-  <sequence name="shoot">
-    <loop name="approach_and_kick_loop" duration="10">
-      <behavior name="approach_and_kick">
-        <step>
-          <slot>
-            <!-- Fine steps for the last 15 cm; done after standing 0.3 s within 2 cm of the spot. -->
-            <leaf name="approach_ball" type="go_to_ball" fine="0.15"/>
-            <leaf name="search_ball" type="walk" omega="0.8" capability="0.05"/>
-          </slot>
-        </step>
-        <!-- A kick out of the walk carries the robot on into the ball: stand still first. -->
-        <step>
-          <slot><leaf name="settle" type="stand" duration="0.8"/></slot>
-        </step>
-        <step>
-          <slot><leaf name="kick_ball" type="kick" commit="true"/></slot>
-        </step>
-      </behavior>
-    </loop>
-    <leaf name="kick_off_push" type="dribble"/>
-  </sequence>
+  <!-- The kick-off: approach the kick spot and kick, again until the referee's PlayOn (the touch) or its
+       drop ball after 15 s. No push after a slow approach: walking the ball on touches it more than once,
+       which is the kick-off foul (session 4's full matches, seed 6); a dropped ball is no foul. -->
+  <loop name="shoot">
+    <behavior name="approach_and_kick">
+      <step>
+        <slot>
+          <!-- Fine steps for the last 15 cm; done after standing 0.3 s within 2 cm of the spot. -->
+          <leaf name="approach_ball" type="go_to_ball" fine="0.15"/>
+          <leaf name="search_ball" type="walk" omega="0.8" capability="0.05"/>
+        </slot>
+      </step>
+      <!-- A kick out of the walk carries the robot on into the ball: stand still first. -->
+      <step>
+        <slot><leaf name="settle" type="stand" duration="0.8"/></slot>
+      </step>
+      <step>
+        <slot><leaf name="kick_ball" type="kick" commit="true"/></slot>
+      </step>
+    </behavior>
+  </loop>
 
   <priority name="head">
     <leaf name="look_at_ball" type="track_ball" when="ball_seen_recently"/>
