@@ -31,8 +31,10 @@ class SoccerTest : public MatchFixture {
 
   // Reads scene frames (answering each with (syn)) until every one of `robots` joined (the scene names
   // each robot's material, e.g. "matNum9 matLeft") and 2 s more, then sends `commands` and lets the server
-  // go on alone. Needs startTrainedServer with --monitor-interval 5.
-  void train(const std::vector<std::string>& robots, const std::string& commands) {
+  // go on alone. Needs startTrainedServer with --monitor-interval 5. With `later`, those commands follow
+  // `laterFrames` frames (of 0.1 s) after the first ones.
+  void train(const std::vector<std::string>& robots, const std::string& commands,
+             const std::string& later = "", int laterFrames = 0) {
     ASSERT_TRUE(trainer_) << "startTrainedServer first";
     net::Connection& conn = *trainer_;
     const auto next = [&conn](const std::string& reply) {
@@ -55,6 +57,11 @@ class SoccerTest : public MatchFixture {
     for (int i = 0; i < 19; ++i)
       ASSERT_TRUE(next("(syn)").ok());
     ASSERT_TRUE(next(commands + "(syn)").ok());
+    if (!later.empty()) {
+      for (int i = 0; i < laterFrames; ++i)
+        ASSERT_TRUE(next("(syn)").ok());
+      ASSERT_TRUE(next(later + "(syn)").ok());
+    }
     // One more frame: the commands were applied on the cycle before it. Closing ends the lockstep.
     ASSERT_TRUE(conn.receiveFrame(30s).ok());
     trainer_.reset();
@@ -127,6 +134,86 @@ TEST_F(SoccerTest, KickOffIsOneCleanTouch) {
   EXPECT_LT(*k.touch - *k.kickOff, 15.0);  // before the referee drops the ball
   EXPECT_GT(k.farthest, 1.0) << "the kick hardly moved the ball";
   EXPECT_TRUE(k.fouls.empty()) << k.fouls.front();
+}
+
+// Our kick-off after a goal against us (session 4's full matches had two later kick-offs of ours end in
+// the kick-off foul): the trainer rolls the ball into our goal, the referee gives Goal_Right, our attacker
+// beams home in the goal pause, and our kick-off that follows is one clean touch.
+TEST_F(SoccerTest, OurKickOffAfterAGoalAgainstUsIsOneCleanTouch) {
+  startTrainedServer({"--sync", "--stop-after", "45", "--seed", "12", "--monitor-interval", "5"});
+  startAgent("Roost", 9);
+  train({"matNum9 matLeft"}, "(playMode PlayOn)(ball (pos -15.2 0 0.042))");
+  ASSERT_EQ(waitForServer(), 0);
+  const auto log = readLog();
+  std::optional<double> goal;
+  std::vector<nlohmann::json> afterGoal;
+  for (const auto& c : log) {
+    if (!goal && c["mode"] == "Goal_Right") goal = c["t"].get<double>();
+    if (goal) afterGoal.push_back(c);
+  }
+  ASSERT_TRUE(goal) << "no goal against us";
+  const KickOffLog k = readKickOff(afterGoal);
+  ASSERT_TRUE(k.kickOff) << "no kick-off of ours after the goal";
+  ASSERT_TRUE(k.touch) << "the ball never left the centre spot";
+  EXPECT_LT(*k.touch - *k.kickOff, 15.0);  // before the referee drops the ball
+  EXPECT_GT(k.farthest, 1.0) << "the kick hardly moved the ball";
+  EXPECT_TRUE(k.fouls.empty()) << k.fouls.front();
+}
+
+// A kick-off of ours that the taker has to walk to (after a kick-off foul of theirs nobody is beamed:
+// session 4's seed 6, where the approach took over 10 s, the tree then pushed the ball on, and the push's
+// second contact was the kick-off foul). Our attacker starts 3.5 m from the ball, turned away from it.
+TEST_F(SoccerTest, AKickOffTakenFromAfarIsOneCleanTouch) {
+  startTrainedServer({"--sync", "--stop-after", "45", "--seed", "13", "--monitor-interval", "5"});
+  startAgent("Roost", 9);
+  train({"matNum9 matLeft"}, "(agent (unum 9) (team Left) (move -3 -2 0.4 -150))(playMode KickOff_Left)");
+  ASSERT_EQ(waitForServer(), 0);
+  const KickOffLog k = readKickOff(readLog());
+  ASSERT_TRUE(k.kickOff) << "no kick-off";
+  ASSERT_TRUE(k.touch) << "the ball never left the centre spot";
+  EXPECT_TRUE(k.fouls.empty()) << k.fouls.front();
+}
+
+// Getting up from the back while play runs: roost-server's referee freezes a robot's limbs for 1 s when
+// they overlap >= 4 cm (the self-collision foul, judged only in play), and getup_back's arm push did so
+// every time: in session 4's full matches no robot of ours ever got up from its back. The attacker walks
+// towards the ball; the trainer lifts it 0.9 m and lets go (it lands on its back, as in
+// MotionTest.GetsUpAfterBeingDroppedWhileWalking, which runs in BeforeKickOff where nothing is judged).
+TEST_F(SoccerTest, GetsUpFromTheBackWhilePlayRuns) {
+  startTrainedServer({"--sync", "--stop-after", "25", "--seed", "14", "--monitor-interval", "5"});
+  startAgent("Roost", 9);
+  train({"matNum9 matLeft"},
+        "(agent (unum 9) (team Left) (move -6 0 0.4 0))(ball (pos 3 0 0.042))(playMode PlayOn)",
+        "(agent (unum 9) (team Left) (pos -5.5 0 0.9))", 30);
+  ASSERT_EQ(waitForServer(), 0);
+  std::optional<double> fellAt, upAt;
+  double upSince = -1;
+  std::vector<std::string> fouls;
+  for (const auto& c : readLog()) {
+    const double t = c["t"].get<double>();
+    for (const auto& e : c.value("events", nlohmann::json::array()))
+      if (e.get<std::string>().find("foul left 9") != std::string::npos)
+        fouls.push_back(e.get<std::string>());
+    for (const auto& a : c["agents"]) {
+      if (a["team"] != "left" || a["unum"] != 9) continue;
+      const double z = a["pos"][2].get<double>();
+      if (!fellAt) {
+        if (z < 0.2) fellAt = t;
+        continue;
+      }
+      if (upAt) continue;
+      if (z < 0.3) {
+        upSince = -1;
+        continue;
+      }
+      if (upSince < 0) upSince = t;
+      if (t - upSince >= 1.0) upAt = upSince;
+    }
+  }
+  ASSERT_TRUE(fellAt) << "the drop did not make the robot fall";
+  ASSERT_TRUE(upAt) << "fell at " << *fellAt << " and never stood up for 1 s again (" << fouls.size()
+                    << " fouls of #9, the first: " << (fouls.empty() ? "none" : fouls.front()) << ")";
+  EXPECT_LT(*upAt - *fellAt, 10.0);
 }
 
 TEST_F(SoccerTest, AGoalFromASetPositionAgainstAnEmptyGoal) {
