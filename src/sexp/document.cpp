@@ -68,7 +68,9 @@ bool Document::fail(std::size_t offset, std::string message) {
   return false;
 }
 
-bool Document::parse(std::string_view text) {
+// Aligned to a cache line: the hot loop's speed depends on where it falls (a 25% difference was measured
+// between two links of identical code, the function at 0x...40 and at 0x...d0).
+[[gnu::aligned(64)]] bool Document::parse(std::string_view text) {
   text_ = text;
   error_ = Error{};
   // Every node consumes at least one byte, so size + 1 nodes always suffice: the hot loop never checks.
