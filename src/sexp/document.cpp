@@ -116,7 +116,6 @@ bool Document::fail(std::size_t offset, std::string message) {
         break;
       }
       case kClose: {
-      close:  // also straight from an atom or a ')' followed by ')', without another dispatch
         if (depth == 0) return fail(p - begin, "unexpected ')' without a matching '('");
         *slot = 0;
         nodes[list].length = children;
@@ -125,10 +124,7 @@ bool Document::fail(std::size_t offset, std::string message) {
         children = f.children;
         slot = f.slot;
         ++p;
-        if (p < end) {
-          if (*p == ')') goto close;
-          if (*p == ' ') ++p;
-        }
+        if (p < end && *p == ' ') ++p;
         break;
       }
       case kAtomByte: {
@@ -143,10 +139,7 @@ bool Document::fail(std::size_t offset, std::string message) {
         *slot = idx;
         slot = &n.next;
         ++children;
-        if (p < end) {
-          if (*p == ')') goto close;  // the usual ends of an atom, without another dispatch
-          if (*p == ' ') ++p;
-        }
+        if (p < end && *p == ' ') ++p;  // the usual separator, without another dispatch
         break;
       }
       case kQuote: {
