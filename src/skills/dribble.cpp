@@ -14,6 +14,38 @@ using behavior::Goal;
 using behavior::Num;
 using behavior::Status;
 
+Eigen::Vector2d dribbleTarget(const Eigen::Vector2d& ballField, const Eigen::Vector2d& target,
+                              const std::vector<Eigen::Vector2d>& opponents, const DribbleEvade& e,
+                              double fieldHalfWidth) {
+  const Eigen::Vector2d line = target - ballField;
+  const double length = line.norm();
+  if (!(e.ahead > 0) || !(length > 1e-6) || !ballField.allFinite()) return target;
+  const Eigen::Vector2d dir = line / length;
+  const Eigen::Vector2d left(-dir.y(), dir.x());
+  std::optional<double> blockerSide;  // the nearest blocker's offset to the left of the line
+  double nearest = e.ahead;
+  for (const auto& o : opponents) {
+    const Eigen::Vector2d r = o - ballField;
+    const double along = r.dot(dir), across = r.dot(left);
+    if (!std::isfinite(along) || along <= 0 || along > nearest || std::abs(across) > e.width) continue;
+    nearest = along;
+    blockerSide = across;
+  }
+  if (!blockerSide) return target;
+  double turn = *blockerSide > 0 ? -1.0 : *blockerSide < 0 ? 1.0 : 0.0;  // +1: to the left
+  if (turn == 0) turn = (left.y() * ballField.y() <= 0) ? 1.0 : -1.0;    // straight ahead: towards y = 0
+  const double a = turn * world::degToRad(e.angleDeg);
+  Eigen::Vector2d turned(std::cos(a) * dir.x() - std::sin(a) * dir.y(),
+                         std::sin(a) * dir.x() + std::cos(a) * dir.y());
+  // Not into the touch line: the ball near it and the turned line heading for it take the other side.
+  if (std::abs(ballField.y()) > fieldHalfWidth - e.touchMargin &&
+      (turned.y() - dir.y()) * ballField.y() > 0) {
+    const double b = -a;
+    turned = {std::cos(b) * dir.x() - std::sin(b) * dir.y(), std::sin(b) * dir.x() + std::cos(b) * dir.y()};
+  }
+  return ballField + length * turned;
+}
+
 DribbleDecision decideDribble(const world::Pose2& pose, const Eigen::Vector2d& ballField,
                               const Eigen::Vector2d& ballLocal, const Eigen::Vector2d& target,
                               const motion::WalkRequest& max, const DribbleParams& p) {
@@ -59,7 +91,14 @@ std::optional<DribbleDecision> Dribble::decide(const Context& c, const Goal& g) 
   const auto age = ballAge(world);
   const auto local = ballLocal(world);
   if (world.fallen() || !local || !age || *age > maxAge) return std::nullopt;
-  const Eigen::Vector2d target(g.arg("x", x), g.arg("y", y));
+  Eigen::Vector2d target(g.arg("x", x), g.arg("y", y));
+  if (evade > 0) {
+    std::vector<Eigen::Vector2d> blockers;
+    for (const auto& p : world.players().opponents())
+      if (!p.fallen && world.time() - p.lastSeen <= 1.0) blockers.push_back(p.position);
+    target = dribbleTarget(world.ball().position(), target, blockers, {evade, evadeWidth, evadeAngleDeg},
+                           world.field().halfWidth());
+  }
   return decideDribble(world.pose(), world.ball().position(), *local, target, maxWalkOf(c),
                        {speed, reach, lane, aimToleranceDeg, behind, clearance});
 }
@@ -101,6 +140,13 @@ void registerDribble(behavior::Registry& registry) {
              Num().def(0.2).range(0.05, 1).unit("m").help("approach spot behind the ball"))
       .param("clearance", &Dribble::clearance,
              Num().def(0.35).range(0, 2).unit("m").help("sideways round the ball from its far side; 0: none"))
+      .param("evade", &Dribble::evade,
+             Num().def(0).range(0, 3).unit("m").help(
+                 "an opponent this far ahead of the ball in the lane turns the line; 0: never"))
+      .param("evade_width", &Dribble::evadeWidth,
+             Num().def(0.35).range(0.05, 2).unit("m").help("the lane's half width for evade"))
+      .param("evade_angle", &Dribble::evadeAngleDeg,
+             Num().def(20).range(5, 45).unit("deg").help("how far the line turns away from the opponent"))
       .param("max_age", &Dribble::maxAge, Num().def(2).range(0, 60).unit("s").help("ball seen this recently"))
       .param("half_time", &Dribble::halfTime,
              Num().def(10).range(0.1, 600).unit("s").help("time to the ball at which the capability is 0.5"))

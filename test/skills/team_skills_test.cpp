@@ -261,5 +261,56 @@ TEST(DribbleLeaf, PushesTheBallAtTheFeetAndFailsWithoutABall) {
   EXPECT_EQ(none.request.kind, Kind::kPosture);
 }
 
+TEST(DribbleTarget, TurnsAwayFromAnOpponentInTheLaneAhead) {
+  const Eigen::Vector2d ball(0, 0), goal(10, 0);
+  const DribbleEvade e{0.8, 0.35, 20, 1.5};
+  const auto angleOf = [&](const Eigen::Vector2d& t) {
+    return std::atan2(t.y() - ball.y(), t.x() - ball.x());
+  };
+  // An opponent 0.5 m ahead, a little left of the line: the line turns 20 deg right, as far from the ball.
+  const Eigen::Vector2d right = dribbleTarget(ball, goal, {{0.5, 0.1}}, e, 10);
+  EXPECT_NEAR(angleOf(right), degToRad(-20), 1e-9);
+  EXPECT_NEAR((right - ball).norm(), 10, 1e-9);
+  // A little right of it: to the left.
+  EXPECT_NEAR(angleOf(dribbleTarget(ball, goal, {{0.5, -0.1}}, e, 10)), degToRad(20), 1e-9);
+  // The nearest blocker decides.
+  EXPECT_NEAR(angleOf(dribbleTarget(ball, goal, {{0.7, -0.2}, {0.3, 0.2}}, e, 10)), degToRad(-20), 1e-9);
+  // Not in the lane: behind the ball, beyond `ahead`, off to the side; and evade off.
+  for (const Eigen::Vector2d& o :
+       {Eigen::Vector2d(-0.3, 0), Eigen::Vector2d(1.0, 0), Eigen::Vector2d(0.5, 0.5)})
+    EXPECT_TRUE(dribbleTarget(ball, goal, {o}, e, 10).isApprox(goal)) << o.transpose();
+  EXPECT_TRUE(dribbleTarget(ball, goal, {{0.5, 0.1}}, DribbleEvade{0, 0.35, 20, 1.5}, 10).isApprox(goal));
+}
+
+TEST(DribbleTarget, DoesNotTurnIntoTheTouchLine) {
+  const DribbleEvade e{0.8, 0.35, 20, 1.5};
+  // The ball 1 m from the left touch line (y = 9), the opponent right of the line: turning left would head
+  // for the touch line, so it turns right.
+  const Eigen::Vector2d ball(0, 9), goal(10, 9);
+  const Eigen::Vector2d t = dribbleTarget(ball, goal, {{0.5, 8.9}}, e, 10);
+  EXPECT_LT(t.y(), ball.y());
+  // In midfield the same opponent turns it left.
+  EXPECT_GT(dribbleTarget({0, 0}, {10, 0}, {{0.5, -0.1}}, e, 10).y(), 0);
+  // Straight ahead of the ball: towards the field's middle.
+  EXPECT_LT(dribbleTarget({0, 3}, {10, 3}, {{0.5, 3}}, e, 10).y(), 3);
+  EXPECT_GT(dribbleTarget({0, -3}, {10, -3}, {{0.5, -3}}, e, 10).y(), -3);
+}
+
+TEST(DribbleLeaf, WithEvadeItTurnsPastAnOpponentAheadAndKeepsTheBall) {
+  test::SkillWorld w;
+  w.others = {{"Other", 5, {-1.3, 0.1}}};  // 0.5 m beyond the ball, a little left of the line to the goal
+  settle(w, {-2, 0}, 0, Eigen::Vector2d(-1.8, 0.02));
+  ASSERT_EQ(w.world.players().opponents().size(), 1u);
+  Dribble dribble;
+  w.resetRequest();
+  EXPECT_EQ(dribble.tick(w.context, {}), Status::Running);
+  EXPECT_NEAR(w.request.walk.omega, 0, 0.05) << "evade off: straight on into the opponent";
+  dribble.evade = 0.8;
+  w.resetRequest();
+  EXPECT_EQ(dribble.tick(w.context, {}), Status::Running);
+  EXPECT_LT(w.request.walk.omega, -0.1) << "turns right, away from the opponent";
+  EXPECT_NEAR(w.request.walk.vx, w.player.maxWalk.vx, 1e-9) << "still in control: pushes on";
+}
+
 }  // namespace
 }  // namespace roost::skills

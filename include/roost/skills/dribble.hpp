@@ -5,8 +5,12 @@
 //    to keep the ball centred and turning towards the target, so the feet push the ball on;
 //  - otherwise: walk_to the spot `behind` m behind the ball on the line from the target through it, facing
 //    the target, going round the ball first when the robot is on its far side (as go_to_ball does).
+//  - with `evade` > 0: an opponent standing in the lane ahead of the ball (session 6's 120 s matches: in one,
+//    an opponent stood there in 67% of the cycles our player was at the ball) turns the dribble's line by
+//    `evade_angle` to the side away from it (dribbleTarget), so the ball is walked past it, not into it.
 
 #include <optional>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -32,6 +36,20 @@ struct DribbleDecision {
   double seconds = 0;        // rough time until the ball is at the feet (0 in control)
 };
 
+struct DribbleEvade {
+  double ahead = 0;          // m beyond the ball along the line to the target an opponent blocks it; 0: off
+  double width = 0.35;       // m either side of that line
+  double angleDeg = 20;      // the line turns this much to the free side (within the aim tolerance)
+  double touchMargin = 1.5;  // m: a turn towards a touch line this near the ball goes to the other side
+};
+
+// The point to dribble to: `target`, or, when one of `opponents` (own frame) stands in the lane ahead of
+// the ball, the point as far from the ball on the line turned by `angleDeg` away from the nearest such
+// opponent (away from the touch line when the ball is within `touchMargin` of it, ties towards y = 0).
+Eigen::Vector2d dribbleTarget(const Eigen::Vector2d& ballField, const Eigen::Vector2d& target,
+                              const std::vector<Eigen::Vector2d>& opponents, const DribbleEvade& e,
+                              double fieldHalfWidth);
+
 // The decision from the pose, the ball (field and egocentric) and the target, all in the own frame.
 DribbleDecision decideDribble(const world::Pose2& pose, const Eigen::Vector2d& ballField,
                               const Eigen::Vector2d& ballLocal, const Eigen::Vector2d& target,
@@ -45,6 +63,7 @@ class Dribble : public behavior::Leaf {
   double x = 15, y = 0;  // target, own frame (goal args x, y override)
   double speed = 1.0, reach = 0.35, lane = 0.09, aimToleranceDeg = 25, behind = 0.2, clearance = 0.35;
   double maxAge = 2;
+  double evade = 0, evadeWidth = 0.35, evadeAngleDeg = 20;  // DribbleEvade
   double halfTime = 10;
   double until = 0;
 
