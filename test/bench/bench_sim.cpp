@@ -4,8 +4,10 @@
 
 #include <benchmark/benchmark.h>
 
+#include <string>
 #include <vector>
 
+#include "roost/protocol/perception_codec.hpp"
 #include "roost/sim/referee.hpp"
 #include "roost/sim/simulation.hpp"
 
@@ -147,6 +149,35 @@ void BM_Perceive22(benchmark::State& state) {
 BENCHMARK(BM_Perceive22)
     ->ArgNames({"see", "gather"})
     ->Args({0, 0})
+    ->Args({1, 0})
+    ->Args({1, 1})
+    ->MeasureProcessCPUTime()
+    ->Unit(benchmark::kMicrosecond);
+
+// What roost-server does for each agent after a step, perception and the S-expression it sends (CPU time
+// of the 22 of one cycle): see:1 a cycle with See, see:0 one without; write:0 perceives only.
+void BM_PerceiveWrite22(benchmark::State& state) {
+  Simulation sim(roost::sim::SimConfig{.visionInterval = state.range(0) != 0 ? 1 : 0});
+  const bool write = state.range(1) != 0;
+  const auto ids = standingRobots(sim, 22);
+  std::string out;
+  std::size_t bytes = 0;
+  for (auto _ : state) {
+    sim.setBall(sim.ballPosition());
+    for (AgentId a : ids) {
+      const auto perception = sim.perceive(a);
+      if (!write) continue;
+      out.clear();
+      benchmark::DoNotOptimize(roost::protocol::writePerception(perception, out));
+      bytes += out.size();
+    }
+  }
+  state.SetBytesProcessed(static_cast<std::int64_t>(bytes));
+}
+BENCHMARK(BM_PerceiveWrite22)
+    ->ArgNames({"see", "write"})
+    ->Args({0, 0})
+    ->Args({0, 1})
     ->Args({1, 0})
     ->Args({1, 1})
     ->MeasureProcessCPUTime()
