@@ -34,9 +34,31 @@ TEST(AppendFixed, GivesTheCharactersOfToCharsForEdgesTiesAndRandomValues) {
   std::uniform_real_distribution<double> field(-200, 200), unit(-1, 1);
   int failures = 0;
   for (int d = 0; d <= 10; ++d) {
-    for (const double v : {0.0, -0.0, 0.5, -0.5, 1.5, 2.5, 0.125, -0.125, 0.005, 0.015, 0.045, 1.005, 2.675, 9.995,
-                           99.995, 0.9999999, 123456.785, 1e-300, -1e-300, 1e14, 1e15, 4503599627370495.0, 1e300,
-                           std::nextafter(0.5, 1.0), std::nextafter(0.5, 0.0)})
+    for (const double v : {0.0,
+                           -0.0,
+                           0.5,
+                           -0.5,
+                           1.5,
+                           2.5,
+                           0.125,
+                           -0.125,
+                           0.005,
+                           0.015,
+                           0.045,
+                           1.005,
+                           2.675,
+                           9.995,
+                           99.995,
+                           0.9999999,
+                           123456.785,
+                           1e-300,
+                           -1e-300,
+                           1e14,
+                           1e15,
+                           4503599627370495.0,
+                           1e300,
+                           std::nextafter(0.5, 1.0),
+                           std::nextafter(0.5, 0.0)})
       expectSame(v, d, failures);
     const double step = std::pow(10.0, -d);
     for (int i = 0; i < 20000; ++i) {
