@@ -24,7 +24,8 @@
 //
 // Environment: ROOST_TRIAL_TRACE=1 prints every attempt (the accelerometer when the get-up starts, each
 // script started, the outcome); ROOST_TRIAL_TRACE=2 also a line every 0.2 s. ROOST_TRIAL_CONF=DIR reads
-// DIR/motions and DIR/gaits. ROOST_TRIAL_N overrides N; ROOST_TRIAL_GAIN the controller gain.
+// DIR/motions and DIR/gaits. ROOST_TRIAL_N overrides N; ROOST_TRIAL_GAIN the controller gain;
+// ROOST_TRIAL_HOLD=S asks for an upright hold of S s instead of 0.5.
 
 #include <benchmark/benchmark.h>
 
@@ -69,6 +70,16 @@ int traceLevel() {
 bool cutOff() {
   static const bool on = std::getenv("ROOST_TRIAL_CUT") != nullptr;
   return on;
+}
+
+// ROOST_TRIAL_HOLD=S: the upright hold a success needs, s (default 0.5; a search for get-ups that also
+// stay up through the settling and the walk that follows asks for more).
+double holdNeeded() {
+  static const double s = [] {
+    const char* h = std::getenv("ROOST_TRIAL_HOLD");
+    return h != nullptr ? std::atof(h) : 0.5;
+  }();
+  return s;
 }
 
 MotionSystem makeSystem(int robotType) {
@@ -277,7 +288,7 @@ Attempt attempt(int type, int fall, std::uint64_t seed) {
       continue;
     }
     if (holdStart < 0) holdStart = tt;
-    if (tt - holdStart >= 0.5) {
+    if (tt - holdStart >= holdNeeded()) {
       r.upEventually = true;
       r.success = holdStart <= 4.0;
       r.timeToUp = holdStart;

@@ -17,7 +17,9 @@
 // test's criterion), stayed_up (of those, upright in every cycle from the hold's start to the end of the
 // run, 20 s after the drop), worst_up_s (the latest such start, s after the fall), and refalls (falls after
 // the first get-up, summed). ROOST_TRIAL_TRACE=1 prints each run (2: every 0.1 s); ROOST_TRIAL_END=S runs
-// S s after the drop instead of 20; ROOST_TRIAL_DROP=k runs only drop k.
+// S s after the drop instead of 20; ROOST_TRIAL_DROP=k runs only drop k. Play runs (PlayOn) with
+// roost-server's self-collision foul (trial::SelfCollisionReferee; ROOST_TRIAL_SELF_COLLISION=0 switches it
+// off, as in the integration test, whose play mode stays BeforeKickOff); counter fouls: summed over the runs.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -87,6 +89,7 @@ struct Run {
   double upAt = -1;       // start of the first 1 s upright hold after the fall
   bool stayedUp = false;  // upright from upAt to the end
   int refalls = 0;        // torso below 0.2 m again after having been upright (held 1 s or not)
+  int fouls = 0;          // self-collision fouls
 };
 
 bool upright(const sim::AgentTruth& t) {
@@ -97,6 +100,7 @@ Run dropRun(const std::string& conf, int type, int dropCycle, double endTime) {
   sim::Simulation sim(sim::SimConfig{.seed = 5});
   const auto a = sim.addAgent(type);
   sim.setTeam(a, 1, protocol::Side::kLeft, "Roost");
+  trial::SelfCollisionReferee referee(sim);
   agent::PlayerOptions options;
   options.team = "Roost";
   options.unum = 1;
@@ -125,6 +129,8 @@ Run dropRun(const std::string& conf, int type, int dropCycle, double endTime) {
       sim.place(a, {t.torsoPosition.x(), t.torsoPosition.y(), 0.9}, robot::radToDeg(trial::yawOf(t)));
     }
     sim.step();
+    referee.update();
+    r.fouls = referee.fouls();
     const auto t = sim.truth(a);
     const double now = sim.time();
     if (traceLevel() >= 2 && c > drop && c % 5 == 0) {
@@ -169,9 +175,9 @@ Run dropRun(const std::string& conf, int type, int dropCycle, double endTime) {
     }
   }
   if (traceLevel() >= 1) {
-    std::fprintf(stderr, "type %d drop %d (t=%.2f): %s fell %.2f up %.2f (%.2f s) %s, refalls %d\n", type,
-                 dropCycle, drop * kCycle, r.fell ? "" : "NO FALL", r.fellAt, r.upAt, r.upAt - r.fellAt,
-                 r.stayedUp ? "stayed up" : "LYING AGAIN", r.refalls);
+    std::fprintf(stderr, "type %d drop %d (t=%.2f): %s fell %.2f up %.2f (%.2f s) %s, refalls %d, fouls %d\n",
+                 type, dropCycle, drop * kCycle, r.fell ? "" : "NO FALL", r.fellAt, r.upAt, r.upAt - r.fellAt,
+                 r.stayedUp ? "stayed up" : "LYING AGAIN", r.refalls, r.fouls);
   }
   return r;
 }
@@ -184,12 +190,13 @@ void BM_DropHandOver(benchmark::State& state) {
   const double endTime = end != nullptr ? std::atof(end) : 20.0;  // s after the drop
   const auto conf = writeConf(type);
   const char* only = std::getenv("ROOST_TRIAL_DROP");  // one drop cycle only (for a trace)
-  int fell = 0, upIn8 = 0, stayed = 0, refalls = 0;
+  int fell = 0, upIn8 = 0, stayed = 0, refalls = 0, fouls = 0;
   double worst = 0;
   for (auto _ : state) {
     for (int k = 0; k < drops; ++k) {
       if (only != nullptr && std::atoi(only) != k) continue;
       const Run r = dropRun(conf, type, k, endTime);
+      fouls += r.fouls;
       if (!r.fell) continue;
       ++fell;
       refalls += r.refalls;
@@ -205,6 +212,7 @@ void BM_DropHandOver(benchmark::State& state) {
   state.counters["stayed_up"] = stayed;
   state.counters["worst_up_s"] = worst;
   state.counters["refalls"] = refalls;
+  state.counters["fouls"] = fouls;
   // The integration test's case: a failure is a regression, reported in the exit code (the ctest smoke).
   if (type == 0 && stayed < drops && only == nullptr) {
     state.SkipWithError("type 0: a drop after which the robot was not up within 8 s and staying up");
