@@ -22,6 +22,8 @@
 // (D=0 left, 1 right) or turning (2 left, 3 right) request; counters: speed (m/s) or turn rate (deg/s).
 // ROOST_TRIAL_TYPE=T walks a robot of type T (0-4) instead of type 0; ROOST_TRIAL_SEED=S runs BM_Direction
 // and BM_Curve with seed S (the beam yaw) instead of 1.
+// BM_Collision/balance:B/mode:M/runs:N: two robots walking into each other (the match's most common fall,
+// docs/motion.md "Falls in matches"); falls of each in N runs.
 
 #include <benchmark/benchmark.h>
 
@@ -33,6 +35,7 @@
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -315,6 +318,74 @@ void BM_AbruptChange(benchmark::State& state) {
 BENCHMARK(BM_AbruptChange)
     ->ArgNames({"balance", "runs"})
     ->ArgsProduct({{0, 1}, {20}})
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
+
+// Two robots walking into each other, as in a match's crowd at the ball: A walks forward at vx 0.3 from
+// (-3, 0) towards +x; B, 1.2 m ahead and offset sideways by the seed (up to +-0.15 m), walks towards A
+// (mode 0), stands in the walk (stepping in place, mode 1), or walks across A's path from the side
+// (mode 2, B starts 0.6 m to the side and 0.7 m ahead, walking at vx 0.3 towards A's path). Both keep
+// their request through the contact for 6 s. Counters: falls of A and B (torso below 0.22 m).
+void BM_Collision(benchmark::State& state) {
+  const bool balance = state.range(0) != 0;
+  const int mode = static_cast<int>(state.range(1));
+  const int runs = static_cast<int>(state.range(2));
+  int fallsA = 0, fallsB = 0;
+  for (auto _ : state) {
+    fallsA = fallsB = 0;
+    for (int i = 0; i < runs; ++i) {
+      const auto seed = static_cast<std::uint64_t>(i + 1);
+      Lcg rng{seed * 7919 + 3};
+      sim::Simulation sim(sim::SimConfig{.seed = seed});
+      const auto a = sim.addAgent(robotType());
+      const auto b = sim.addAgent(robotType());
+      sim.setTeam(a, 1, protocol::Side::kLeft, "Roost");
+      sim.setTeam(b, 2, protocol::Side::kLeft, "Roost");
+      const double offset = rng.uniform(-0.15, 0.15);
+      sim.beam(a, -3, 0, rng.uniform(-5, 5));
+      if (mode == 2) {
+        sim.beam(b, -2.3, 0.6 + offset, -90 + rng.uniform(-10, 10));
+      } else {
+        sim.beam(b, -1.8, offset, 180 + rng.uniform(-10, 10));
+      }
+      auto ma = makeSystem(balance);
+      auto mb = makeSystem(balance);
+      MotionRequest ra, rb;
+      bool fellA = false, fellB = false;
+      double closest = 1e9;
+      constexpr int kStand = 100, kWalk = 300;
+      for (int c = 0; c < kStand + kWalk; ++c) {
+        if (c == kStand) {
+          ra.kind = rb.kind = MotionRequest::Kind::kWalk;
+          ra.walk = WalkRequest{0.3, 0, 0};
+          rb.walk = mode == 1 ? WalkRequest{0, 0, 0} : WalkRequest{0.3, 0, 0};
+        }
+        for (auto [id, m, r] : {std::tuple{a, &ma, &ra}, std::tuple{b, &mb, &rb}}) {
+          const auto& out = m->step(inputFrom(sim.perceive(id), c * kCycle), *r);
+          protocol::Action action;
+          for (std::size_t j = 0; j < robot::kHingeCount; ++j)
+            action.jointVelocities[j] = out.velocity[j];
+          sim.setJointVelocities(id, action);
+        }
+        sim.step();
+        if (c < kStand) continue;
+        if (sim.truth(a).torsoPosition.z() < 0.22) fellA = true;
+        if (sim.truth(b).torsoPosition.z() < 0.22) fellB = true;
+        closest = std::min(closest, (sim.truth(a).torsoPosition - sim.truth(b).torsoPosition).head<2>().norm());
+      }
+      fallsA += fellA;
+      fallsB += fellB;
+      if (traceOn()) std::fprintf(stderr, "collision mode %d run %d: A %s, B %s, closest %.2f m\n", mode,
+                                  i + 1, fellA ? "FELL" : "up", fellB ? "FELL" : "up", closest);
+    }
+  }
+  state.counters["falls_a"] = fallsA;
+  state.counters["falls_b"] = fallsB;
+  state.counters["runs"] = runs;
+}
+BENCHMARK(BM_Collision)
+    ->ArgNames({"balance", "mode", "runs"})
+    ->ArgsProduct({{0, 1}, {0, 1, 2}, {20}})
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
 
