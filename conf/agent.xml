@@ -3,16 +3,15 @@
      (own goal at -x), in metres and degrees, used for the beam before kick-off and after goals. -->
 <agent>
   <controller gain="8"/>
-  <!-- Motion's automatic get-up from the back plays getup_back_type4 on every body (types 0, 2, 4):
-       roost-server's referee freezes a robot's limbs for 1 s when they overlap >= 4 cm (the self-collision
-       foul, in play modes only), and getup_back's arm push puts the lower arms into the shanks every time,
-       so in session 4's matches no robot ever got up from its back (docs/soccer.md, session 5). -->
-  <get-up back="getup_back_type4"/>
-  <!-- Robot types: with the referee's self-collision foul types 0, 2 and 4 get up from the back with
-       getup_back_type4 (SoccerTest.GetsUpFromTheBackWhilePlayRuns, 2 of 2 runs each); types 1 and 3 did
-       not (0 of 2 each, self-collision fouls), so we field none of them. The league's rules (at least three
-       types, at most seven of one, at most nine of two together) leave two players of a third type: the
-       two outer defenders (type 4), who are the least often at the ball. -->
+  <!-- Getting up: each body plays its own script (motion's getup_front / getup_back, and the
+       getup_back_type4 variant on type 4), all re-tuned in session 6 with roost-server's self-collision foul
+       judged (docs/motion.md). Session 5 named getup_back_type4 for every body here (<get-up back=...>,
+       docs/config.md) because getup_back then fouled on every attempt; with the re-tuned getup_back, types
+       0 and 2 fall again after getup_back_type4 (docs/motion.md), so the override is gone.
+       Robot types: types 0, 2 and 4 get up with the referee's foul; types 1 and 3 do not (docs/motion.md),
+       so we field none of them. The league's rules (at least three types, at most seven of one, at most
+       nine of two together) leave two players of a third type: the two outer defenders (type 4), who are
+       the least often at the ball. -->
   <players>
     <player unum="1"  type="0" class="keeper"     x="-14.0" y="0.0"/>
     <player unum="2"  type="4" class="defender"   x="-10.0" y="-4.0"/>

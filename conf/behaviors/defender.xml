@@ -15,11 +15,7 @@
 
   <!-- One child per play mode class; getting up preempts everything, even a committed kick. -->
   <priority name="body" preempt="always">
-    <!-- From the back: getup_back_type4 on every body type we field (0, 2, 4). roost-server's referee
-         freezes a robot's limbs for 1 s when they overlap >= 4 cm (the self-collision foul), and getup_back's
-         arm push (line 6) puts the lower arms into the shanks every time: it never got up in a match
-         (docs/soccer.md, session 5). -->
-    <leaf name="recover" type="get_up" when="fallen" commit="true" back_script="getup_back_type4"/>
+    <leaf name="recover" type="get_up" when="fallen" commit="true"/>
     <!-- BeforeKickOff and after a goal the agent beams to its home; GameOver: nothing more to do. -->
     <leaf name="wait_for_kick_off" type="stand" when="before_kick_off or goal_scored or game_over"/>
     <!-- Their kick-off: own half, outside the centre circle. Their kick-in, corner, goal kick, free kick:

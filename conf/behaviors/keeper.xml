@@ -12,11 +12,7 @@
   </behavior>
 
   <priority name="body" preempt="always">
-    <!-- From the back: getup_back_type4 on every body type we field (0, 2, 4). roost-server's referee
-         freezes a robot's limbs for 1 s when they overlap >= 4 cm (the self-collision foul), and getup_back's
-         arm push (line 6) puts the lower arms into the shanks every time: it never got up in a match
-         (docs/soccer.md, session 5). -->
-    <leaf name="recover" type="get_up" when="fallen" commit="true" back_script="getup_back_type4"/>
+    <leaf name="recover" type="get_up" when="fallen" commit="true"/>
     <leaf name="wait_for_kick_off" type="stand" when="before_kick_off or goal_scored or game_over"/>
     <!-- The opponent's kick-off and restarts: stay in goal. -->
     <leaf name="guard_restart" type="guard_goal" when="their_kick_off or their_set_play"/>

@@ -80,12 +80,15 @@ TEST(AgentConfig, UnlistedPlayersGetDistinctHomePositionsOnTheOwnHalf) {
   EXPECT_EQ(spots.size(), 11u);
 }
 
-TEST(AgentConfig, ShippedConfigurationGetsUpFromTheBackWithAScriptThatExists) {
+// Session 6: each body plays its own get-up (motion's defaults and their _typeT variants), re-tuned with the
+// referee's self-collision foul; the session-5 override (getup_back_type4 on every body) is gone.
+TEST(AgentConfig, ShippedConfigurationLetsEachBodyPlayItsOwnGetUp) {
   const auto config = loadAgentConfig(std::string(ROOST_SOURCE_DIR) + "/conf/agent.xml");
-  EXPECT_EQ(config.getUpBack, "getup_back_type4");
   EXPECT_TRUE(config.getUpFront.empty()) << "motion's default";
-  EXPECT_TRUE(std::filesystem::is_regular_file(std::filesystem::path(config.confDir) / "motions" /
-                                               (config.getUpBack + ".mot")));
+  EXPECT_TRUE(config.getUpBack.empty()) << "motion's default";
+  const auto motions = std::filesystem::path(config.confDir) / "motions";
+  for (const char* name : {"getup_front", "getup_back", "getup_back_type4"})
+    EXPECT_TRUE(std::filesystem::is_regular_file(motions / (std::string(name) + ".mot"))) << name;
 }
 
 TEST(AgentConfig, ReadsTheGetUpScriptsAndRejectsOnesThatDoNotExist) {
