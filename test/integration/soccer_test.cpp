@@ -343,8 +343,8 @@ RestartLog readRestart(const std::vector<nlohmann::json>& log, const std::string
 
 // Our corner: the attacker near the corner spot plays the ball before the referee would drop it. (Session 4
 // found it passing 8 of 10 runs while the trainer's commands landed in whichever cycle the wall clock
-// allowed; with the trainer in lockstep it is the same run every time.) Disabled in session 6: at the HEAD of
-// 14:30 (after other modules' world, protocol, sim and server commits) seed 9 fails every time (the ball
+// allowed; with the trainer in lockstep it is the same run every time.) Disabled in session 6: at d435fad
+// (after other modules' world, protocol, sim and server commits) seed 9 fails every time (the ball
 // dropped after 15 s), and over server seeds 1-8 it passed 3 (seeds 3, 7, 8): the approach round a ball 4 cm
 // from the goal line is too slow (docs/soccer.md, session 6). Seed 9 passing before was one lucky run.
 TEST_F(SoccerTest, DISABLED_OurCornerIsTaken) {
