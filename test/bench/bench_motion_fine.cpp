@@ -169,7 +169,7 @@ ApproachResult approach(int dir, std::uint64_t seed) {
   }
   r.error = (goal - groundPosition(sim.truth(a))).norm();
   if (traceOn()) {
-    // Where the robot ended, in the goal's frame (x forward, y left): > 0 past the goal when it was ahead / left.
+    // Where the robot ended, in the goal's frame (x forward, y left).
     const Eigen::Vector2d end = Eigen::Rotation2Dd(-goalYaw) * (groundPosition(sim.truth(a)) - goal);
     std::fprintf(stderr, "dir %d seed %llu: %s after %.2f s, error %.3f m (at %+.3f, %+.3f)%s\n", dir,
                  static_cast<unsigned long long>(seed), r.arrived ? "stopped" : "NOT arrived", r.arriveTime,

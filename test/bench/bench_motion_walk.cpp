@@ -23,7 +23,7 @@
 // ROOST_TRIAL_TYPE=T walks a robot of type T (0-4) instead of type 0; ROOST_TRIAL_SEED=S runs BM_Direction
 // and BM_Curve with seed S (the beam yaw) instead of 1.
 // BM_Collision/balance:B/mode:M/runs:N: two robots walking into each other (the match's most common fall,
-// docs/motion.md "Falls in matches"); falls of each in N runs.
+// docs/motion.md "Falls in matches"); falls of each in N runs. Mode 2 (crossing) with ROOST_TRIAL_CROSSING=1.
 
 #include <benchmark/benchmark.h>
 
@@ -371,12 +371,14 @@ void BM_Collision(benchmark::State& state) {
         if (c < kStand) continue;
         if (sim.truth(a).torsoPosition.z() < 0.22) fellA = true;
         if (sim.truth(b).torsoPosition.z() < 0.22) fellB = true;
-        closest = std::min(closest, (sim.truth(a).torsoPosition - sim.truth(b).torsoPosition).head<2>().norm());
+        closest =
+            std::min(closest, (sim.truth(a).torsoPosition - sim.truth(b).torsoPosition).head<2>().norm());
       }
       fallsA += fellA;
       fallsB += fellB;
-      if (traceOn()) std::fprintf(stderr, "collision mode %d run %d: A %s, B %s, closest %.2f m\n", mode,
-                                  i + 1, fellA ? "FELL" : "up", fellB ? "FELL" : "up", closest);
+      if (traceOn())
+        std::fprintf(stderr, "collision mode %d run %d: A %s, B %s, closest %.2f m\n", mode, i + 1,
+                     fellA ? "FELL" : "up", fellB ? "FELL" : "up", closest);
     }
   }
   state.counters["falls_a"] = fallsA;
@@ -385,9 +387,19 @@ void BM_Collision(benchmark::State& state) {
 }
 BENCHMARK(BM_Collision)
     ->ArgNames({"balance", "mode", "runs"})
-    ->ArgsProduct({{0, 1}, {0, 1, 2}, {20}})
+    ->ArgsProduct({{0, 1}, {0, 1}, {20}})
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
+// The crossing (mode 2) only with ROOST_TRIAL_CROSSING set: the smoke test runs every registered trial.
+const bool kCrossingRegistered = [] {
+  if (std::getenv("ROOST_TRIAL_CROSSING") == nullptr) return false;
+  benchmark::RegisterBenchmark("BM_Collision", BM_Collision)
+      ->ArgNames({"balance", "mode", "runs"})
+      ->ArgsProduct({{0, 1}, {2}, {20}})
+      ->Iterations(1)
+      ->Unit(benchmark::kMillisecond);
+  return true;
+}();
 
 }  // namespace
 
