@@ -33,26 +33,13 @@ class ServerThreadsTest : public MatchFixture {
   int runs_ = 0;
 };
 
-// The first line where two logs differ, for a readable failure ("" when they are the same).
-std::string firstDifference(const std::string& a, const std::string& b) {
-  std::size_t line = 1, start = 0;
-  for (std::size_t i = 0; i < a.size() && i < b.size(); ++i) {
-    if (a[i] != b[i]) return "line " + std::to_string(line) + ": " + a.substr(start, 300);
-    if (a[i] == '\n') {
-      ++line;
-      start = i + 1;
-    }
-  }
-  return a.size() == b.size() ? "" : "one log is longer, after line " + std::to_string(line);
-}
-
 TEST_F(ServerThreadsTest, OneAgentGivesTheSameLogOnThePoolAdaptiveAndWithOneThread) {
   const std::string first = runMatch("2", false);
   ASSERT_GT(first.size(), 10000U);
   EXPECT_NE(first.find("KickOff_Left"), std::string::npos) << "the kick-off should have come";
-  EXPECT_EQ(firstDifference(runMatch("2", false), first), "") << "two runs on the pool differ";
-  EXPECT_EQ(firstDifference(runMatch("2", true), first), "") << "adaptive and the pool differ";
-  EXPECT_EQ(firstDifference(runMatch("1", true), first), "") << "--threads 2 and --threads 1 differ";
+  EXPECT_EQ(firstLogDifference(runMatch("2", false), first), "") << "two runs on the pool differ";
+  EXPECT_EQ(firstLogDifference(runMatch("2", true), first), "") << "adaptive and the pool differ";
+  EXPECT_EQ(firstLogDifference(runMatch("1", true), first), "") << "--threads 2 and --threads 1 differ";
 }
 
 }  // namespace

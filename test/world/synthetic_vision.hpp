@@ -13,6 +13,7 @@
 #include <Eigen/Geometry>
 
 #include "roost/protocol/perception.hpp"
+#include "roost/robot/joints.hpp"
 #include "roost/world/angles.hpp"
 #include "roost/world/camera_pose.hpp"
 #include "roost/world/field.hpp"
@@ -125,5 +126,27 @@ class SyntheticVision {
   bool noise_;
   Eigen::Vector3d calibration_ = Eigen::Vector3d::Zero();
 };
+
+// One server message for a standing robot: time, gyro, accelerometer, head joints, feet, and the See given
+// (every third cycle in the tests).
+inline protocol::Perception standingPerception(double t, const TrueCamera& cam,
+                                               std::optional<protocol::Vision> vision) {
+  protocol::Perception p;
+  p.time = t;
+  protocol::GameState gs;
+  gs.gameTime = t;
+  gs.playMode = protocol::PlayMode::kPlayOn;
+  p.gameState = gs;
+  p.gyroDegPerSec = Eigen::Vector3d::Zero();
+  p.acceleration = Eigen::Vector3d(0, 0, 9.81);
+  p.jointAnglesDeg[robot::index(robot::JointId::kHead1)] = radToDeg(cam.headYaw);
+  p.jointAnglesDeg[robot::index(robot::JointId::kHead2)] = radToDeg(cam.headPitch);
+  for (std::size_t i = 2; i < robot::kHingeCount; ++i)
+    p.jointAnglesDeg[i] = 0.0;
+  p.forces.push_back({"lf", {0, 0, 0}, {0, 0, 22}});
+  p.forces.push_back({"rf", {0, 0, 0}, {0, 0, 23}});
+  p.vision = std::move(vision);
+  return p;
+}
 
 }  // namespace roost::world::test

@@ -16,25 +16,6 @@
 namespace roost::world {
 namespace {
 
-protocol::Perception standing(double t, const test::TrueCamera& cam, std::optional<protocol::Vision> vision) {
-  protocol::Perception p;
-  p.time = t;
-  protocol::GameState gs;
-  gs.gameTime = t;
-  gs.playMode = protocol::PlayMode::kPlayOn;
-  p.gameState = gs;
-  p.gyroDegPerSec = Eigen::Vector3d::Zero();
-  p.acceleration = Eigen::Vector3d(0, 0, 9.81);
-  p.jointAnglesDeg[robot::index(robot::JointId::kHead1)] = radToDeg(cam.headYaw);
-  p.jointAnglesDeg[robot::index(robot::JointId::kHead2)] = radToDeg(cam.headPitch);
-  for (std::size_t i = 2; i < robot::kHingeCount; ++i)
-    p.jointAnglesDeg[i] = 0.0;
-  p.forces.push_back({"lf", {0, 0, 0}, {0, 0, 22}});
-  p.forces.push_back({"rf", {0, 0, 0}, {0, 0, 23}});
-  p.vision = std::move(vision);
-  return p;
-}
-
 class Scene {
  public:
   Scene() : field_(protocol::Side::kLeft), vision_(field_, 5), world_(config()) {
@@ -58,7 +39,7 @@ class Scene {
     cam.headPitch = degToRad(-25);
     std::optional<protocol::Vision> v;
     if (cycle_ % 3 == 0) v = vision_.see(cam, ball, players);
-    return world_.update(standing(t, cam, v));
+    return world_.update(test::standingPerception(t, cam, v));
   }
 
   double time() const { return cycle_ * 0.02; }

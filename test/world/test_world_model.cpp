@@ -19,27 +19,6 @@ namespace {
 using protocol::Landmark;
 using protocol::Perception;
 
-// One server message for a standing robot: time, gyro, accelerometer, head joints, feet, and every third
-// cycle a See from the synthetic vision.
-Perception standingPerception(double t, const test::TrueCamera& cam, std::optional<protocol::Vision> vision) {
-  Perception p;
-  p.time = t;
-  protocol::GameState gs;
-  gs.gameTime = t;
-  gs.playMode = protocol::PlayMode::kPlayOn;
-  p.gameState = gs;
-  p.gyroDegPerSec = Eigen::Vector3d::Zero();
-  p.acceleration = Eigen::Vector3d(0, 0, 9.81);
-  p.jointAnglesDeg[robot::index(robot::JointId::kHead1)] = radToDeg(cam.headYaw);
-  p.jointAnglesDeg[robot::index(robot::JointId::kHead2)] = radToDeg(cam.headPitch);
-  for (std::size_t i = 2; i < robot::kHingeCount; ++i)
-    p.jointAnglesDeg[i] = 0.0;
-  p.forces.push_back({"lf", {0, 0, 0}, {0, 0, 22}});
-  p.forces.push_back({"rf", {0, 0, 0}, {0, 0, 23}});
-  p.vision = std::move(vision);
-  return p;
-}
-
 Perception firstPerception(int unum, protocol::Side side) {
   Perception p;
   p.time = 0;
@@ -73,7 +52,7 @@ TEST_P(WorldModelOnASide, LocalizesAndTracksBallAndPlayersFromSynthesisedPercept
     cam.headPitch = degToRad(-25);
     std::optional<protocol::Vision> v;
     if (cycle % 3 == 0) v = vision.see(cam, ball, players);
-    const UpdateReport& report = world.update(standingPerception(t, cam, v));
+    const UpdateReport& report = world.update(test::standingPerception(t, cam, v));
     EXPECT_TRUE(report.rejected.empty()) << report.rejected.front();
   }
   ASSERT_TRUE(world.self().initialized());
@@ -98,7 +77,7 @@ TEST_P(WorldModelOnASide, LocalizesAndTracksBallAndPlayersFromSynthesisedPercept
   const double ballSigma = world.ball().positionCovariance().trace();
   cam.headYaw = 0;
   for (int cycle = 251; cycle <= 450; ++cycle)
-    world.update(standingPerception(cycle * 0.02, cam, std::nullopt));
+    world.update(test::standingPerception(cycle * 0.02, cam, std::nullopt));
   EXPECT_EQ(world.players().find(true, 9), nullptr);
   EXPECT_EQ(world.players().find(false, 2), nullptr);
   EXPECT_GT(world.ball().positionCovariance().trace(), ballSigma);
@@ -132,7 +111,7 @@ TEST(WorldModel, LocalizesWhileTheTorsoSways) {
     cam.headPitch = degToRad(-20);
     std::optional<protocol::Vision> v;
     if (cycle % 3 == 0) v = vision.see(cam, Eigen::Vector3d(-6, -1, 0.042));
-    Perception p = standingPerception(t, cam, v);
+    Perception p = test::standingPerception(t, cam, v);
     p.gyroDegPerSec = radToDeg(1.0) * step.axis() * step.angle() / 0.02;
     p.acceleration =
         q.conjugate() * Eigen::Vector3d(0, 0, 9.81) + Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
@@ -172,7 +151,7 @@ TEST(WorldModel, ConvergesAgainAfterAFallWhileStillLying) {
     cam.headYaw = degToRad(100) * std::sin(t * 1.4);
     std::optional<protocol::Vision> v;
     if (cycle % 3 == 0) v = vision.see(cam);
-    Perception p = standingPerception(t, cam, v);
+    Perception p = test::standingPerception(t, cam, v);
     // The truth here keeps the torso where it is while the body turns, so the feet must not be anchored
     // (FallOdometry would move the torso about the soles): they leave the ground once the torso leans.
     if (q.angularDistance(Eigen::Quaterniond::Identity()) > 0.2) p.forces.clear();
@@ -244,7 +223,7 @@ TEST(WorldModel, OdometryMovesTheEstimateBetweenSees) {
     Odometry o;
     o.delta << 0.01, 0, 0;
     world.addOdometry(o);
-    world.update(standingPerception(i * 0.02, cam, std::nullopt));
+    world.update(test::standingPerception(i * 0.02, cam, std::nullopt));
   }
   EXPECT_NEAR(world.pose().position.x(), -4.9, 1e-9);
 }
@@ -268,7 +247,7 @@ TEST(WorldModel, RejectsBadValuesWithoutTouchingTheFilters) {
     cam.headYaw = degToRad(40) * std::sin(t * 2);
     std::optional<protocol::Vision> v;
     if (cycle % 3 == 0) v = vision.see(cam, Eigen::Vector3d(0, 0, 0.042));
-    Perception good = standingPerception(t, cam, v);
+    Perception good = test::standingPerception(t, cam, v);
     Perception bad = good;
     // Values the good message lacks, broken in the bad one.
     good.gyroDegPerSec.reset();
@@ -347,8 +326,8 @@ TEST(WorldModel, SayAndHearShareTheBall) {
       sv = vision.see(speakerCam, ball);
       lv = vision.see(listenerCam);  // facing away: never sees the ball
     }
-    speaker.update(standingPerception(t, speakerCam, sv));
-    Perception lp = standingPerception(t, listenerCam, lv);
+    speaker.update(test::standingPerception(t, speakerCam, sv));
+    Perception lp = test::standingPerception(t, listenerCam, lv);
     if (cycle % 10 == 0) {
       protocol::HeardMessage h;
       h.team = "Roost";
@@ -372,7 +351,7 @@ TEST(WorldModel, SayAndHearShareTheBall) {
   own.team = "Roost";
   own.self = true;
   own.message = speaker.sayMessage();
-  Perception p = standingPerception(3.02, speakerCam, std::nullopt);
+  Perception p = test::standingPerception(3.02, speakerCam, std::nullopt);
   p.heard.push_back(own);
   EXPECT_TRUE(speaker.update(p).rejected.empty());
 }
