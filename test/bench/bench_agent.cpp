@@ -49,18 +49,9 @@ std::string env(const char* name, const std::string& fallback) {
   return value && *value ? value : fallback;
 }
 
-std::vector<std::string> lines(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot open " + path);
-  std::vector<std::string> out;
-  for (std::string line; std::getline(in, line);)
-    out.push_back(line);
-  return out;
-}
-
 void BM_AgentReplay(benchmark::State& state, const std::string& path) {
-  const auto messages = lines(path);
-  const auto replies = lines(path + ".replies");
+  const auto messages = roost::test::fileLines(path);
+  const auto replies = roost::test::fileLines(path + ".replies");
   const auto config = roost::agent::loadAgentConfig(
       env("ROOST_REPLAY_CONF", std::string(ROOST_SOURCE_DIR) + "/conf/agent.xml"));
   roost::agent::PlayerOptions options;
