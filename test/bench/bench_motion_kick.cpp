@@ -15,7 +15,8 @@
 //
 // Environment: ROOST_TRIAL_N overrides N; ROOST_TRIAL_CONF=DIR reads DIR/motions; ROOST_KICK_SCRIPT=NAME
 // plays NAME instead of kick_left;
-// ROOST_KICK_DX_MM / ROOST_KICK_DY_MM fix dx / dy (mm) for every kick; ROOST_TRIAL_TRACE=1 prints each kick,
+// ROOST_KICK_DX_MM / ROOST_KICK_DY_MM fix dx / dy (mm) for every kick; ROOST_TRIAL_SEED0=S numbers the kicks'
+// seeds from S + 1 instead of 1 (a tuning search trains on other seeds than the ones reported); ROOST_TRIAL_TRACE=1 prints each kick,
 // =2 also every cycle of the kick (script line, the kicking foot's and the ball's speed, torso pitch, the
 // kicking leg's angles).
 
@@ -174,6 +175,8 @@ void BM_KickSeries(benchmark::State& state) {
   const int type = static_cast<int>(state.range(1));
   const char* n = std::getenv("ROOST_TRIAL_N");
   const int trials = n != nullptr ? std::atoi(n) : static_cast<int>(state.range(2));
+  const char* seed0 = std::getenv("ROOST_TRIAL_SEED0");
+  const int firstSeed = 1 + (seed0 != nullptr ? std::atoi(seed0) : 0);
   std::vector<double> distances;
   int within = 0, falls = 0, up = 0, fouls = 0;
   double dirSum = 0, dirWorst = 0, speedSum = 0, score = 0;
@@ -182,7 +185,7 @@ void BM_KickSeries(benchmark::State& state) {
     within = falls = up = fouls = 0;
     dirSum = dirWorst = speedSum = score = 0;
     for (int i = 0; i < trials; ++i) {
-      const Kick k = kick(left, type, static_cast<std::uint64_t>(i + 1));
+      const Kick k = kick(left, type, static_cast<std::uint64_t>(i + firstSeed));
       distances.push_back(k.distance);
       if (std::abs(k.direction) <= 15) ++within;
       if (k.fell) ++falls;
