@@ -68,6 +68,7 @@ ContactStep::~ContactStep() {
 void ContactStep::collide() {
   ballToucher_ = nullptr;
   robotTouches_.clear();
+  bodyLinks_.clear();
   dSpaceCollide(space_, this, &ContactStep::nearCallback);
 }
 
@@ -91,6 +92,7 @@ void ContactStep::touch(dGeomID a, dGeomID b) {
   std::array<dContactGeom, physics::kMaxContactsPerPair> geoms;
   const int n = dCollide(a, b, physics::kMaxContactsPerPair, geoms.data(), sizeof(dContactGeom));
   if (n <= 0) return;
+  if (bodyA != nullptr && bodyB != nullptr) bodyLinks_.emplace_back(bodyA, bodyB);
 
   if (tagA->kind == GeomKind::kBall && tagB->kind == GeomKind::kRobot) ballToucher_ = tagB->robot;
   if (tagB->kind == GeomKind::kBall && tagA->kind == GeomKind::kRobot) ballToucher_ = tagA->robot;

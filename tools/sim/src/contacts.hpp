@@ -5,6 +5,7 @@
 
 #include <array>
 #include <deque>
+#include <utility>
 #include <vector>
 
 #include <ode/ode.h>
@@ -45,6 +46,9 @@ class ContactStep {
     std::array<double, 3> point{};
   };
   const std::vector<RobotTouch>& robotTouches() const { return robotTouches_; }
+  // The pairs of bodies this step's contact joints join (both bodies dynamic), once per geom pair: with
+  // the robots' own joints, what ODE's island search connects (IslandBatches).
+  const std::vector<std::pair<dBodyID, dBodyID>>& bodyLinks() const { return bodyLinks_; }
 
   // After dWorldStep: adds the forces on the feet to their robots' FootLoad, then removes the joints.
   void finish();
@@ -71,6 +75,7 @@ class ContactStep {
   std::deque<FootContact> feet_;
   NaoBody* ballToucher_ = nullptr;  // stable addresses: ODE writes into the feedback during the step
   std::vector<RobotTouch> robotTouches_;
+  std::vector<std::pair<dBodyID, dBodyID>> bodyLinks_;
 };
 
 }  // namespace roost::sim

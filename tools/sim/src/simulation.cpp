@@ -22,6 +22,7 @@ const SimConfig& Simulation::config() const {
 }
 
 AgentId Simulation::Impl::add(int robotType, std::uint32_t slot, std::uint64_t stream) {
+  requireNotPrepared("adding a robot");
   const robot::BodyModel& model = robot::BodyModel::forType(robotType);
   ensureOde();
   const AgentId id = nextId++;
@@ -51,6 +52,7 @@ AgentId Simulation::addPlayer(int robotType, int unum, protocol::Side side, cons
 }
 
 void Simulation::removeAgent(AgentId id) {
+  impl_->requireNotPrepared("removeAgent");
   auto& list = impl_->agents;
   const auto it = std::find_if(list.begin(), list.end(), [id](const auto& a) { return a->id == id; });
   if (it == list.end()) throw std::out_of_range("simulation: no agent with id " + std::to_string(id));
@@ -100,6 +102,7 @@ bool Simulation::beam(AgentId id, double x, double y, double rotDeg) {
     y = -y;
     rotDeg += 180;
   }
+  impl_->requireNotPrepared("beam");
   a.body->placeTorso(uprightPose({x, y, kBeamHeight}, rotDeg));
   a.previousTorsoVelocity.setZero();
   ++impl_->version;
@@ -107,6 +110,7 @@ bool Simulation::beam(AgentId id, double x, double y, double rotDeg) {
 }
 
 void Simulation::place(AgentId id, const Eigen::Vector3d& torsoPosition, double yawDeg) {
+  impl_->requireNotPrepared("place");
   AgentState& a = impl_->agent(id);
   if (!torsoPosition.allFinite() || !std::isfinite(yawDeg)) {
     throw std::invalid_argument("simulation: place of agent " + std::to_string(id) + " to a non-finite pose");
@@ -117,6 +121,7 @@ void Simulation::place(AgentId id, const Eigen::Vector3d& torsoPosition, double 
 }
 
 void Simulation::move(AgentId id, const Eigen::Vector3d& torsoPosition) {
+  impl_->requireNotPrepared("move");
   AgentState& a = impl_->agent(id);
   if (!torsoPosition.allFinite()) {
     throw std::invalid_argument("simulation: move of agent " + std::to_string(id) + " to a non-finite place");
@@ -133,6 +138,7 @@ double Simulation::lowestPointZ(AgentId id) const {
 }
 
 void Simulation::setPosture(AgentId id, const robot::JointArray& angles) {
+  impl_->requireNotPrepared("setPosture");
   for (std::size_t i = 0; i < angles.size(); ++i) {
     if (!std::isfinite(angles[i])) {
       throw std::invalid_argument("simulation: posture of agent " + std::to_string(id) + ": " +
@@ -165,8 +171,9 @@ bool Simulation::validSayMessage(const std::string& message) {
 bool Simulation::say(AgentId id, const std::string& message) {
   AgentState& a = impl_->agent(id);
   if (a.side == protocol::Side::kUnknown || !validSayMessage(message)) return false;
-  impl_->said.push_back(
-      {id, a.side, a.team, message, impl_->game.gameTime, a.body->pose(BodyPartId::kHead).translation()});
+  const Eigen::Vector3d head =
+      a.headBeforeStep ? *a.headBeforeStep : Eigen::Vector3d(a.body->pose(BodyPartId::kHead).translation());
+  impl_->said.push_back({id, a.side, a.team, message, impl_->game.gameTime, head});
   return true;
 }
 
@@ -175,24 +182,29 @@ void Simulation::step() {
   ensureOde();
   s.heard.swap(s.said);
   s.said.clear();
-  for (auto& a : s.agents) {
-    robot::JointArray velocity = a->targetVelocity;
-    for (std::size_t j = 0; j < velocity.size(); ++j) {
-      if (a->frozenUntil[j] > s.cycle) velocity[j] = 0;
+  if (s.prepared) {  // the overlapped step (simulation_overlap.cpp): the islands not stepped yet
+    for (auto& a : s.agents)
+      readyToStep(a->id);
+    s.prepared = false;
+    for (auto& a : s.agents)
+      a->headBeforeStep.reset();
+    s.batches->finish();
+    s.contacts->finish();
+  } else {
+    for (auto& a : s.agents) {
+      s.applyMotors(*a);
+      a->body->applyDrag();
+      a->previousTorsoVelocity = a->body->linearVelocity(BodyPartId::kTorso);
+      a->body->footLoads() = {};
     }
-    a->body->applyMotors(velocity);
-    a->body->applyDrag();
-    a->previousTorsoVelocity = a->body->linearVelocity(BodyPartId::kTorso);
-    a->body->footLoads() = {};
+    const dReal* v = dBodyGetLinearVel(s.ball);
+    const dReal* w = dBodyGetAngularVel(s.ball);
+    dBodyAddForce(s.ball, -physics::kBallLinearDrag * v[0], -physics::kBallLinearDrag * v[1],
+                  -physics::kBallLinearDrag * v[2]);
+    dBodyAddTorque(s.ball, -physics::kBallAngularDrag * w[0], -physics::kBallAngularDrag * w[1],
+                   -physics::kBallAngularDrag * w[2]);
+    s.stepPhysics();
   }
-  const dReal* v = dBodyGetLinearVel(s.ball);
-  const dReal* w = dBodyGetAngularVel(s.ball);
-  dBodyAddForce(s.ball, -physics::kBallLinearDrag * v[0], -physics::kBallLinearDrag * v[1],
-                -physics::kBallLinearDrag * v[2]);
-  dBodyAddTorque(s.ball, -physics::kBallAngularDrag * w[0], -physics::kBallAngularDrag * w[1],
-                 -physics::kBallAngularDrag * w[2]);
-
-  s.stepPhysics();
   ++s.version;
   for (auto& a : s.agents) {
     auto& loads = a->body->footLoads();
@@ -232,6 +244,7 @@ void Simulation::step() {
 }
 
 void Simulation::stepPhysicsOnly() {
+  impl_->requireNotPrepared("stepPhysicsOnly");
   ensureOde();
   impl_->stepPhysics();
   ++impl_->version;
@@ -291,6 +304,7 @@ Eigen::Vector3d Simulation::ballVelocity() const {
 }
 
 void Simulation::setBall(const Eigen::Vector3d& position, const Eigen::Vector3d& velocity) {
+  impl_->requireNotPrepared("setBall");
   if (!position.allFinite() || !velocity.allFinite()) {
     throw std::invalid_argument("simulation: ball position or velocity is not finite");
   }

@@ -13,6 +13,7 @@
 
 #include "contacts.hpp"
 #include "geom_tag.hpp"
+#include "island_batches.hpp"
 #include "island_stepper.hpp"
 #include "nao_body.hpp"
 #include "roost/sim/physics.hpp"
@@ -56,6 +57,9 @@ struct AgentState {
   Eigen::Vector3d acceleration = Eigen::Vector3d(0, 0, -physics::kGravity);  // world frame, minus gravity
   Rng rng;
   Eigen::Vector3d cameraOffset = Eigen::Vector3d::Zero();  // fixed calibration error, uniform +-0.005 m
+  // The overlapped step (Simulation::prepareStep): motors set for it; the head before it (for say).
+  bool readyToStep = false;
+  std::optional<Eigen::Vector3d> headBeforeStep;
 };
 
 // Torso pose of a robot standing upright at position, facing yawDeg in the field (0 = +x).
@@ -75,6 +79,12 @@ struct Simulation::Impl {
   void addGoal(double sign);
   // Collision and one dWorldStep; the same bits whatever config.threads is.
   void stepPhysics();
+  // The fixed order of the top-level geoms, then this step's contact joints.
+  void collide();
+  // The hinge motors of one robot for the next step: its target velocities, 0 where frozen.
+  void applyMotors(AgentState& a);
+  // Throws std::logic_error between prepareStep and step (what would move, add or remove a body).
+  void requireNotPrepared(const char* call) const;
   // A new robot at the spawn point of slot with the random stream given (addAgent, addPlayer).
   AgentId add(int robotType, std::uint32_t slot, std::uint64_t stream);
   AgentState& agent(AgentId id);
@@ -93,6 +103,12 @@ struct Simulation::Impl {
   GeomTag groundTag, ballTag, goalTag;
   std::unique_ptr<ContactStep> contacts;
   std::unique_ptr<IslandStepper> stepper;  // dWorldStep, on ODE island threads when config.threads > 1
+  // The overlapped step: its batch thread (made at the first prepareStep), the island of each agents[]
+  // entry and the robots of each island not ready yet.
+  std::unique_ptr<IslandBatches> batches;
+  bool prepared = false;
+  std::vector<std::size_t> islandOf;
+  std::vector<int> unready;
   std::vector<std::unique_ptr<AgentState>> agents;
   AgentId nextId = 0;
   std::uint64_t cycle = 0;

@@ -72,6 +72,7 @@ Simulation::Impl::Impl(const SimConfig& c) : config(c) {
 }
 
 Simulation::Impl::~Impl() {
+  batches.reset();
   stepper.reset();
   agents.clear();
   contacts.reset();
@@ -85,6 +86,12 @@ Simulation::Impl::~Impl() {
 }
 
 void Simulation::Impl::stepPhysics() {
+  collide();
+  stepper->step(physics::kStep);
+  contacts->finish();
+}
+
+void Simulation::Impl::collide() {
   // The robots' spaces and the ball back in one order (newest robot first, the ball last, so the ball
   // heads the list as after a one-thread step of robots apart): the pairs, contacts and their sums do not
   // depend on which island thread moved what first.
@@ -95,8 +102,6 @@ void Simulation::Impl::stepPhysics() {
   order.push_back(ballGeom);
   restoreOrder(space, order);
   contacts->collide();
-  stepper->step(physics::kStep);
-  contacts->finish();
 }
 
 // Posts and crossbar of the goal on side sign (-1 left, +1 right), static boxes the ball bounces off.

@@ -103,6 +103,26 @@ class Simulation {
   // --- time -------------------------------------------------------------------------------------------
   // One 20 ms cycle.
   void step();
+
+  // The overlapped step (docs/sim.md): the next step() cut up so that the islands of robots whose agents
+  // have answered are stepped on a thread of the simulation while other agents still think, with the same
+  // bits as a step() without it.
+  // prepareStep(): the part of the next step that depends only on the state now: drag, the collision pass
+  // and its contact joints, and the grouping of robots and ball into ODE's islands (connected through
+  // contacts). An island without robots may be stepped at once.
+  // Between prepareStep() and step(), the caller must not call what moves, adds or removes a body (add,
+  // remove, place, move, setPosture, setBall, a beam that is allowed, stepPhysicsOnly: std::logic_error)
+  // nor read the world (perceive, truth, partPose, jointAngles, selfCollisions, ...): islands are being
+  // stepped on the batch thread. say() takes the head position from before the step, as without it.
+  // readyToStep(id): the agent's joint velocities for this step are final (its motors are set now; later
+  // setJointVelocities count from the next step); its island is stepped as soon as all its robots are
+  // ready. A no-op when no step is prepared.
+  // step(): every robot not ready is made ready, the rest is stepped, then the step ends as usual.
+  void prepareStep();
+  void readyToStep(AgentId id);
+  bool stepPrepared() const;
+  // dWorldStep calls the last prepared step took (1: everything in one batch); 0 before any.
+  int lastStepBatches() const;
   std::uint64_t cycle() const;
   double time() const;  // startTime + cycle * 0.02
 

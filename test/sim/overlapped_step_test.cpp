@@ -1,0 +1,143 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <bit>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <random>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "roost/protocol/perception_codec.hpp"
+#include "roost/sim/simulation.hpp"
+
+// The overlapped step (prepareStep, readyToStep, step) must give the same bits as step() alone: 22 robots in
+// pairs that run into each other and fall, one pair over the ball, made ready in a random order with random
+// pauses so that the islands go in batches of every size, on the pool and in one thread.
+namespace roost::sim {
+namespace {
+
+constexpr int kCycles = 100;
+constexpr int kPairs = 11;
+
+struct Trace {
+  std::vector<std::uint64_t> bits;  // every part's pose, torso velocity, the ball, every cycle
+  std::string perceptions;          // every agent's perception as sent, every cycle
+  std::size_t robotContacts = 0;
+  std::size_t multiBatchCycles = 0;  // cycles stepped in more than one dWorldStep
+  bool ballTouched = false;
+};
+
+void add(Trace& t, double v) {
+  t.bits.push_back(std::bit_cast<std::uint64_t>(v));
+}
+
+Trace run(unsigned threads, bool overlapped, std::uint32_t orderSeed) {
+  Simulation sim(SimConfig{.seed = 7, .threads = threads, .adaptiveThreads = false});
+  std::vector<AgentId> ids;
+  for (int p = 0; p < kPairs; ++p) {
+    const double x = -12.5 + 2.5 * p;
+    for (int k = 0; k < 2; ++k) {
+      const AgentId id = sim.addAgent(p % 5);
+      sim.setTeam(id, p + 1, k == 0 ? protocol::Side::kLeft : protocol::Side::kRight, k == 0 ? "A" : "B");
+      sim.place(id, {x + (k == 0 ? -0.15 : 0.15), 0, 0.385}, k == 0 ? 0 : 180);
+      ids.push_back(id);
+    }
+  }
+  sim.setBall({0.0, 0, 0.042}, {0.3, 0.1, 0});
+  std::mt19937 order(orderSeed);
+  Trace t;
+  for (int c = 0; c < kCycles; ++c) {
+    if (overlapped) sim.prepareStep();
+    for (std::size_t n = 0; n < ids.size(); ++n) {
+      for (std::size_t i = 0; i < robot::kHingeCount; ++i) {
+        const double phase = 0.37 * static_cast<double>(i + n) + 0.08 * c;
+        sim.setJointVelocity(ids[n], robot::jointAt(i), 3.0 * std::sin(phase));
+      }
+    }
+    if (overlapped) {
+      // A random part of the agents in a random order, with pauses; step() makes the others ready.
+      std::vector<std::size_t> agents(ids.size());
+      for (std::size_t n = 0; n < agents.size(); ++n)
+        agents[n] = n;
+      std::shuffle(agents.begin(), agents.end(), order);
+      const std::size_t readyCount = order() % (ids.size() + 1);
+      for (std::size_t k = 0; k < readyCount; ++k) {
+        sim.readyToStep(ids[agents[k]]);
+        if (order() % 3 == 0) std::this_thread::sleep_for(std::chrono::microseconds(order() % 400));
+      }
+    }
+    // Said after islands may have been stepped: heard from where the speaker's head was before the step.
+    for (std::size_t n = 0; n < ids.size(); ++n)
+      if ((n + static_cast<std::size_t>(c)) % 7 == 0) sim.say(ids[n], std::to_string(1000 + c));
+    sim.step();
+    if (overlapped && sim.lastStepBatches() > 1) ++t.multiBatchCycles;
+    t.robotContacts += sim.robotContacts().size();
+    for (AgentId id : ids) {
+      for (const auto& part : robot::BodyModel::forType(sim.truth(id).robotType).parts()) {
+        const Eigen::Isometry3d pose = sim.partPose(id, part.id);
+        for (int r = 0; r < 3; ++r)
+          for (int k = 0; k < 4; ++k)
+            add(t, pose.matrix()(r, k));
+      }
+      const Eigen::Vector3d v = sim.torsoLinearVelocity(id);
+      for (int k = 0; k < 3; ++k)
+        add(t, v[k]);
+      std::string text;
+      if (auto error = protocol::writePerception(sim.perceive(id), text)) throw std::runtime_error(*error);
+      t.perceptions += text;
+      t.perceptions += '\n';
+    }
+    const Eigen::Vector3d ball = sim.ballPosition();
+    const Eigen::Vector3d ballV = sim.ballVelocity();
+    for (int k = 0; k < 3; ++k) {
+      add(t, ball[k]);
+      add(t, ballV[k]);
+    }
+  }
+  t.ballTouched = sim.lastBallTouch().has_value();
+  return t;
+}
+
+std::size_t firstDifference(const Trace& a, const Trace& b) {
+  std::size_t i = 0;
+  while (i < a.bits.size() && i < b.bits.size() && a.bits[i] == b.bits[i])
+    ++i;
+  return i;
+}
+
+TEST(OverlappedStep, IslandsInRandomBatchesGiveTheBitsOfOneStep) {
+  const Trace serial = run(1, false, 1);
+  EXPECT_GT(serial.robotContacts, 50U) << "the robots should run into each other";
+  EXPECT_TRUE(serial.ballTouched);
+  for (const auto& [threads, seed] : {std::pair{2U, 11U}, std::pair{1U, 12U}, std::pair{2U, 13U}}) {
+    const Trace overlapped = run(threads, true, seed);
+    ASSERT_EQ(overlapped.bits.size(), serial.bits.size());
+    EXPECT_EQ(firstDifference(overlapped, serial), serial.bits.size())
+        << threads << " threads, seed " << seed;
+    EXPECT_EQ(overlapped.perceptions, serial.perceptions) << threads << " threads, seed " << seed;
+    EXPECT_EQ(overlapped.robotContacts, serial.robotContacts);
+    EXPECT_GT(overlapped.multiBatchCycles, static_cast<std::size_t>(kCycles / 4))
+        << "most cycles should be stepped in several batches";
+  }
+}
+
+TEST(OverlappedStep, WhatWouldMoveABodyIsRefusedWhilePrepared) {
+  Simulation sim(SimConfig{.seed = 3});
+  const AgentId id = sim.addAgent(0);
+  sim.prepareStep();
+  EXPECT_TRUE(sim.stepPrepared());
+  EXPECT_THROW(sim.place(id, {0, 0, 0.4}, 0), std::logic_error);
+  EXPECT_THROW(sim.setBall({1, 0, 0.1}), std::logic_error);
+  EXPECT_THROW(sim.addAgent(0), std::logic_error);
+  EXPECT_THROW(sim.removeAgent(id), std::logic_error);
+  sim.step();
+  EXPECT_FALSE(sim.stepPrepared());
+  EXPECT_NO_THROW(sim.place(id, {0, 0, 0.4}, 0));
+}
+
+}  // namespace
+}  // namespace roost::sim

@@ -1,0 +1,129 @@
+// The overlapped step (Simulation::prepareStep, readyToStep; step() ends it): docs/sim.md.
+
+#include <numeric>
+#include <stdexcept>
+#include <string>
+#include <unordered_map>
+
+#include "ode_runtime.hpp"
+#include "roost/sim/simulation.hpp"
+#include "simulation_impl.hpp"
+
+namespace roost::sim {
+
+namespace {
+
+std::size_t findRoot(std::vector<std::size_t>& parent, std::size_t i) {
+  while (parent[i] != i) {
+    parent[i] = parent[parent[i]];
+    i = parent[i];
+  }
+  return i;
+}
+
+}  // namespace
+
+void Simulation::Impl::applyMotors(AgentState& a) {
+  robot::JointArray velocity = a.targetVelocity;
+  for (std::size_t j = 0; j < velocity.size(); ++j) {
+    if (a.frozenUntil[j] > cycle) velocity[j] = 0;
+  }
+  a.body->applyMotors(velocity);
+}
+
+void Simulation::Impl::requireNotPrepared(const char* call) const {
+  if (prepared) throw std::logic_error(std::string("simulation: ") + call + " between prepareStep and step");
+}
+
+void Simulation::prepareStep() {
+  Impl& s = *impl_;
+  if (s.prepared) return;
+  ensureOde();
+  // What step() does before its collision pass, but the motors (readyToStep): nothing of it reads the
+  // motors, and the drag forces wait in the bodies' accumulators until their island is stepped.
+  for (auto& a : s.agents) {
+    a->body->applyDrag();
+    a->previousTorsoVelocity = a->body->linearVelocity(robot::BodyPartId::kTorso);
+    a->body->footLoads() = {};
+    a->readyToStep = false;
+    a->headBeforeStep = a->body->pose(robot::BodyPartId::kHead).translation();
+  }
+  const dReal* v = dBodyGetLinearVel(s.ball);
+  const dReal* w = dBodyGetAngularVel(s.ball);
+  dBodyAddForce(s.ball, -physics::kBallLinearDrag * v[0], -physics::kBallLinearDrag * v[1],
+                -physics::kBallLinearDrag * v[2]);
+  dBodyAddTorque(s.ball, -physics::kBallAngularDrag * w[0], -physics::kBallAngularDrag * w[1],
+                 -physics::kBallAngularDrag * w[2]);
+  s.collide();
+
+  // ODE's islands: each robot is one through its hinges; contacts join robots and the ball.
+  const std::size_t n = s.agents.size();
+  const std::size_t ballOwner = n;
+  std::unordered_map<dBodyID, std::size_t> owner;
+  std::vector<std::vector<dBodyID>> bodiesOf(n + 1);
+  for (std::size_t i = 0; i < n; ++i) {
+    const NaoBody& body = *s.agents[i]->body;
+    for (const robot::BodyPart* part : body.allParts()) {
+      owner[body.body(part->id)] = i;
+      bodiesOf[i].push_back(body.body(part->id));
+    }
+  }
+  owner[s.ball] = ballOwner;
+  bodiesOf[ballOwner].push_back(s.ball);
+  std::vector<std::size_t> parent(n + 1);
+  std::iota(parent.begin(), parent.end(), std::size_t{0});
+  for (const auto& [a, b] : s.contacts->bodyLinks()) {
+    const auto ia = owner.find(a), ib = owner.find(b);
+    if (ia == owner.end() || ib == owner.end())
+      throw std::logic_error("simulation: a contact with a body of no robot");
+    parent[findRoot(parent, ia->second)] = findRoot(parent, ib->second);
+  }
+  std::vector<std::size_t> islandOfRoot(n + 1, n + 1);
+  std::vector<std::vector<dBodyID>> islands;
+  s.islandOf.assign(n, 0);
+  s.unready.clear();
+  for (std::size_t i = 0; i <= n; ++i) {
+    const std::size_t root = findRoot(parent, i);
+    if (islandOfRoot[root] > n) {
+      islandOfRoot[root] = islands.size();
+      islands.emplace_back();
+      s.unready.push_back(0);
+    }
+    const std::size_t island = islandOfRoot[root];
+    islands[island].insert(islands[island].end(), bodiesOf[i].begin(), bodiesOf[i].end());
+    if (i < n) {
+      s.islandOf[i] = island;
+      ++s.unready[island];
+    }
+  }
+  if (!s.batches) s.batches = std::make_unique<IslandBatches>(*s.stepper, physics::kStep);
+  s.batches->begin(std::move(islands));
+  s.prepared = true;
+  for (std::size_t k = 0; k < s.unready.size(); ++k)
+    if (s.unready[k] == 0) s.batches->release(k);  // the ball alone
+}
+
+void Simulation::readyToStep(AgentId id) {
+  Impl& s = *impl_;
+  if (!s.prepared) return;
+  for (std::size_t i = 0; i < s.agents.size(); ++i) {
+    AgentState& a = *s.agents[i];
+    if (a.id != id) continue;
+    if (a.readyToStep) return;
+    s.applyMotors(a);
+    a.readyToStep = true;
+    if (--s.unready[s.islandOf[i]] == 0) s.batches->release(s.islandOf[i]);
+    return;
+  }
+  throw std::out_of_range("simulation: no agent with id " + std::to_string(id));
+}
+
+bool Simulation::stepPrepared() const {
+  return impl_->prepared;
+}
+
+int Simulation::lastStepBatches() const {
+  return impl_->batches ? impl_->batches->lastBatches() : 0;
+}
+
+}  // namespace roost::sim
