@@ -25,17 +25,18 @@ import subprocess
 import sys
 import time
 
-# name: (start, lo, hi). The start is the shipped kick_left (session 3's tune), arms at the stand's -80.
+# name: (start, lo, hi). The start is session 3's kick_left, arms at the stand's -80. The shoulders (la, ra:
+# aj1) stay above -85: at -90 the lower arms reach the thighs (src/motion/posture.cpp).
 PARAMS = {
     "w0": (0.3, 0.05, 0.3),
     "roll": (21, 10, 30), "wB": (0.46, 0.3, 0.6),
     "h1": (34.8, 0, 70), "k1": (-82.4, -125, -30), "a1": (36.2, -20, 75), "wC": (0.38, 0.1, 0.5),
     "h2": (10.3, -25, 50), "k2": (-109.7, -130, -40), "a2": (73.1, -20, 75),
     "sh2": (41, -10, 70), "sk2": (-49.6, -110, -10), "sa2": (27.1, -20, 60),
-    "la2": (-80, -120, 30), "ra2": (-80, -120, 30), "wD": (0.21, 0.08, 0.4),
+    "la2": (-80, -85, 30), "ra2": (-80, -85, 30), "wD": (0.21, 0.08, 0.4),
     "h3": (100, 40, 100), "k3": (-13.6, -80, 0), "a3": (7.6, -45, 60),
     "sh3": (21.2, -20, 70), "sk3": (-49.6, -110, -10), "sa3": (31.2, -20, 60), "sr3": (21, 5, 30),
-    "la3": (-80, -120, 30), "ra3": (-80, -120, 30), "wE": (0.15, 0.06, 0.3),
+    "la3": (-80, -85, 30), "ra3": (-80, -85, 30), "wE": (0.15, 0.06, 0.3),
     "wF": (0.5, 0.2, 0.8), "wG": (0.6, 0.2, 0.8),
 }
 WAITS = ["w0", "wB", "wC", "wD", "wE", "wF", "wG"]
