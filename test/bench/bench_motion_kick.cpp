@@ -3,7 +3,8 @@
 // setJointVelocities), with the ball placed where the skills' fine positioning leaves it.
 //
 // BM_KickSeries/leg:0 (left) | 1 (right)/type:T/trials:N: a Nao of type T stands 2 s at (-3, 0) facing +x
-// (yaw varied by +-3 deg), the ball is put with its centre dx ahead of the kicking foot's centre and dy
+// (yaw varied by +-3 deg), the ball is put with its centre dx ahead of the kicking foot's centre (on type 4
+// the whole foot's, heel and toe, since session 7; before, the heel's, 1.8 cm further back) and dy
 // beside it (dx uniform in [0.125, 0.15] m, dy in [-0.015, 0.015] m: the kick spot of docs/skills.md, about
 // 0.137 m ahead of the foot, within the fine positioning's tolerance), kick_left (mirrored for the right) is
 // requested, and the ball is measured 7 s later. Counters: the distance's min / median / max (m), the
@@ -32,6 +33,7 @@
 #include "motion_trial.hpp"
 #include "roost/motion/motion_system.hpp"
 #include "roost/motion/posture.hpp"
+#include "roost/robot/robot_type.hpp"
 #include "roost/sim/simulation.hpp"
 
 namespace {
@@ -117,7 +119,10 @@ Kick kick(bool left, int type, std::uint64_t seed) {
       heading = yawOf(sim.truth(a));
       const Eigen::Vector3d ahead(std::cos(heading), std::sin(heading), 0);
       const Eigen::Vector3d leftOf(-std::sin(heading), std::cos(heading), 0);
-      ballStart = foot.translation() + dx * ahead + dy * leftOf;
+      // On type 4 the foot part is the heel, toeLength / 2 behind the whole foot's centre (the toe is the
+      // front toeLength of the foot box): dx is measured from the whole foot's centre on every type.
+      const double heelBack = robot::robotType(type).useToe ? robot::robotType(type).toeLength / 2 : 0.0;
+      ballStart = foot.translation() + (dx + heelBack) * ahead + dy * leftOf;
       ballStart.z() = 0.042;
       sim.setBall(ballStart);
       request.kind = MotionRequest::Kind::kScript;
