@@ -7,6 +7,7 @@
 #include "roost/agent/leaves.hpp"
 #include "roost/behavior/player_classes.hpp"
 #include "roost/protocol/action_codec.hpp"
+#include "roost/skills/walk_control.hpp"
 
 namespace roost::agent {
 
@@ -47,6 +48,10 @@ Player::Player(PlayerOptions options, AgentConfig config, LogSink log)
   info_.playerClass = player_.playerClass;
   info_.home = {player_.beamX, player_.beamY};
   info_.robotType = robotType_;
+  // The skills saturate at the loaded gait's full-amplitude request (conf/gaits/omni.xml: 0.3 m/s, 0.16 m/s,
+  // 0.9 rad/s). Until session 7 they kept PlayerInfo's default, the gait's <speed> of session 1 (0.24 rad/s),
+  // so every turn ran at a quarter of what the re-tuned gait does (47 deg/s in place, docs/motion.md).
+  info_.maxWalk = motion_.gait().gait().maxSpeed;
   registerAgentBehaviors(registry_);
   loadTree();
   context_.bind(std::as_const(world_)).bind(request_).bind(std::as_const(info_));
@@ -136,6 +141,8 @@ void Player::think() {
   if (!tree->tree()) return;
   // The belief log records the active path, so the tick is traced for it too.
   tree->tick(context_, world_.time(), options_.trace || beliefLog_ ? &trace_ : nullptr);
+  if (request_.kind == motion::MotionRequest::Kind::kWalk)
+    request_.walk = skills::limitTurnWhileStepping(request_.walk, info_.maxWalk);
   if (options_.trace) {
     log(LogLevel::kDebug, "tree: " + trace_.compact());
     if (const auto changes = trace_.changes(); !changes.empty()) log(LogLevel::kInfo, "tree: " + changes);

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "roost/skills/access.hpp"
+#include "roost/skills/attack_target.hpp"
 #include "roost/world/angles.hpp"
 
 namespace roost::skills {
@@ -71,12 +72,24 @@ DribbleDecision decideDribble(const world::Pose2& pose, const Eigen::Vector2d& b
   if (p.clearance > 0 && fromBall.dot(dir) > -p.behind) {
     const double side = fromBall.dot(left) >= 0 ? 1.0 : -1.0;
     t.position = ballField - (p.behind + 0.15) * dir + side * p.clearance * left;
+    // Facing the aim already on the way round: within the walk's near distance the turn then overlaps the
+    // last steps instead of following them (session 7: at our corner the robot reached the waypoint facing
+    // the touch line and turned 150 deg at the walk's slow near-target rate before it could push).
+    t.heading = aim;
+    t.headingTolerance = world::degToRad(90);
   } else {
     t.position = ballField - p.behind * dir;
     t.heading = aim;
   }
   const WalkCommand command = walkToward(pose, t, max, gains);
   out.walk = command.walk;
+  // Near the spot with a large turn still to make: turn in place first. The omni gait turns at ~47 deg/s
+  // in place but far slower while it steps as well (session 7, our corner: 150 deg took 7 s), so the
+  // combined motion of the near mode would spend most of the approach turning.
+  if (t.heading && command.distance <= gains.nearDistance &&
+      std::abs(command.headingError) > world::degToRad(p.turnFirstDeg)) {
+    out.walk = {0.0, 0.0, std::copysign(max.omega, command.headingError)};
+  }
   if (command.arrived) {
     // At the spot but not yet in control (the ball just out of the lane): creep on towards it.
     out.walk.vx = 0.3 * max.vx;
@@ -86,12 +99,17 @@ DribbleDecision decideDribble(const world::Pose2& pose, const Eigen::Vector2d& b
   return out;
 }
 
+Eigen::Vector2d Dribble::targetOf(const world::WorldModel& world, const Goal& g) const {
+  if (intoGoal && !g.has("x") && !g.has("y")) return attackTarget(world.field(), world.ball().position());
+  return {g.arg("x", x), g.arg("y", y)};
+}
+
 std::optional<DribbleDecision> Dribble::decide(const Context& c, const Goal& g) const {
   const world::WorldModel& world = worldOf(c);
   const auto age = ballAge(world);
   const auto local = ballLocal(world);
   if (world.fallen() || !local || !age || *age > maxAge) return std::nullopt;
-  Eigen::Vector2d target(g.arg("x", x), g.arg("y", y));
+  Eigen::Vector2d target = targetOf(world, g);
   if (evade > 0) {
     std::vector<Eigen::Vector2d> blockers;
     for (const auto& p : world.players().opponents())
@@ -117,7 +135,7 @@ Status Dribble::tick(Context& c, const Goal& g) {
   const auto d = decide(c, g);
   if (!d) return Status::Failure;
   const world::WorldModel& world = worldOf(c);
-  const Eigen::Vector2d target(g.arg("x", x), g.arg("y", y));
+  const Eigen::Vector2d target = targetOf(world, g);
   if (until > 0 && (world.ball().position() - target).norm() <= until) return Status::Success;
   motion::MotionRequest& r = requestOf(c);
   r.kind = motion::MotionRequest::Kind::kWalk;
@@ -129,6 +147,10 @@ void registerDribble(behavior::Registry& registry) {
   registry.leaf<Dribble>("dribble", "walks the ball forward towards a target (the opponent goal)")
       .param("x", &Dribble::x, Num().def(15).range(-20, 20).unit("m").help("target; goal arg x overrides"))
       .param("y", &Dribble::y, Num().def(0).range(-15, 15).unit("m").help("target; goal arg y overrides"))
+      .param("into_goal", &Dribble::intoGoal,
+             behavior::Bool().def(true).help(
+                 "without goal args x, y: the target is attackTarget (into the goal mouth, or back in front "
+                 "of the goal from the goal line beside it) instead of x, y"))
       .param("speed", &Dribble::speed, Num().def(1).range(0.1, 1).unit("fraction").help("forward in control"))
       .param("reach", &Dribble::reach,
              Num().def(0.35).range(0.1, 1).unit("m").help("ball this far ahead: at the feet"))

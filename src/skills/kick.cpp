@@ -4,6 +4,7 @@
 
 #include "roost/robot/robot_type.hpp"
 #include "roost/skills/access.hpp"
+#include "roost/skills/attack_target.hpp"
 #include "roost/world/angles.hpp"
 
 namespace roost::skills {
@@ -49,7 +50,7 @@ std::optional<KickChoice> Kick::choice(const Context& c) const {
   g.sigmaX = sigmaX;
   g.sigmaY = sigmaY;
   g.aimToleranceDeg = aimToleranceDeg;
-  KickChoice k = chooseKick(*ball, world.pose(), world.field().opponentGoal(), g);
+  KickChoice k = chooseKick(*ball, world.pose(), attackTarget(world.field(), world.ball().position()), g);
   if (foot != "auto") {
     const bool left = foot == "left";
     if (left != k.left) k.value = 0;  // the ball is in front of the other foot
@@ -98,11 +99,13 @@ void registerKick(behavior::Registry& registry) {
         const auto age = ballAge(world);
         const auto ball = ballLocal(world);
         if (world.fallen() || !ball || !age || *age > 1.0) return false;
-        const KickChoice k = chooseKick(*ball, world.pose(), world.field().opponentGoal(),
-                                        kickGeometry(playerOf(c).robotType));
+        const KickChoice k =
+            chooseKick(*ball, world.pose(), attackTarget(world.field(), world.ball().position()),
+                       kickGeometry(playerOf(c).robotType));
         return k.value >= g.arg("min", 0.5);
       },
-      "a kick towards the opponent goal has at least goal arg min (default 0.5) capability now");
+      "a kick towards attackTarget (into the opponent goal) has at least goal arg min (default 0.5) "
+      "capability now");
   registry
       .leaf<Kick>("kick",
                   "kick_left or kick_right by the foot the ball is in front of; Success after the script")

@@ -65,6 +65,15 @@ motion::WalkRequest keepOutOf(const world::Pose2& pose, const KeepOut& keep, mot
   return walk;
 }
 
+motion::WalkRequest limitTurnWhileStepping(motion::WalkRequest walk, const motion::WalkRequest& max,
+                                           double steppingFraction) {
+  const double step = std::min(1.0, std::max(max.vx > 0 ? std::abs(walk.vx) / max.vx : 0.0,
+                                             max.vy > 0 ? std::abs(walk.vy) / max.vy : 0.0));
+  const double limit = max.omega * (1.0 - (1.0 - steppingFraction) * step);
+  walk.omega = std::clamp(walk.omega, -limit, limit);
+  return walk;
+}
+
 double walkTime(const WalkCommand& command, const motion::WalkRequest& max) {
   const double forward = max.vx > 0 ? command.distance / max.vx : 0.0;
   const double turnRate = max.omega > 0 ? max.omega : 1.0;

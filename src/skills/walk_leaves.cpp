@@ -5,6 +5,7 @@
 
 #include "roost/motion/fine_step.hpp"
 #include "roost/skills/access.hpp"
+#include "roost/skills/attack_target.hpp"
 #include "roost/skills/avoidance.hpp"
 #include "roost/skills/kick.hpp"
 #include "roost/world/angles.hpp"
@@ -107,7 +108,7 @@ std::optional<WalkTarget> GoToBall::target(const Context& c, const Goal&) const 
   const auto age = ballAge(world);
   if (!world.ball().known() || !age || *age > maxAge) return std::nullopt;
   const Eigen::Vector2d ball = world.ball().position();
-  const Eigen::Vector2d toGoal = world.field().opponentGoal() - ball;
+  const Eigen::Vector2d toGoal = attackTarget(world.field(), ball) - ball;
   const double norm = toGoal.norm();
   // At the goal's centre (no direction): approach along the robot's own line instead.
   const Eigen::Vector2d dir = norm > 1e-6 ? Eigen::Vector2d(toGoal / norm)
@@ -174,8 +175,8 @@ Status GoToBall::tick(Context& c, const Goal& g) {
     return WalkToBase::tick(c, g);
   }
   if (const auto ball = ballLocal(world)) {
-    const KickChoice k =
-        chooseKick(*ball, world.pose(), world.field().opponentGoal(), kickGeometry(playerOf(c).robotType));
+    const KickChoice k = chooseKick(*ball, world.pose(), attackTarget(world.field(), world.ball().position()),
+                                    kickGeometry(playerOf(c).robotType));
     if (k.value >= ready) return Status::Success;
   }
   return WalkToBase::tick(c, g);

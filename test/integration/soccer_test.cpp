@@ -341,14 +341,18 @@ RestartLog readRestart(const std::vector<nlohmann::json>& log, const std::string
   return r;
 }
 
-// Our corner: the attacker near the corner spot plays the ball before the referee would drop it. (Session 4
-// found it passing 8 of 10 runs while the trainer's commands landed in whichever cycle the wall clock
-// allowed; with the trainer in lockstep it is the same run every time.) Disabled in session 6: at d435fad
-// (after other modules' world, protocol, sim and server commits) seed 9 fails every time (the ball
-// dropped after 15 s), and over server seeds 1-8 it passed 3 (seeds 3, 7, 8): the approach round a ball 4 cm
-// from the goal line is too slow (docs/soccer.md, session 6). Seed 9 passing before was one lucky run.
-TEST_F(SoccerTest, DISABLED_OurCornerIsTaken) {
-  startTrainedServer({"--sync", "--stop-after", "30", "--seed", "9", "--monitor-interval", "5"});
+// Our corner: the attacker near the corner spot plays the ball before the referee would drop it, on
+// every one of eight server seeds (the seed changes the vision noise). Disabled in session 6 (3 of 8 seeds:
+// dribbling towards the goal's centre from a ball 4 cm from the goal line put the approach spot on the line,
+// reached by a slow sideways creep). Session 7: the dribble aims back in front of the goal from there
+// (attackTarget), turns in place near its spot, goes round the ball 0.25 m wide instead of 0.35, and the
+// skills turn at the gait's 0.9 rad/s standing instead of 0.24 (docs/soccer.md, session 7). About 5 s of
+// the 14 are the localizer's: it takes that long to accept the trainer's move.
+class SoccerCornerTest : public SoccerTest, public ::testing::WithParamInterface<int> {};
+
+TEST_P(SoccerCornerTest, OurCornerIsTaken) {
+  startTrainedServer(
+      {"--sync", "--stop-after", "20", "--seed", std::to_string(GetParam()), "--monitor-interval", "5"});
   startAgent("Roost", 9);
   train({"matNum9 matLeft"},
         "(agent (unum 9) (team Left) (move 13 4 0.4 0))(ball (pos 14.96 5.5 0.042))(playMode "
@@ -360,6 +364,8 @@ TEST_F(SoccerTest, DISABLED_OurCornerIsTaken) {
   EXPECT_LT(*r.end - *r.start, 14.0) << "not taken: the referee dropped the ball";
   EXPECT_TRUE(r.fouls.empty()) << r.fouls.front();
 }
+
+INSTANTIATE_TEST_SUITE_P(Seeds, SoccerCornerTest, ::testing::Range(1, 9));
 
 // Their corner: our defender 2.9 m from the corner spot keeps the 2 m (the referee never has to move
 // it) until the ball is dropped, then goes for the ball.

@@ -1,5 +1,5 @@
 #pragma once
-// dribble: walk the ball forward towards a target (default the opponent goal's centre).
+// dribble: walk the ball forward towards a target (default attackTarget: into the opponent goal's mouth).
 //  - in control (the ball ahead of the torso within `reach` m and the lane's half width sideways, the torso
 //    facing within `aim_tolerance` of the ball-to-target line): walk forward at `speed`, stepping sideways
 //    to keep the ball centred and turning towards the target, so the feet push the ball on;
@@ -28,6 +28,7 @@ struct DribbleParams {
   double aimToleranceDeg = 25;  // facing error to the ball-to-target line allowed in control
   double behind = 0.2;          // m behind the ball to approach
   double clearance = 0.35;      // m sideways round the ball when approaching from its far side
+  double turnFirstDeg = 45;     // near the spot (WalkGains::nearDistance) a larger turn is made in place
 };
 
 struct DribbleDecision {
@@ -61,6 +62,7 @@ DribbleDecision decideDribble(const world::Pose2& pose, const Eigen::Vector2d& b
 class Dribble : public behavior::Leaf {
  public:
   double x = 15, y = 0;  // target, own frame (goal args x, y override)
+  bool intoGoal = true;  // without goal args x, y: attackTarget instead of x, y
   double speed = 1.0, reach = 0.35, lane = 0.09, aimToleranceDeg = 25, behind = 0.2, clearance = 0.35;
   double maxAge = 2;
   double evade = 0, evadeWidth = 0.35, evadeAngleDeg = 20;  // DribbleEvade
@@ -72,6 +74,7 @@ class Dribble : public behavior::Leaf {
 
  private:
   std::optional<DribbleDecision> decide(const behavior::Context& c, const behavior::Goal& g) const;
+  Eigen::Vector2d targetOf(const world::WorldModel& world, const behavior::Goal& g) const;
 };
 
 void registerDribble(behavior::Registry& registry);

@@ -59,6 +59,13 @@ struct KeepOut {
 motion::WalkRequest keepOutOf(const world::Pose2& pose, const KeepOut& keep, motion::WalkRequest walk,
                               const motion::WalkRequest& max);
 
+// The turn of a request cut while it also steps: at most `max.omega` standing, falling linearly to
+// `steppingFraction` of it at a full forward or sideways step (the larger of the two fractions). The omni
+// gait turns at 47 deg/s in place, but a full turn and a full step at once throws the robot (session 7:
+// two falls in TheirCornerIsKeptClearOf once the skills saturated at the gait's 0.9 rad/s).
+motion::WalkRequest limitTurnWhileStepping(motion::WalkRequest walk, const motion::WalkRequest& max,
+                                           double steppingFraction = 0.27);
+
 // Rough time (s) to get there at full speed: distance over forward speed plus the turns over the turn rate.
 double walkTime(const WalkCommand& command, const motion::WalkRequest& max);
 
