@@ -95,7 +95,10 @@ void SoccerServer::dropSession(net::ConnectionId id, const std::string& reason) 
   if (it == sessions_.end()) return;
   Session& s = it->second;
   log_->info("{} left: {}", describe(s), reason);
-  if (s.agent) sim_.removeAgent(*s.agent);
+  if (s.agent && sim_.stepPrepared())
+    deferredRemovals_.push_back(*s.agent);  // its island may be stepping: out after the step
+  else if (s.agent)
+    sim_.removeAgent(*s.agent);
   if (s.agent && s.stage == Stage::kPlaying) {
     pendingEvents_.push_back("leave " + std::string(protocol::sideName(s.side)) + " " +
                              std::to_string(s.unum));
@@ -208,6 +211,8 @@ void SoccerServer::handleFrame(Session& s, const std::string& payload) {
     }
   }
   if (action_.syn) s.synced = true;
+  // Its joint velocities are final: its island may be stepped once its other robots' agents are ready.
+  if (action_.syn && s.agent) sim_.readyToStep(*s.agent);
   // Answered at once, also when (init) came in the same frame (the robot enters only at the next step).
   if (action_.scene && !s.agent) sendWithoutBody(s);
 }
@@ -274,7 +279,10 @@ void SoccerServer::handleNetwork(std::chrono::milliseconds timeout) {
     if (monitorListener_ && net_.listenerOf(id) == *monitorListener_) {
       monitors_[id].peer = net_.peer(id);
       log_->info("monitor {} ({}) connected", id, monitors_[id].peer);
-      sendToMonitors(id);  // the header and the whole scene at once, as rcssserver3d does
+      if (sim_.stepPrepared())
+        deferredMonitorScenes_.push_back(id);  // the world is being stepped: after the step
+      else
+        sendToMonitors(id);  // the header and the whole scene at once, as rcssserver3d does
       continue;
     }
     Session s;
@@ -286,7 +294,10 @@ void SoccerServer::handleNetwork(std::chrono::milliseconds timeout) {
   }
   for (const net::IncomingFrame& frame : events.frames) {
     if (monitors_.count(frame.id)) {  // a trainer's last commands count even when it closed right after
-      handleMonitorFrame(frame.id, frame.payload);
+      if (sim_.stepPrepared())
+        deferredMonitorFrames_.emplace_back(frame.id, frame.payload);
+      else
+        handleMonitorFrame(frame.id, frame.payload);
       continue;
     }
     auto it = sessions_.find(frame.id);
@@ -331,9 +342,16 @@ void SoccerServer::dropSilentAgents() {
 }
 
 void SoccerServer::stepAndSend() {
-  enterJoiningRobots();
+  // A robot whose (init) came while the step was prepared enters at the next one.
+  const bool prepared = sim_.stepPrepared();
+  if (!prepared) enterJoiningRobots();
   sayInOrder();
   sim_.step();
+  if (prepared) {
+    ++overlappedSteps_;
+    overlapBatches_ += static_cast<std::uint64_t>(sim_.lastStepBatches());
+  }
+  runDeferred();
   referee_.update();
   if (options_.kickOffAfter && sim_.game().playMode == protocol::PlayMode::kBeforeKickOff &&
       referee_.modeTime() >= *options_.kickOffAfter - 1e-9) {
@@ -366,6 +384,33 @@ void SoccerServer::stepAndSend() {
   if (!monitors_.empty() &&
       sim_.cycle() % static_cast<std::uint64_t>(std::max(1, options_.monitorInterval)) == 0)
     sendToMonitors();
+  prepareNextStep();
+}
+
+void SoccerServer::prepareNextStep() {
+  if (!options_.sync || !options_.overlapStep || stopTimeReached() || sim_.game().beamAllowed()) return;
+  bool anyRobot = false;
+  for (const auto& [id, s] : sessions_) {
+    if (s.stage == Stage::kAwaitInit || s.stage == Stage::kJoining) return;
+    anyRobot = anyRobot || s.stage == Stage::kPlaying;
+  }
+  for (const auto& [id, m] : monitors_)
+    if (m.lockstep) return;
+  if (anyRobot) sim_.prepareStep();
+}
+
+void SoccerServer::runDeferred() {
+  for (const sim::AgentId agent : deferredRemovals_)
+    sim_.removeAgent(agent);
+  deferredRemovals_.clear();
+  const auto scenes = std::move(deferredMonitorScenes_);
+  deferredMonitorScenes_.clear();
+  for (const net::ConnectionId id : scenes)
+    if (monitors_.count(id)) sendToMonitors(id);
+  const auto frames = std::move(deferredMonitorFrames_);
+  deferredMonitorFrames_.clear();
+  for (const auto& [id, payload] : frames)
+    handleMonitorFrame(id, payload);
 }
 
 void SoccerServer::recordCycle() {
@@ -475,6 +520,9 @@ int SoccerServer::run() {
              stopRequested_.load() ? "signal"
              : gameOverQuit_       ? "--quit-after-game-over reached"
                                    : "--stop-after reached");
+  log_->info("{} of {} steps overlapped with the agents, {:.2f} island batches each", overlappedSteps_,
+             sim_.cycle(),
+             overlappedSteps_ == 0 ? 0.0 : static_cast<double>(overlapBatches_) / overlappedSteps_);
   gameLog_.flush();
   gameLog_.close();
   if (options_.printSummary) {

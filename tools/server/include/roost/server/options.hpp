@@ -25,6 +25,9 @@ struct ServerOptions {
   bool visionNoise = true;
   unsigned threads = 2;  // ODE island threads (SimConfig::threads; adaptive: the faster of the pool and one)
   bool adaptiveThreads = true;  // SimConfig::adaptiveThreads
+  // Sync mode: step the islands of robots whose agents have sent (syn) while the others still think
+  // (Simulation::prepareStep; the same bits, docs/sim.md "The overlapped step").
+  bool overlapStep = true;
   int maxPlayersPerTeam = 11;
   bool printSummary = false;
   // Kick off by itself after this many simulated seconds in BeforeKickOff, at the start and at half

@@ -8,6 +8,8 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "roost/net/server.hpp"
 #include "roost/protocol/action_codec.hpp"
@@ -101,6 +103,13 @@ class SoccerServer {
   bool everyAgentSynced() const;
   void dropSilentAgents();
   void stepAndSend();
+  // Sync mode: the next step prepared (Simulation::prepareStep) when nothing that moves a body can come
+  // before it: no beam allowed in the play mode, no robot about to join, no lockstep monitor. Until the
+  // step, what would move, add or remove a body waits for the step to be over (runDeferred).
+  void prepareNextStep();
+  // What arrived while a step was prepared: robots of agents that left, new monitors' first scene, monitor
+  // commands; applied just after the step, as if they had come after it.
+  void runDeferred();
   void recordCycle();  // the game log line and the match summary of the cycle just stepped
   bool stopTimeReached() const;
   bool anyAgent() const;  // a session that has sent (scene)
@@ -124,6 +133,11 @@ class SoccerServer {
   MonitorFrame monitorFrame_;
   std::vector<std::string> pendingEvents_;
   std::vector<std::string> beamEvents_;  // refused beams of this cycle, sorted into the log
+  std::uint64_t overlappedSteps_ = 0;    // steps prepared (Simulation::prepareStep) and their batches
+  std::uint64_t overlapBatches_ = 0;
+  std::vector<sim::AgentId> deferredRemovals_;
+  std::vector<net::ConnectionId> deferredMonitorScenes_;
+  std::vector<std::pair<net::ConnectionId, std::string>> deferredMonitorFrames_;
   bool gameOverQuit_ = false;
   std::chrono::steady_clock::time_point lastStep_;
   std::atomic<bool> stopRequested_{false};
