@@ -100,6 +100,21 @@ KickOffLog readKickOff(const std::vector<nlohmann::json>& log) {
   return k;
 }
 
+// Our kick-off was one clean touch: there was one, the ball left the centre spot (within `touchWithin` s
+// of the kick-off when given: 15 s is before the referee drops the ball), the kick moved it more than 1 m
+// (when `kicked`), and the referee saw no kick-off foul.
+void expectOneCleanTouch(const KickOffLog& k, std::optional<double> touchWithin = 15.0, bool kicked = true) {
+  ASSERT_TRUE(k.kickOff) << "no kick-off";
+  ASSERT_TRUE(k.touch) << "the ball never left the centre spot";
+  if (touchWithin) {
+    EXPECT_LT(*k.touch - *k.kickOff, *touchWithin);
+  }
+  if (kicked) {
+    EXPECT_GT(k.farthest, 1.0) << "the kick hardly moved the ball";
+  }
+  EXPECT_TRUE(k.fouls.empty()) << k.fouls.front();
+}
+
 TEST_F(SoccerTest, KickOffUntilTheFirstTouch) {
   // Left: the attacker #9 (home -0.7, 0) kicks off; right: the keeper #1 in its goal.
   startServer(
@@ -128,12 +143,7 @@ TEST_F(SoccerTest, KickOffIsOneCleanTouch) {
   waitForJoin("Roost", 9);
   startAgent("Other", 1);
   ASSERT_EQ(waitForServer(), 0);
-  const KickOffLog k = readKickOff(readLog());
-  ASSERT_TRUE(k.kickOff) << "no kick-off";
-  ASSERT_TRUE(k.touch) << "the ball never left the centre spot";
-  EXPECT_LT(*k.touch - *k.kickOff, 15.0);  // before the referee drops the ball
-  EXPECT_GT(k.farthest, 1.0) << "the kick hardly moved the ball";
-  EXPECT_TRUE(k.fouls.empty()) << k.fouls.front();
+  expectOneCleanTouch(readKickOff(readLog()));
 }
 
 // Our kick-off after a goal against us (session 4's full matches had two later kick-offs of ours end in
@@ -152,12 +162,7 @@ TEST_F(SoccerTest, OurKickOffAfterAGoalAgainstUsIsOneCleanTouch) {
     if (goal) afterGoal.push_back(c);
   }
   ASSERT_TRUE(goal) << "no goal against us";
-  const KickOffLog k = readKickOff(afterGoal);
-  ASSERT_TRUE(k.kickOff) << "no kick-off of ours after the goal";
-  ASSERT_TRUE(k.touch) << "the ball never left the centre spot";
-  EXPECT_LT(*k.touch - *k.kickOff, 15.0);  // before the referee drops the ball
-  EXPECT_GT(k.farthest, 1.0) << "the kick hardly moved the ball";
-  EXPECT_TRUE(k.fouls.empty()) << k.fouls.front();
+  expectOneCleanTouch(readKickOff(afterGoal));
 }
 
 // A kick-off of ours that the taker has to walk to (after a kick-off foul of theirs nobody is beamed:
@@ -168,10 +173,7 @@ TEST_F(SoccerTest, AKickOffTakenFromAfarIsOneCleanTouch) {
   startAgent("Roost", 9);
   train({"matNum9 matLeft"}, "(agent (unum 9) (team Left) (move -3 -2 0.4 -150))(playMode KickOff_Left)");
   ASSERT_EQ(waitForServer(), 0);
-  const KickOffLog k = readKickOff(readLog());
-  ASSERT_TRUE(k.kickOff) << "no kick-off";
-  ASSERT_TRUE(k.touch) << "the ball never left the centre spot";
-  EXPECT_TRUE(k.fouls.empty()) << k.fouls.front();
+  expectOneCleanTouch(readKickOff(readLog()), std::nullopt, false);  // the walk may outlast the 15 s
 }
 
 // Getting up from the back while play runs: roost-server's referee freezes a robot's limbs for 1 s when
