@@ -40,6 +40,7 @@ bool KickOffHold::touchedByAnother(const world::WorldModel& world) {
 void KickOffHold::update(const world::WorldModel& world) {
   const auto mode = world.playMode();
   if (isOurKickOff(world)) {
+    if (!inOurKickOff_) kickOffSince_ = world.time();
     inOurKickOff_ = true;
     holding_ = false;
     const auto ball = ballLocal(world);
@@ -48,7 +49,8 @@ void KickOffHold::update(const world::WorldModel& world) {
   }
   if (mode == protocol::PlayMode::kPlayOn) {
     if (inOurKickOff_) {
-      holding_ = nearBall_;
+      // PlayOn after the referee's drop (nobody touched the ball in time) has no taker to hold.
+      holding_ = nearBall_ && world.time() - kickOffSince_ < params_.dropAfter;
       since_ = world.time();
       recent_.clear();
     }

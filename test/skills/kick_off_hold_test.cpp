@@ -33,6 +33,20 @@ TEST(KickOffHold, TheTakerIsHeldOnceOurKickOffTurnsIntoPlayOn) {
   EXPECT_TRUE(hold.holding());
 }
 
+TEST(KickOffHold, NobodyIsHeldAfterTheRefereesDropBall) {
+  // Our kick-off untaken for 15 s: the referee drops the ball (PlayOn) while the would-be taker stands at
+  // it. That was no touch of ours, so it may play the ball (session 7, AKickOffTakenFromAfarIsOneCleanTouch).
+  test::SkillWorld w(protocol::Side::kLeft, 9);
+  KickOffHold hold;
+  w.place({-0.4, 0}, 0);
+  w.setBall(Eigen::Vector2d(0, 0));
+  w.mode = PlayMode::kKickOffLeft;
+  run(w, hold, 760);  // 15.2 s
+  w.mode = PlayMode::kPlayOn;
+  run(w, hold, 30);
+  EXPECT_FALSE(hold.holding());
+}
+
 TEST(KickOffHold, EndsWhenAnotherPlayerMovesTheBall) {
   test::SkillWorld w(protocol::Side::kLeft, 9);
   KickOffHold hold;

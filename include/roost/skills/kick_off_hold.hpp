@@ -26,6 +26,10 @@ struct KickOffHoldParams {
   double maxPlayerAge = 0.5;    // s: only players seen or heard this recently count
   double restJump = 0.3;        // m: the ball's resting point moved this much means it was touched
   double jumpWindow = 0.5;      // s: over which the resting point is compared
+  // s: PlayOn this long after our kick-off began is the referee's drop ball (roost-server and
+  // rcssserver3d drop it after 15 s), not a touch: nobody is held (session 7: a taker that reached the
+  // ball just as it was dropped was held off it for the whole 60 s).
+  double dropAfter = 14.9;
 };
 
 class KickOffHold {
@@ -48,6 +52,7 @@ class KickOffHold {
   bool nearBall_ = false;  // during our kick-off, at the latest cycle
   bool holding_ = false;
   double since_ = 0;
+  double kickOffSince_ = 0;  // when our kick-off began
 };
 
 }  // namespace roost::skills
