@@ -37,9 +37,13 @@ PARAMS = {
     "h3": (100, 40, 100), "k3": (-13.6, -80, 0), "a3": (7.6, -45, 60),
     "sh3": (21.2, -20, 70), "sk3": (-49.6, -110, -10), "sa3": (31.2, -20, 60), "sr3": (21, 5, 30),
     "la3": (-80, -85, 30), "ra3": (-80, -85, 30), "wE": (0.15, 0.06, 0.3),
+    # --extended: the kicking leg's hip roll during the kick, and a line before the kick in which the support
+    # leg alone starts the throw (sh3, sk3, sa3 at full speed) for wP s (none while wP < 0.02).
+    "kr3": (21, 5, 35), "wP": (0, 0, 0.12),
     "wF": (0.5, 0.2, 0.8), "wG": (0.6, 0.2, 0.8),
 }
-WAITS = ["w0", "wB", "wC", "wD", "wE", "wF", "wG"]
+WAITS = ["w0", "wB", "wC", "wD", "wP", "wE", "wF", "wG"]
+EXTENDED = ["kr3", "wP"]
 MAX_WAIT_SUM = 2.85
 FAST = 351.77
 
@@ -54,7 +58,11 @@ def script(p, name):
         f"llj3={f(p['h1'])} llj4={f(p['k1'])} llj5={f(p['a1'])} wait={p['wC']:.2f}",
         f"llj3={f(p['h2'])} llj4={f(p['k2'])} llj5={f(p['a2'])} rlj3={f(p['sh2'])} rlj4={f(p['sk2'])} "
         f"rlj5={f(p['sa2'])} laj1={f(p['la2'])} raj1={f(p['ra2'])} wait={p['wD']:.2f}",
+    ] + ([
+        f"rlj3={f(p['sh3'])}@{FAST} rlj4={f(p['sk3'])}@{FAST} rlj5={f(p['sa3'])}@{FAST} "
+        f"wait={p['wP']:.2f} min={p['wP']:.2f}"] if p["wP"] >= 0.02 else []) + [
         f"llj3={f(p['h3'])}@{FAST} llj4={f(p['k3'])}@{FAST} llj5={f(p['a3'])}@{FAST} "
+        + (f"llj2={f(p['kr3'])} " if abs(p["kr3"] - p["roll"]) > 0.05 else "") +
         f"rlj3={f(p['sh3'])}@{FAST} rlj4={f(p['sk3'])}@{FAST} rlj5={f(p['sa3'])}@{FAST} "
         f"rlj2={f(p['sr3'])} rlj6={f(-p['sr3'])} laj1={f(p['la3'])}@{FAST} raj1={f(p['ra3'])}@{FAST} "
         f"wait={p['wE']:.2f} min={p['wE']:.2f}",
@@ -120,6 +128,7 @@ def main():
     ap.add_argument("--start", help="a file of 'name value' lines to start from")
     ap.add_argument("--sigma", type=float, default=0.12, help="start step, as a fraction of each range")
     ap.add_argument("--rng", type=int, default=1)
+    ap.add_argument("--extended", action="store_true", help="also search kr3 and wP (above)")
     ap.add_argument("--deadline", type=float, default=0, help="stop at this Unix time")
     args = ap.parse_args()
     rnd = random.Random(args.rng)
@@ -134,12 +143,19 @@ def main():
     path = os.path.join(conf, "motions", name + ".mot")
 
     best = {k: v[0] for k, v in PARAMS.items()}
+    given = set()
     if args.start:
         for line in open(args.start):
             if line.strip():
                 k, v = line.split()
                 if k in best:
                     best[k] = float(v)
+                    given.add(k)
+    if "kr3" not in given:
+        best["kr3"] = best["roll"]  # the kicking leg keeps the weight shift's roll
+    if not args.extended:
+        for k in EXTENDED:
+            del PARAMS[k]
     clamp_params(best)
 
     def evaluate(p, screen):
