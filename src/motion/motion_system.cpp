@@ -28,6 +28,12 @@ Gait takeDefaultGait(const std::map<std::string, Gait>& gaits, const std::string
 
 }  // namespace
 
+GetUpKind chooseGetUp(bool lyingFront, int failedBackInARow, int rollAfter) {
+  if (lyingFront) return GetUpKind::kFront;
+  if (rollAfter >= 0 && failedBackInARow >= rollAfter) return GetUpKind::kRoll;
+  return GetUpKind::kBack;
+}
+
 MotionSystem::MotionSystem(MotionConfig config, ScriptLibrary scripts, std::map<std::string, Gait> gaits)
     : config_(std::move(config)),
       scripts_(std::move(scripts)),
@@ -92,7 +98,17 @@ void MotionSystem::startScript(const std::string& name, bool mirrored, double no
 }
 
 bool MotionSystem::isGetUp(const std::string& name) const {
-  return name == config_.getUpFront || name == config_.getUpBack;
+  return name == config_.getUpFront || name == config_.getUpBack || name == config_.getUpRoll;
+}
+
+void MotionSystem::updateGetUpEscalation(double dt) {
+  const bool upright = fall_.state() == BodyState::kUpright;
+  if (upright && autoGetUpActive_ && player_.running()) rose_ = true;
+  uprightFor_ = upright ? uprightFor_ + dt : 0;
+  if (uprightFor_ >= config_.getUpStoodTime - 1e-9) {  // up: the get-ups so far did their job
+    failedBack_ = 0;
+    lastGetUp_ = GetUpKind::kNone;
+  }
 }
 
 void MotionSystem::updateSettling(const MotionInput& in, double dt) {
@@ -144,13 +160,28 @@ const MotionOutput& MotionSystem::step(const MotionInput& in, const MotionReques
   fall_.update(in.acc, dt);
   stance_.update(in.gyroDegPerSec, in.acc, dt);
   updateSettling(in, dt);
-  const bool gettingUp = autoGetUpActive_ && player_.running();
+  updateGetUpEscalation(dt);
+  bool gettingUp = autoGetUpActive_ && player_.running();
+  // A get-up that raised the torso and lies again has failed: it is cut, and the next one starts now.
+  if (config_.cutFailedGetUp && gettingUp && rose_ && fall_.fallen()) gettingUp = false;
   if (config_.autoGetUp && fall_.fallen() && !gettingUp) {
-    const auto& name = fall_.state() == BodyState::kLyingFront ? config_.getUpFront : config_.getUpBack;
+    if (lastGetUp_ == GetUpKind::kBack) {
+      ++failedBack_;
+    } else if (lastGetUp_ == GetUpKind::kRoll) {
+      failedBack_ = 0;  // rolled (onto the front, or not): the back get-up has its turn again
+    }
+    const int rollAfter = findScript(config_.getUpRoll) ? config_.rollAfterFailedBack : -1;
+    const GetUpKind kind = chooseGetUp(fall_.state() == BodyState::kLyingFront, failedBack_, rollAfter);
+    const auto& name = kind == GetUpKind::kFront  ? config_.getUpFront
+                       : kind == GetUpKind::kRoll ? config_.getUpRoll
+                                                  : config_.getUpBack;
     if (findScript(name)) {
       gait_.reset();
       startScript(name, false, in.time, in);
       autoGetUpActive_ = true;
+      lastGetUp_ = kind;
+      rose_ = false;
+      ++getUpsStarted_;
     } else {
       out_.error = "fallen, but get-up script '" + name + "' is not loaded";
     }

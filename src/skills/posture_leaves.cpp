@@ -39,7 +39,18 @@ void GetUp::onEnter(Context& c) {
     // Lying on a side: the chest's tilt towards the ground decides (up points to -y when face down).
     front = world.body().orientation().upInTorso().y() < 0;
   }
-  script_ = front ? frontScript : backScript;
+  // Did the last run from the back fail? Then it counts towards the roll; a roll gives the back its turn
+  // again.
+  const bool fellAgain = lastFailed_ || c.time - lastEnd_ < stoodTime;
+  if (kind_ == motion::GetUpKind::kBack && fellAgain) {
+    ++failedBack_;
+  } else if (kind_ == motion::GetUpKind::kRoll || !fellAgain) {
+    failedBack_ = 0;
+  }
+  kind_ = motion::chooseGetUp(front, failedBack_, rollScript.empty() ? -1 : rollAfter);
+  script_ = kind_ == motion::GetUpKind::kFront  ? frontScript
+            : kind_ == motion::GetUpKind::kRoll ? rollScript
+                                                : backScript;
 }
 
 Capability GetUp::capability(const Context& c, const Goal&) const {
@@ -48,8 +59,16 @@ Capability GetUp::capability(const Context& c, const Goal&) const {
 
 Status GetUp::tick(Context& c, const Goal&) {
   const world::WorldModel& world = worldOf(c);
-  if (world.body().fall().state() == world::FallState::kUpright) return Status::Success;
-  if (c.time - start_ > timeout && world.fallen()) return Status::Failure;
+  if (world.body().fall().state() == world::FallState::kUpright) {
+    lastFailed_ = false;
+    lastEnd_ = c.time;
+    return Status::Success;
+  }
+  if (c.time - start_ > timeout && world.fallen()) {
+    lastFailed_ = true;
+    lastEnd_ = c.time;
+    return Status::Failure;
+  }
   motion::MotionRequest& r = requestOf(c);
   r.kind = motion::MotionRequest::Kind::kScript;
   r.script = script_;
@@ -76,6 +95,14 @@ void registerPostureLeaves(behavior::Registry& registry) {
                    "plays the get-up script for the side the robot lies on; Success when upright again")
       .param("front_script", &GetUp::frontScript, behavior::Str().def("getup_front").help("lying face down"))
       .param("back_script", &GetUp::backScript, behavior::Str().def("getup_back").help("lying face up"))
+      .param(
+          "roll_script", &GetUp::rollScript,
+          behavior::Str().def("roll_to_front").help("from the back onto the front, after failed back runs"))
+      .param(
+          "roll_after", &GetUp::rollAfter,
+          behavior::Int().def(1).range(-1, 10).help("failed back runs in a row before the roll; -1: never"))
+      .param("stood_time", &GetUp::stoodTime,
+             behavior::Num().def(1.5).range(0, 10).unit("s").help("upright this long after Success: up"))
       .param("timeout", &GetUp::timeout,
              behavior::Num().def(6).range(0.5, 60).unit("s").help("Failure when still lying after it"));
 }

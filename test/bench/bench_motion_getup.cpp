@@ -13,6 +13,9 @@
 //   5 forward walk, lifted to 0.9 m and dropped (the integration test's fall)
 //   6 stepping in place, thrown sideways (lying on a side)
 //   7 forward walk, pushed from behind, then the referee moves the lying robot beside the field
+//   8 as 1, then a robot (held joints, standing) is put at its feet, torso to torso 0.45-0.7 m (seeded)
+//   9 as 1, then that robot is put beside it (left or right, seeded)
+//   10 as 5 (the drop), then the robot at its feet
 // Play runs (PlayOn) all the time, with roost-server's self-collision foul judged by its own Referee
 // (trial::SelfCollisionReferee: parts of the robot overlapping >= 4 cm freeze those limbs' joints for 1 s),
 // as in a match; ROOST_TRIAL_SELF_COLLISION=0 switches the rule off (the figures before session 6).
@@ -35,6 +38,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -82,12 +86,33 @@ double holdNeeded() {
   return s;
 }
 
+// ROOST_TRIAL_WINDOW=S: a success must stand within S s of the get-up's start instead of 4 (the roll onto
+// the front and the front get-up after it take longer than one get-up).
+double window() {
+  static const double s = [] {
+    const char* w = std::getenv("ROOST_TRIAL_WINDOW");
+    return w != nullptr ? std::atof(w) : 4.0;
+  }();
+  return s;
+}
+
+int othersCount() {
+  static const int n = [] {
+    const char* o = std::getenv("ROOST_TRIAL_OTHERS");
+    return o != nullptr ? std::atoi(o) : 0;
+  }();
+  return n;
+}
+
 MotionSystem makeSystem(int robotType) {
   motion::MotionConfig config;
   config.jointCount = robot::jointCountForType(robotType);  // as the agent does
   config.robotType = robotType;  // NAME_typeT.mot over NAME.mot, as the agent should set it
   config.gain = trialGain();
   config.autoGetUp = true;
+  if (const char* r = std::getenv("ROOST_TRIAL_ROLL_AFTER")) config.rollAfterFailedBack = std::atoi(r);
+  if (const char* c = std::getenv("ROOST_TRIAL_CUT_FAILED")) config.cutFailedGetUp = std::atoi(c) != 0;
+  if (const char* s = std::getenv("ROOST_TRIAL_ROLL_SCRIPT")) config.getUpRoll = s;
   return trial::loadMotionSystem(config);
 }
 
@@ -104,6 +129,7 @@ struct FallCase {
   bool walking;
   int fallDir;  // 0 forward, 1 backward, 2 to the left, 3 to the right, -1 seeded, -2 drop, -3 a side
   bool refereeMove;
+  int neighbour = 0;  // 1: a robot stands at the lying robot's feet, 2: beside it (once it lies)
 };
 
 FallCase fallCase(int f) {
@@ -122,8 +148,14 @@ FallCase fallCase(int f) {
       return {{0.3, 0, 0}, true, -2, false};
     case 6:
       return {{0, 0, 0}, false, -3, false};
-    default:
+    case 7:
       return {{0.3, 0, 0}, true, 0, true};
+    case 8:
+      return {{-0.3, 0, 0}, true, 1, false, 1};
+    case 9:
+      return {{-0.3, 0, 0}, true, 1, false, 2};
+    default:
+      return {{0.3, 0, 0}, true, -2, false, 1};
   }
 }
 
@@ -163,6 +195,7 @@ struct Attempt {
   int scripts = 0;            // get-up scripts started
   int fouls = 0;              // self-collision fouls from the fall on
   double best = 0;  // highest (torso height / 0.36, capped at 1) + up axis z after the get-up's start: 2 = up
+  double minUpY = 1;  // lowest y of the world's up in the torso frame in the window: -1 = lying face down
 };
 
 Attempt attempt(int type, int fall, std::uint64_t seed) {
@@ -172,6 +205,26 @@ Attempt attempt(int type, int fall, std::uint64_t seed) {
   const auto a = sim.addAgent(type);
   sim.setTeam(a, 1, protocol::Side::kLeft, "Roost");
   sim.beam(a, rng.uniform(-5, -2), rng.uniform(-2, 2), rng.uniform(-180, 180));
+  // ROOST_TRIAL_OTHERS=N: N more robots (type 0, no agent: their joints held) stand at seeded spots 3-8 m
+  // away, so that the world, as in a match, holds more than this robot (docs/motion.md: the back get-up was
+  // tuned alone in this world and failed in a quarter of the matches' attempts).
+  for (int k = 0; k < othersCount(); ++k) {
+    const auto o = sim.addAgent(0);
+    sim.setTeam(o, 2 + k, protocol::Side::kRight, "Others");
+    const double angle = rng.uniform(-3.14159, 3.14159), distance = rng.uniform(3, 8);
+    sim.beam(o, -3.5 + distance * std::cos(angle), distance * std::sin(angle), rng.uniform(-180, 180));
+  }
+  // Falls 8-10: a second robot (no agent: its joints held, it stands like a statue) waits off the field
+  // and is put next to the robot once it lies, as the matches' failed back get-ups had one (docs/motion.md).
+  std::optional<sim::AgentId> neighbour;
+  if (fc.neighbour > 0) {
+    neighbour = sim.addAgent(0);
+    sim.setTeam(*neighbour, 1, protocol::Side::kRight, "Others");
+    sim.beam(*neighbour, -8, 8, 0);
+  }
+  const double neighbourDistance = rng.uniform(0.45, 0.7);  // torso to torso, m
+  const double neighbourSide = rng.uniform(-1, 1) < 0 ? -1 : 1;
+  bool neighbourPlaced = false;
   trial::SelfCollisionReferee referee(sim);
   int foulsBeforeFall = 0;
   std::vector<std::pair<robot::BodyPartId, robot::BodyPartId>> overlapping;  // for the trace
@@ -214,6 +267,16 @@ Attempt attempt(int type, int fall, std::uint64_t seed) {
       sim.setBall({0, 0, 0.042});
       moved = true;
       continue;
+    }
+    if (neighbour && r.fell && !neighbourPlaced && motion.fallDetector().fallen()) {
+      // At its feet (the torso's -z axis on the ground) or beside it (its x axis), facing it.
+      const Eigen::Vector3d local =
+          fc.neighbour == 1 ? Eigen::Vector3d(0, 0, -1) : Eigen::Vector3d(neighbourSide, 0, 0);
+      const Eigen::Vector3d axis = truth.torsoOrientation * local;
+      const Eigen::Vector2d dir = Eigen::Vector2d(axis.x(), axis.y()).normalized();
+      const Eigen::Vector2d at = truth.torsoPosition.head<2>() + neighbourDistance * dir;
+      sim.place(*neighbour, {at.x(), at.y(), 0.4}, robot::radToDeg(std::atan2(-dir.y(), -dir.x())));
+      neighbourPlaced = true;
     }
     const auto& out = motion.step(in, req);
     protocol::Action action;
@@ -270,27 +333,36 @@ Attempt attempt(int type, int fall, std::uint64_t seed) {
     if (getUpStart < 0) continue;
     const auto after = sim.truth(a);
     const double tt = (c + 1) * kCycle - getUpStart;
-    if (traceLevel() >= 2 && c % 10 == 0) {
+    if (traceLevel() >= 2 && c % (traceLevel() >= 4 ? 5 : 10) == 0) {
       const Eigen::Vector3d u = motion.fallDetector().up();
-      std::fprintf(stderr, "    t=%.2f z=%.3f tilt=%.1f up-in-torso %.2f %.2f %.2f %s line=%zu fouls=%d\n",
-                   tt, after.torsoPosition.z(), tiltDeg(after), u.x(), u.y(), u.z(),
+      std::fprintf(stderr, "    t=%.2f z=%.3f tilt=%.1f up-in-torso %.2f %.2f %.2f %s line=%zu fouls=%d", tt,
+                   after.torsoPosition.z(), tiltDeg(after), u.x(), u.y(), u.z(),
                    motion.scriptRunning() ? motion.activeScript().c_str() : "-",
                    motion.scriptPlayer().lineIndex(), r.fouls);
+      if (traceLevel() >= 4) {  // the left arm's and leg's pitch joints, deg
+        for (auto j : {JointId::kLArm1, JointId::kLArm2, JointId::kLLeg1, JointId::kLLeg3, JointId::kLLeg4,
+                       JointId::kLLeg5}) {
+          std::fprintf(stderr, " %s=%.0f", std::string(robot::joint(j).perceptor).c_str(),
+                       robot::radToDeg(in.angles[robot::index(j)]));
+        }
+      }
+      std::fprintf(stderr, "\n");
     }
     const bool up = tiltDeg(after) < 25 && after.torsoPosition.z() > 0.3;
-    if (tt <= 4.0) {
+    if (tt <= window()) {
       const Eigen::Vector3d upAxis = after.torsoOrientation * Eigen::Vector3d::UnitZ();
       r.best = std::max(r.best, std::min(after.torsoPosition.z() / 0.36, 1.0) + upAxis.z());
+      r.minUpY = std::min(r.minUpY, (after.torsoOrientation.inverse() * Eigen::Vector3d::UnitZ()).y());
     }
     if (!up) {
       holdStart = -1;
-      if (cutOff() && tt > 4.0) break;
+      if (cutOff() && tt > window()) break;
       continue;
     }
     if (holdStart < 0) holdStart = tt;
     if (tt - holdStart >= holdNeeded()) {
       r.upEventually = true;
-      r.success = holdStart <= 4.0;
+      r.success = holdStart <= window();
       r.timeToUp = holdStart;
       break;
     }
@@ -310,7 +382,7 @@ void BM_GetUpAfterFall(benchmark::State& state) {
   const char* n = std::getenv("ROOST_TRIAL_N");
   const int trials = n != nullptr ? std::atoi(n) : static_cast<int>(state.range(2));
   int ok = 0, fell = 0, eventually = 0, fouled = 0, fouls = 0;
-  double best = 0;
+  double best = 0, minUpY = 0;
   std::vector<double> times;
   for (auto _ : state) {
     ok = fell = eventually = fouled = fouls = 0;
@@ -322,6 +394,7 @@ void BM_GetUpAfterFall(benchmark::State& state) {
       if (r.fouls > 0) ++fouled;
       fouls += r.fouls;
       best += r.best / trials;
+      minUpY += r.minUpY / trials;
       if (!r.success) continue;
       ++ok;
       times.push_back(r.timeToUp);
@@ -346,6 +419,7 @@ void BM_GetUpAfterFall(benchmark::State& state) {
   state.counters["p90_s"] = pct(0.9);
   state.counters["worst_s"] = times.empty() ? 0 : times.back();
   state.counters["mean_best_upright"] = best;  // 2 = standing; for a tuning search
+  state.counters["mean_min_up_y"] = minUpY;    // -1 = was face down at some time (a roll's search)
   // The one case that has always worked (docs/motion.md: 20 of 20): a failure here is a regression, and
   // the program's exit code says so (the ctest smoke run checks it).
   if (type == 0 && fall == 0 && ok < trials) {
@@ -356,6 +430,12 @@ void BM_GetUpAfterFall(benchmark::State& state) {
 BENCHMARK(BM_GetUpAfterFall)
     ->ArgNames({"type", "fall", "trials"})
     ->ArgsProduct({{0, 1, 2, 3, 4}, {0, 1, 2, 3, 4, 5, 6, 7}, {1}})
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
+// The falls with a neighbour (two robots: twice the cost) for the types the team fields.
+BENCHMARK(BM_GetUpAfterFall)
+    ->ArgNames({"type", "fall", "trials"})
+    ->ArgsProduct({{0, 2, 4}, {8, 9, 10}, {1}})
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
 

@@ -385,5 +385,74 @@ TEST(MotionSystem, PlaysTheRobotTypesVariantOfAScriptWhenThereIsOne) {
   }
 }
 
+TEST(MotionSystem, ChooseGetUpRollsFromTheBackAfterEnoughFailedBackGetUps) {
+  EXPECT_EQ(chooseGetUp(true, 0, 1), GetUpKind::kFront);
+  EXPECT_EQ(chooseGetUp(true, 5, 1), GetUpKind::kFront);  // on the front the front get-up, always
+  EXPECT_EQ(chooseGetUp(false, 0, 1), GetUpKind::kBack);
+  EXPECT_EQ(chooseGetUp(false, 1, 1), GetUpKind::kRoll);
+  EXPECT_EQ(chooseGetUp(false, 1, 2), GetUpKind::kBack);
+  EXPECT_EQ(chooseGetUp(false, 2, 2), GetUpKind::kRoll);
+  EXPECT_EQ(chooseGetUp(false, 0, 0), GetUpKind::kRoll);   // 0: roll at once
+  EXPECT_EQ(chooseGetUp(false, 9, -1), GetUpKind::kBack);  // never roll
+}
+
+// A back get-up whose torso rose and fell back is cut as soon as the robot lies again, and the next get-up
+// from the back is the roll; after the roll the front get-up follows, and standing resets the count.
+TEST(MotionSystem, AFailedBackGetUpIsCutAndTheNextOneRollsOntoTheFront) {
+  std::vector<std::string> errors;
+  const auto conf = std::filesystem::path(ROOST_SOURCE_DIR) / "conf";
+  auto gaits = loadGaitDirectory(conf / "gaits", errors);
+  ScriptLibrary scripts;
+  scripts.loadDirectory(conf / "motions");
+  scripts.add(parseScript("posture=zero llj2=20 wait=0.4 min=0.4\n", "roll.mot", "roll_probe"));
+  MotionConfig config;
+  config.getUpRoll = "roll_probe";
+  MotionSystem m(config, scripts, gaits);
+  Plant p;
+  const auto run = [&](double seconds) {
+    for (int i = 0; i < static_cast<int>(std::lround(seconds / kDt)); ++i)
+      p.cycle(m, MotionRequest{});
+  };
+  p.in.acc = {0, 9.81, 0};  // lying on the back
+  run(0.6);
+  ASSERT_TRUE(m.scriptRunning());
+  EXPECT_EQ(m.activeScript(), "getup_back");
+  EXPECT_EQ(m.getUpsStarted(), 1);
+  run(1.5);
+  p.in.acc = {0, 0, 9.81};  // rocked up to sitting...
+  run(0.6);
+  EXPECT_EQ(m.activeScript(), "getup_back");
+  p.in.acc = {0, 9.81, 0};  // ...and fell back: cut within the detector's lying time and its filter
+  run(0.2);
+  EXPECT_EQ(m.activeScript(), "getup_back");
+  run(0.4);
+  EXPECT_EQ(m.getUpsStarted(), 2);
+  EXPECT_EQ(m.failedBackGetUps(), 1);
+  EXPECT_EQ(m.activeScript(), "roll_probe");
+  EXPECT_TRUE(m.scriptRunning());
+  for (int i = 1; i <= 15; ++i) {  // the roll turns it over a side onto its front
+    const double a = M_PI * i / 15;
+    p.in.acc = {9.81 * std::sin(a), 9.81 * std::cos(a), 0};
+    p.cycle(m, MotionRequest{});
+  }
+  run(0.5);
+  EXPECT_EQ(m.activeScript(), "getup_front");
+  EXPECT_EQ(m.getUpsStarted(), 3);
+  p.in.acc = {0, 0, 9.81};
+  run(2.0);
+  EXPECT_EQ(m.failedBackGetUps(), 0);
+  // Without the roll script loaded (or with rollAfterFailedBack < 0) the back get-up is played again.
+  MotionConfig noRoll;
+  noRoll.rollAfterFailedBack = -1;
+  MotionSystem again(noRoll, scripts, gaits);
+  Plant q;
+  q.in.acc = {0, 9.81, 0};
+  for (int i = 0; i < 1000 && again.getUpsStarted() < 2; ++i)  // the script ends with the robot still down
+    q.cycle(again, MotionRequest{});
+  EXPECT_EQ(again.getUpsStarted(), 2);
+  EXPECT_EQ(again.activeScript(), "getup_back");
+  EXPECT_EQ(again.failedBackGetUps(), 1);
+}
+
 }  // namespace
 }  // namespace roost::motion

@@ -82,6 +82,42 @@ TEST_P(GetUpOnASide, PlaysTheScriptForTheSideItLiesOnUntilUpright) {
 
 INSTANTIATE_TEST_SUITE_P(BackAndFront, GetUpOnASide, ::testing::Values(1, -1));
 
+// As motion's autoGetUp (motion::chooseGetUp): a back run whose Success did not last is a failed one, and
+// the next run from the back rolls onto the front; after the roll the back script has its turn again, and
+// a robot that stayed up starts from nothing.
+TEST(GetUp, RollsOntoTheFrontAfterAFailedRunFromTheBack) {
+  test::SkillWorld w;
+  w.stand(10);
+  GetUp getUp;
+  getUp.stoodTime = 3;  // s; SkillWorld::fall takes 1.5 s
+  const auto runFromTheBack = [&] {
+    w.fall(1);
+    w.resetRequest();
+    getUp.onEnter(w.context);
+    EXPECT_EQ(getUp.tick(w.context, {}), Status::Running);
+    return w.request.script;
+  };
+  EXPECT_EQ(runFromTheBack(), "getup_back");
+  w.rise();  // sat up: the world model says upright, the leaf succeeds...
+  w.resetRequest();
+  EXPECT_EQ(getUp.tick(w.context, {}), Status::Success);
+  EXPECT_EQ(runFromTheBack(), "roll_to_front");  // ...and the robot fell back at once
+  EXPECT_EQ(getUp.failedBackRuns(), 1);
+  EXPECT_EQ(runFromTheBack(), "getup_back");  // the roll left it on its back: the back script again
+  EXPECT_EQ(getUp.failedBackRuns(), 0);
+  w.rise();
+  w.resetRequest();
+  EXPECT_EQ(getUp.tick(w.context, {}), Status::Success);
+  w.stand(200);  // 4 s up
+  EXPECT_EQ(runFromTheBack(), "getup_back");
+  getUp.rollAfter = -1;  // never roll
+  w.rise();
+  w.resetRequest();
+  EXPECT_EQ(getUp.tick(w.context, {}), Status::Success);
+  EXPECT_EQ(runFromTheBack(), "getup_back");
+  EXPECT_EQ(getUp.failedBackRuns(), 1);
+}
+
 TEST(Walk, ScalesItsFractionsByThePlayersFullSpeed) {
   test::SkillWorld w;
   w.player.maxWalk = {0.4, 0.2, 1.0};

@@ -17,6 +17,10 @@
 // - When a get-up script ends (started by autoGetUp or requested), the robot settles: it holds the stand
 //   posture with the ankles' lean feedback until it is quiet (MotionConfig::settle*); only then does a
 //   walk or another script start (the walk with its normal start ramp).
+// - A get-up has failed when the torso rose (upright) during it and the robot lies again, or when it ended
+//   with the robot still lying: the next get-up starts at once (a failed script is cut). After
+//   rollAfterFailedBack failed back get-ups in a row the next one from the back is the roll script, which
+//   turns the robot onto its front, where the front get-up takes over (chooseGetUp).
 
 #include <array>
 #include <cstdint>
@@ -58,6 +62,12 @@ struct MotionInput {
   Eigen::Vector3d acc{0, 0, 9.81};                          // ACC, m/s^2, torso frame
 };
 
+// Which get-up to play: from the front the front get-up; from the back the back get-up, unless
+// `failedBackInARow` back get-ups in a row have failed and that is at least `rollAfter` (>= 0), then the roll
+// onto the front. `rollAfter` < 0: never roll. Shared by MotionSystem's autoGetUp and the get_up leaf.
+enum class GetUpKind : std::uint8_t { kNone, kFront, kBack, kRoll };
+GetUpKind chooseGetUp(bool lyingFront, int failedBackInARow, int rollAfter);
+
 enum class JointOwner : std::uint8_t { kPosture, kScript, kGait, kHead };
 
 struct MotionOutput {
@@ -85,6 +95,16 @@ struct MotionConfig {
   int robotType = 0;
   std::string getUpFront = "getup_front";
   std::string getUpBack = "getup_back";
+  // The escalation after failed back get-ups (chooseGetUp): the script that rolls the robot from its back
+  // onto its front, played after rollAfterFailedBack failed back get-ups in a row (0: at once; < 0: never,
+  // also when the script is not loaded). A back get-up counts as failed when the robot lies again without
+  // having stood for getUpStoodTime.
+  std::string getUpRoll = "roll_to_front";
+  int rollAfterFailedBack = 1;
+  double getUpStoodTime = 1.5;  // s upright (the fall detector) that count as up: the failures reset
+  // Cut a get-up whose torso rose and that lies again (the next starts at once) instead of playing its
+  // remaining lines on the ground (~1.5 s for getup_back).
+  bool cutFailedGetUp = true;
   // The ankles' lean feedback on script lines with `lean=` and while settling (balance.hpp).
   StanceGains stance;
   // After a get-up script ends, the robot holds the stand posture (lean feedback on) until the gyro and
@@ -118,7 +138,9 @@ class MotionSystem {
   const FallDetector& fallDetector() const { return fall_; }
   bool scriptActive() const { return scriptActive_; }  // running, or finished and holding
   bool scriptRunning() const { return player_.running(); }
-  bool settling() const { return settling_; }  // holding still after a get-up
+  bool settling() const { return settling_; }           // holding still after a get-up
+  int failedBackGetUps() const { return failedBack_; }  // failed back get-ups in a row (autoGetUp)
+  int getUpsStarted() const { return getUpsStarted_; }  // get-ups autoGetUp started (cuts included)
   const StanceBalance& stanceBalance() const { return stance_; }
   const std::string& activeScript() const { return activeScript_; }
   const MotionOutput& output() const { return out_; }
@@ -150,6 +172,12 @@ class MotionSystem {
   std::uint32_t activeRun_ = 0;     // counts script starts: each start is a new source
   std::uint32_t requestedRun_ = 0;  // the request's scriptRun of the running script
   bool autoGetUpActive_ = false;
+  void updateGetUpEscalation(double dt);
+  GetUpKind lastGetUp_ = GetUpKind::kNone;  // the last get-up autoGetUp started, until the robot stood
+  bool rose_ = false;                       // the torso was upright during that get-up
+  int failedBack_ = 0;
+  int getUpsStarted_ = 0;
+  double uprightFor_ = 0;
   StanceBalance stance_;
   bool settling_ = false;
   double settleStart_ = 0;

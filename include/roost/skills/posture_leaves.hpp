@@ -6,6 +6,7 @@
 
 #include "roost/behavior/leaf.hpp"
 #include "roost/behavior/registry.hpp"
+#include "roost/motion/motion_system.hpp"
 
 namespace roost::skills {
 
@@ -27,23 +28,34 @@ class Stand : public behavior::Leaf {
 // get_up: plays the get-up script for the side the robot lies on (getup_front when on the front,
 // getup_back otherwise: a side fall is taken by the sign of the chest's tilt), chosen when the leaf starts.
 // Success once the world model reports the robot upright again; Failure when it is still lying after
-// `timeout` s (the script then restarts on the next run).
+// `timeout` s (the script then restarts on the next run). Escalation as motion's autoGetUp does it
+// (motion::chooseGetUp): a run from the back that ended in Failure, or whose Success the robot did not keep
+// for `stoodTime` s, failed; after `rollAfter` such runs in a row the next run from the back plays
+// `rollScript` (onto the front) instead.
 class GetUp : public behavior::Leaf {
  public:
   std::string frontScript = "getup_front";
   std::string backScript = "getup_back";
-  double timeout = 6;  // s
+  std::string rollScript = "roll_to_front";
+  int rollAfter = 1;       // < 0: never roll
+  double timeout = 6;      // s
+  double stoodTime = 1.5;  // s
 
   void onEnter(behavior::Context& c) override;
   behavior::Capability capability(const behavior::Context& c, const behavior::Goal& g) const override;
   behavior::Status tick(behavior::Context& c, const behavior::Goal& g) override;
 
   const std::string& script() const { return script_; }
+  int failedBackRuns() const { return failedBack_; }
 
  private:
   std::string script_;
   double start_ = 0;
   std::uint32_t run_ = 0;
+  motion::GetUpKind kind_ = motion::GetUpKind::kNone;  // of the current or last run
+  bool lastFailed_ = false;                            // the last run ended in Failure
+  double lastEnd_ = -1e9;                              // when the last run ended (Success or Failure)
+  int failedBack_ = 0;
 };
 
 void registerPostureLeaves(behavior::Registry& registry);
