@@ -3,7 +3,9 @@
 // 22 Nao in-process (collision + dWorldStep only) in the same run. Figures: docs/performance.md "## server".
 //
 // Args of BM_Match22: kick-off (0: they hold their posture in BeforeKickOff, 1: they play after a kick-off),
-// ODE island threads of the server. The rate is read from the monitor stream (one frame per simulated second,
+// ODE island threads of the server, overlap (0: --no-overlap, the whole world stepped after the last (syn);
+// 1: the default, islands stepped as their agents answer; in BeforeKickOff, where beams are allowed, both
+// are the same). The rate is read from the monitor stream (one frame per simulated second,
 // --monitor-interval 50), so the monitor costs next to nothing.
 
 #include <benchmark/benchmark.h>
@@ -111,12 +113,14 @@ std::size_t count(const std::string& text, const std::string& needle) {
 void BM_Match22(benchmark::State& state) {
   const bool kickOff = state.range(0) != 0;
   const std::string threads = std::to_string(state.range(1));
+  const bool overlap = state.range(2) != 0;
   double simulated = 0, wall = 0;
   for (auto _ : state) {
     std::vector<std::string> serverArgs{
         ROOST_SERVER_BIN,     "--sync", "--port",         "0",  "--monitor-port", "0",
         "--monitor-interval", "50",     "--sync-timeout", "20", "--threads",      threads};
     if (kickOff) serverArgs.insert(serverArgs.end(), {"--kickoff-after", "3"});
+    if (!overlap) serverArgs.push_back("--no-overlap");
     Child server(serverArgs, true);
     const int port = server.readNumberAfter("listening on port");
     const int monitorPort = server.readNumberAfter("monitor on port");
@@ -160,11 +164,13 @@ void BM_Match22(benchmark::State& state) {
   state.counters["wall_ms_per_cycle"] = wall / simulated * 20.0;
 }
 BENCHMARK(BM_Match22)
-    ->ArgNames({"kickoff", "threads"})
-    ->Args({0, 1})
-    ->Args({1, 1})
-    ->Args({0, 2})
-    ->Args({1, 2})
+    ->ArgNames({"kickoff", "threads", "overlap"})
+    ->Args({0, 1, 1})
+    ->Args({1, 1, 1})
+    ->Args({1, 1, 0})
+    ->Args({0, 2, 1})
+    ->Args({1, 2, 1})
+    ->Args({1, 2, 0})
     ->Iterations(1)
     ->Unit(benchmark::kSecond)
     ->UseRealTime();

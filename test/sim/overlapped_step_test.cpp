@@ -25,7 +25,7 @@ constexpr int kPairs = 11;
 
 struct Trace {
   std::vector<std::uint64_t> bits;  // every part's pose, torso velocity, the ball, every cycle
-  std::string perceptions;          // every agent's perception as sent, every cycle
+  std::string perceptions;          // every agent's perception as sent, before every step
   std::size_t robotContacts = 0;
   std::size_t multiBatchCycles = 0;  // cycles stepped in more than one dWorldStep
   bool ballTouched = false;
@@ -51,24 +51,39 @@ Trace run(unsigned threads, bool overlapped, std::uint32_t orderSeed) {
   std::mt19937 order(orderSeed);
   Trace t;
   for (int c = 0; c < kCycles; ++c) {
-    if (overlapped) sim.prepareStep();
     for (std::size_t n = 0; n < ids.size(); ++n) {
       for (std::size_t i = 0; i < robot::kHingeCount; ++i) {
         const double phase = 0.37 * static_cast<double>(i + n) + 0.08 * c;
         sim.setJointVelocity(ids[n], robot::jointAt(i), 3.0 * std::sin(phase));
       }
     }
+    // Every agent's perception of the state before the step, as the server sends them.
+    std::vector<std::string> perceptions(ids.size());
+    const auto perceive = [&](std::size_t n) {
+      if (auto error = protocol::writePerception(sim.perceive(ids[n]), perceptions[n]))
+        throw std::runtime_error(*error);
+    };
     if (overlapped) {
-      // A random part of the agents in a random order, with pauses; step() makes the others ready.
+      // Perceived in a random order, a random part of the agents made ready as they go, with pauses (so
+      // that islands are stepped meanwhile); step() makes the others ready.
+      sim.prepareStep();
       std::vector<std::size_t> agents(ids.size());
       for (std::size_t n = 0; n < agents.size(); ++n)
         agents[n] = n;
       std::shuffle(agents.begin(), agents.end(), order);
       const std::size_t readyCount = order() % (ids.size() + 1);
-      for (std::size_t k = 0; k < readyCount; ++k) {
-        sim.readyToStep(ids[agents[k]]);
+      for (std::size_t k = 0; k < agents.size(); ++k) {
+        perceive(agents[k]);
+        if (k < readyCount) sim.readyToStep(ids[agents[k]]);
         if (order() % 3 == 0) std::this_thread::sleep_for(std::chrono::microseconds(order() % 400));
       }
+    } else {
+      for (std::size_t n = 0; n < ids.size(); ++n)
+        perceive(n);
+    }
+    for (const std::string& text : perceptions) {
+      t.perceptions += text;
+      t.perceptions += '\n';
     }
     // Said after islands may have been stepped: heard from where the speaker's head was before the step.
     for (std::size_t n = 0; n < ids.size(); ++n)
@@ -86,10 +101,6 @@ Trace run(unsigned threads, bool overlapped, std::uint32_t orderSeed) {
       const Eigen::Vector3d v = sim.torsoLinearVelocity(id);
       for (int k = 0; k < 3; ++k)
         add(t, v[k]);
-      std::string text;
-      if (auto error = protocol::writePerception(sim.perceive(id), text)) throw std::runtime_error(*error);
-      t.perceptions += text;
-      t.perceptions += '\n';
     }
     const Eigen::Vector3d ball = sim.ballPosition();
     const Eigen::Vector3d ballV = sim.ballVelocity();
@@ -134,6 +145,9 @@ TEST(OverlappedStep, WhatWouldMoveABodyIsRefusedWhilePrepared) {
   EXPECT_THROW(sim.setBall({1, 0, 0.1}), std::logic_error);
   EXPECT_THROW(sim.addAgent(0), std::logic_error);
   EXPECT_THROW(sim.removeAgent(id), std::logic_error);
+  EXPECT_NO_THROW(sim.perceive(id));
+  sim.readyToStep(id);
+  EXPECT_THROW(sim.perceive(id), std::logic_error);
   sim.step();
   EXPECT_FALSE(sim.stepPrepared());
   EXPECT_NO_THROW(sim.place(id, {0, 0, 0.4}, 0));

@@ -212,7 +212,7 @@ void SoccerServer::handleFrame(Session& s, const std::string& payload) {
   }
   if (action_.syn) s.synced = true;
   // Its joint velocities are final: its island may be stepped once its other robots' agents are ready.
-  if (action_.syn && s.agent) sim_.readyToStep(*s.agent);
+  if (action_.syn && s.agent && s.perceived) sim_.readyToStep(*s.agent);
   // Answered at once, also when (init) came in the same frame (the robot enters only at the next step).
   if (action_.scene && !s.agent) sendWithoutBody(s);
 }
@@ -346,7 +346,9 @@ void SoccerServer::stepAndSend() {
   const bool prepared = sim_.stepPrepared();
   if (!prepared) enterJoiningRobots();
   sayInOrder();
+  const auto stepStart = Clock::now();
   sim_.step();
+  stepSeconds_ += std::chrono::duration<double>(Clock::now() - stepStart).count();
   if (prepared) {
     ++overlappedSteps_;
     overlapBatches_ += static_cast<std::uint64_t>(sim_.lastStepBatches());
@@ -367,24 +369,39 @@ void SoccerServer::stepAndSend() {
     pendingEvents_.push_back(std::move(text));
   }
   lastStep_ = Clock::now();
+  // The log and the monitors read the world, so they come before the islands may be stepped.
+  recordCycle();
+  if (!monitors_.empty() &&
+      sim_.cycle() % static_cast<std::uint64_t>(std::max(1, options_.monitorInterval)) == 0)
+    sendToMonitors();
+  prepareNextStep();
+  const bool overlap = sim_.stepPrepared();
+  std::vector<net::ConnectionId> order;
   for (auto& [id, s] : sessions_) {
     s.synced = false;
-    if (!net_.isOpen(id)) continue;
+    s.perceived = false;
+    order.push_back(id);
+  }
+  for (const net::ConnectionId id : order) {
+    auto it = sessions_.find(id);
+    if (it == sessions_.end() || !net_.isOpen(id)) continue;
+    Session& s = it->second;
     if (s.stage == Stage::kAwaitInit) sendWithoutBody(s);  // real-time mode: until its (init) comes
     if (!s.agent) continue;
     const protocol::Perception perception = sim_.perceive(*s.agent);
+    s.perceived = true;
     outgoing_.clear();
     if (auto error = protocol::writePerception(perception, outgoing_)) {
       log_->error("{}: cannot write the perception: {}", describe(s), *error);
       continue;
     }
     net_.send(id, outgoing_);
+    // The agents that have answered already: their islands are stepped while the rest are sent.
+    if (overlap) handleNetwork(std::chrono::milliseconds(0));
   }
-  recordCycle();
-  if (!monitors_.empty() &&
-      sim_.cycle() % static_cast<std::uint64_t>(std::max(1, options_.monitorInterval)) == 0)
-    sendToMonitors();
-  prepareNextStep();
+  if (!overlap) return;
+  for (auto& [id, s] : sessions_)  // a (syn) that came before its perception (handleFrame waits for it)
+    if (s.synced && s.agent) sim_.readyToStep(*s.agent);
 }
 
 void SoccerServer::prepareNextStep() {
@@ -520,9 +537,13 @@ int SoccerServer::run() {
              stopRequested_.load() ? "signal"
              : gameOverQuit_       ? "--quit-after-game-over reached"
                                    : "--stop-after reached");
-  log_->info("{} of {} steps overlapped with the agents, {:.2f} island batches each", overlappedSteps_,
-             sim_.cycle(),
-             overlappedSteps_ == 0 ? 0.0 : static_cast<double>(overlapBatches_) / overlappedSteps_);
+  // The step's wall time after the last (syn): what the overlap takes off the cycle.
+  log_->info(
+      "{} of {} steps overlapped with the agents, {:.2f} island batches each; {:.2f} ms a step after "
+      "the last (syn)",
+      overlappedSteps_, sim_.cycle(),
+      overlappedSteps_ == 0 ? 0.0 : static_cast<double>(overlapBatches_) / overlappedSteps_,
+      sim_.cycle() == 0 ? 0.0 : 1000 * stepSeconds_ / static_cast<double>(sim_.cycle()));
   gameLog_.flush();
   gameLog_.close();
   if (options_.printSummary) {

@@ -189,6 +189,8 @@ void Simulation::step() {
     for (auto& a : s.agents)
       a->headBeforeStep.reset();
     s.batches->finish();
+    for (auto& a : s.agents)
+      a->body->footLoads() = {};
     s.contacts->finish();
   } else {
     for (auto& a : s.agents) {

@@ -92,6 +92,8 @@ struct Simulation::Impl {
 
   std::vector<protocol::HeardMessage> hear(const AgentState& listener) const;
   protocol::Vision vision(AgentState& observer);
+  // Fills visible (what every camera could see) for the state now, unless it is up to date.
+  void gatherVisible();
 
   SimConfig config;
   dWorldID world;
@@ -109,6 +111,7 @@ struct Simulation::Impl {
   bool prepared = false;
   std::vector<std::size_t> islandOf;
   std::vector<int> unready;
+  bool ballAloneReleased = false;
   std::vector<std::unique_ptr<AgentState>> agents;
   AgentId nextId = 0;
   std::uint64_t cycle = 0;

@@ -44,8 +44,7 @@ void Simulation::prepareStep() {
   for (auto& a : s.agents) {
     a->body->applyDrag();
     a->previousTorsoVelocity = a->body->linearVelocity(robot::BodyPartId::kTorso);
-    a->body->footLoads() = {};
-    a->readyToStep = false;
+    a->readyToStep = false;  // the foot loads stay for perceive until step()
     a->headBeforeStep = a->body->pose(robot::BodyPartId::kHead).translation();
   }
   const dReal* v = dBodyGetLinearVel(s.ball);
@@ -55,6 +54,7 @@ void Simulation::prepareStep() {
   dBodyAddTorque(s.ball, -physics::kBallAngularDrag * w[0], -physics::kBallAngularDrag * w[1],
                  -physics::kBallAngularDrag * w[2]);
   s.collide();
+  s.gatherVisible();  // what the cameras see now, for the perceptions sent while islands are stepped
 
   // ODE's islands: each robot is one through its hinges; contacts join robots and the ball.
   const std::size_t n = s.agents.size();
@@ -99,8 +99,7 @@ void Simulation::prepareStep() {
   if (!s.batches) s.batches = std::make_unique<IslandBatches>(*s.stepper, physics::kStep);
   s.batches->begin(std::move(islands));
   s.prepared = true;
-  for (std::size_t k = 0; k < s.unready.size(); ++k)
-    if (s.unready[k] == 0) s.batches->release(k);  // the ball alone
+  s.ballAloneReleased = false;  // with the first robot: the perceptions before it still see the ball
 }
 
 void Simulation::readyToStep(AgentId id) {
@@ -113,6 +112,11 @@ void Simulation::readyToStep(AgentId id) {
     s.applyMotors(a);
     a.readyToStep = true;
     if (--s.unready[s.islandOf[i]] == 0) s.batches->release(s.islandOf[i]);
+    if (!s.ballAloneReleased) {
+      s.ballAloneReleased = true;
+      for (std::size_t k = 0; k < s.unready.size(); ++k)
+        if (s.unready[k] == 0) s.batches->release(k);  // an island without robots (the ball alone)
+    }
     return;
   }
   throw std::out_of_range("simulation: no agent with id " + std::to_string(id));

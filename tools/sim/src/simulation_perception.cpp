@@ -36,31 +36,34 @@ std::vector<protocol::HeardMessage> Simulation::Impl::hear(const AgentState& lis
   return out;
 }
 
-protocol::Vision Simulation::Impl::vision(AgentState& observer) {
-  if (visibleVersion != version) {
-    VisibleWorld& world = visible;
-    world.robots.clear();
-    visibleIds.clear();
-    const dReal* b = dBodyGetPosition(ball);
-    world.ball = Eigen::Vector3d(b[0], b[1], b[2]);
-    for (const auto& other : agents) {
-      if (other->side == protocol::Side::kUnknown) continue;
-      VisibleRobot r;
-      r.team = other->team;
-      r.unum = other->unum;
-      const std::pair<protocol::PlayerPart, BodyPartId> parts[] = {
-          {protocol::PlayerPart::kHead, BodyPartId::kHead},
-          {protocol::PlayerPart::kRLowerArm, BodyPartId::kRLowerArm},
-          {protocol::PlayerPart::kLLowerArm, BodyPartId::kLLowerArm},
-          {protocol::PlayerPart::kRFoot, BodyPartId::kRFoot},
-          {protocol::PlayerPart::kLFoot, BodyPartId::kLFoot}};
-      for (const auto& [seen, part] : parts)
-        r.parts.emplace_back(seen, other->body->pose(part).translation());
-      world.robots.push_back(std::move(r));
-      visibleIds.push_back(other->id);
-    }
-    visibleVersion = version;
+void Simulation::Impl::gatherVisible() {
+  if (visibleVersion == version) return;
+  VisibleWorld& world = visible;
+  world.robots.clear();
+  visibleIds.clear();
+  const dReal* b = dBodyGetPosition(ball);
+  world.ball = Eigen::Vector3d(b[0], b[1], b[2]);
+  for (const auto& other : agents) {
+    if (other->side == protocol::Side::kUnknown) continue;
+    VisibleRobot r;
+    r.team = other->team;
+    r.unum = other->unum;
+    const std::pair<protocol::PlayerPart, BodyPartId> parts[] = {
+        {protocol::PlayerPart::kHead, BodyPartId::kHead},
+        {protocol::PlayerPart::kRLowerArm, BodyPartId::kRLowerArm},
+        {protocol::PlayerPart::kLLowerArm, BodyPartId::kLLowerArm},
+        {protocol::PlayerPart::kRFoot, BodyPartId::kRFoot},
+        {protocol::PlayerPart::kLFoot, BodyPartId::kLFoot}};
+    for (const auto& [seen, part] : parts)
+      r.parts.emplace_back(seen, other->body->pose(part).translation());
+    world.robots.push_back(std::move(r));
+    visibleIds.push_back(other->id);
   }
+  visibleVersion = version;
+}
+
+protocol::Vision Simulation::Impl::vision(AgentState& observer) {
+  gatherVisible();
   VisibleWorld& world = visible;
   for (std::size_t i = 0; i < world.robots.size(); ++i)
     world.robots[i].self = visibleIds[i] == observer.id;
@@ -110,6 +113,9 @@ protocol::Perception Simulation::perceiveWithoutBody(int robotType) const {
 protocol::Perception Simulation::perceive(AgentId id) {
   Impl& s = *impl_;
   AgentState& a = s.agent(id);
+  if (s.prepared && a.readyToStep)
+    throw std::logic_error("simulation: perceive of agent " + std::to_string(id) +
+                           " after readyToStep: its island may have been stepped");
   const NaoBody& body = *a.body;
   protocol::Perception p;
   p.time = time();

@@ -62,6 +62,7 @@ class SoccerServer {
     protocol::Side side = protocol::Side::kUnknown;
     std::string team;
     bool synced = false;
+    bool perceived = false;  // this cycle's perception is written (its island may be stepped after it)
     std::chrono::steady_clock::time_point lastHeard;
     // The referee's mode start cycle when a refused beam was last logged: one log event per play mode.
     std::optional<std::uint64_t> beamRefusedInMode;
@@ -135,6 +136,7 @@ class SoccerServer {
   std::vector<std::string> beamEvents_;  // refused beams of this cycle, sorted into the log
   std::uint64_t overlappedSteps_ = 0;    // steps prepared (Simulation::prepareStep) and their batches
   std::uint64_t overlapBatches_ = 0;
+  double stepSeconds_ = 0;  // wall time in Simulation::step
   std::vector<sim::AgentId> deferredRemovals_;
   std::vector<net::ConnectionId> deferredMonitorScenes_;
   std::vector<std::pair<net::ConnectionId, std::string>> deferredMonitorFrames_;

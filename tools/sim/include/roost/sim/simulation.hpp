@@ -112,8 +112,11 @@ class Simulation {
   // contacts). An island without robots may be stepped at once.
   // Between prepareStep() and step(), the caller must not call what moves, adds or removes a body (add,
   // remove, place, move, setPosture, setBall, a beam that is allowed, stepPhysicsOnly: std::logic_error)
-  // nor read the world (perceive, truth, partPose, jointAngles, selfCollisions, ...): islands are being
-  // stepped on the batch thread. say() takes the head position from before the step, as without it.
+  // nor read the world (truth, partPose, jointAngles, selfCollisions, ...): islands are being stepped on
+  // the batch thread. perceive(id) is allowed until readyToStep(id) (std::logic_error after it) and gives
+  // what it gives before prepareStep (what the cameras see was gathered by prepareStep); so the
+  // perceptions can go out while the first islands are stepped. say() takes the head position from before
+  // the step, as without it. The first readyToStep also lets the islands without robots go.
   // readyToStep(id): the agent's joint velocities for this step are final (its motors are set now; later
   // setJointVelocities count from the next step); its island is stepped as soon as all its robots are
   // ready. A no-op when no step is prepared.
