@@ -28,7 +28,12 @@
 // Environment: ROOST_TRIAL_TRACE=1 prints every attempt (the accelerometer when the get-up starts, each
 // script started, the outcome); ROOST_TRIAL_TRACE=2 also a line every 0.2 s. ROOST_TRIAL_CONF=DIR reads
 // DIR/motions and DIR/gaits. ROOST_TRIAL_N overrides N; ROOST_TRIAL_GAIN the controller gain;
-// ROOST_TRIAL_HOLD=S asks for an upright hold of S s instead of 0.5.
+// ROOST_TRIAL_HOLD=S asks for an upright hold of S s instead of 0.5; ROOST_TRIAL_WINDOW=S counts a success
+// within S s instead of 4 (retries included); ROOST_TRIAL_OTHERS=N puts N more robots 3-8 m away;
+// ROOST_TRIAL_CUT_FAILED=0 keeps playing a failed get-up to its end (MotionConfig::cutFailedGetUp);
+// ROOST_TRIAL_ROLL_AFTER=K and ROOST_TRIAL_ROLL_SCRIPT=NAME set the escalation (rollAfterFailedBack,
+// getUpRoll; K=0 plays NAME at once from the back, for tuning a roll); the counter mean_min_up_y is the
+// lowest chest-up component in the window (-1: was face down).
 
 #include <benchmark/benchmark.h>
 
