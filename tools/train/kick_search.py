@@ -7,7 +7,8 @@ of the bench (dx 0.125-0.15 m, dy +-0.015 m, yaw +-3 deg), roost-server's self-c
 agent's gain 8, autoGetUp on. It trains on seeds SEED0+1 .. SEED0+N (default 100 + 1..10), which the
 reported series (seeds 1..20) does not use.
 
-Score of a candidate: per kick, the distance along the heading (0 if more than 15 deg off), minus 3 for a
+Score of a candidate: per kick, the distance along the heading (0 if more than 15 deg off; with --max-deg D
+less than 15, scaled down linearly from 1 at D to 0 at 20 deg off), minus 3 for a
 fall, 3 for not being up at the end, 1.5 for a self-collision foul; the score is 0.7 * mean + 0.3 * worst.
 A candidate first plays the first 4 training kicks and goes on to the rest only if it is not clearly worse.
 The script's waits must sum to at most 2.85 s (the kick skill gives up after 2.9 s).
@@ -94,8 +95,12 @@ def run(bench, conf, kick_type, leg, seed0, n, env_extra=None):
     return kicks
 
 
+MAX_DEG = 15.0  # --max-deg D: a kick more than D off the heading counts less, linearly to 0 at 20 deg
+
+
 def kick_value(k):
-    v = k["along"] if abs(k["deg"]) <= 15 else 0.0
+    off = abs(k["deg"])
+    v = 0.0 if off > 15 else k["along"] * (1 - max(0.0, off - MAX_DEG) / (20 - MAX_DEG))
     return v - 3 * k["fell"] - 3 * k["notup"] - 1.5 * (k["fouls"] > 0)
 
 
@@ -130,7 +135,10 @@ def main():
     ap.add_argument("--rng", type=int, default=1)
     ap.add_argument("--extended", action="store_true", help="also search kr3 and wP (above)")
     ap.add_argument("--deadline", type=float, default=0, help="stop at this Unix time")
+    ap.add_argument("--max-deg", type=float, default=15.0, help="kicks further off count 0 m")
     args = ap.parse_args()
+    global MAX_DEG
+    MAX_DEG = args.max_deg
     rnd = random.Random(args.rng)
 
     conf = os.path.join(args.out, "conf")
