@@ -40,7 +40,7 @@
   <!-- Near their goal: shoot whenever a kick towards the goal is possible from where the robot stands;
        otherwise (and elsewhere) dribble towards the goal: walking the ball on needs no exact spot. -->
   <priority name="play_ball">
-    <leaf name="shoot_now" type="kick" when="ball_near_their_goal and kickable" commit="true"/>
+    <leaf name="shoot_now" type="kick" when="ball_near_their_goal and kickable_cleanly" commit="true"/>
     <leaf name="dribble_ball" type="dribble" when="ball_seen_recently" clearance="0.25"/>
     <!-- The ball not seen for 2 s: turn on the spot while the head looks around. -->
     <leaf name="find_ball" type="walk" omega="0.8"/>

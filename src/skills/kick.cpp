@@ -91,19 +91,41 @@ Status Kick::tick(Context& c, const Goal&) {
   return Status::Running;
 }
 
+namespace {
+
+bool kickableNow(const Context& c, double min) {
+  const world::WorldModel& world = worldOf(c);
+  const auto age = ballAge(world);
+  const auto ball = ballLocal(world);
+  if (world.fallen() || !ball || !age || *age > 1.0) return false;
+  const KickChoice k = chooseKick(*ball, world.pose(), attackTarget(world.field(), world.ball().position()),
+                                  kickGeometry(playerOf(c).robotType));
+  return k.value >= min;
+}
+
+}  // namespace
+
+bool shotOnGoal(const world::Field& field, const Eigen::Vector2d& ball, double heading, double postMargin) {
+  const Eigen::Vector2d goal = field.opponentGoal();
+  const double c = std::cos(heading);
+  if (!(c > 1e-6) || !ball.allFinite() || ball.x() >= goal.x()) return false;
+  const double yAtLine = ball.y() + std::tan(heading) * (goal.x() - ball.x());
+  return std::abs(yAtLine) <= field.dims().goalWidth / 2 - postMargin;
+}
+
 void registerKick(behavior::Registry& registry) {
   registry.predicate(
-      "kickable",
-      [](const Context& c, const Goal& g) {
+      "kickable_cleanly",
+      [](const Context& c) {
         const world::WorldModel& world = worldOf(c);
-        const auto age = ballAge(world);
-        const auto ball = ballLocal(world);
-        if (world.fallen() || !ball || !age || *age > 1.0) return false;
-        const KickChoice k =
-            chooseKick(*ball, world.pose(), attackTarget(world.field(), world.ball().position()),
-                       kickGeometry(playerOf(c).robotType));
-        return k.value >= g.arg("min", 0.5);
+        return kickableNow(c, 0.8) &&
+               shotOnGoal(world.field(), world.ball().position(), world.pose().heading);
       },
+      "a kick towards attackTarget has at least 0.8 capability now (go_to_ball's ready: the ball within "
+      "about 2 cm sideways of the foot's line, where the kick hits it) and the torso's line from the ball "
+      "crosses the goal line between the posts, 0.15 m inside them (shotOnGoal)");
+  registry.predicate(
+      "kickable", [](const Context& c, const Goal& g) { return kickableNow(c, g.arg("min", 0.5)); },
       "a kick towards attackTarget (into the opponent goal) has at least goal arg min (default 0.5) "
       "capability now");
   registry

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "roost/skills/dribble.hpp"
+#include "roost/skills/kick.hpp"
 #include "roost/skills/walk_control.hpp"
 #include "roost/world/angles.hpp"
 
@@ -76,6 +77,19 @@ TEST(DribbleDecision, OnTheWayRoundTheBallItTurnsTowardsTheAimOnceNearTheWaypoin
   EXPECT_FALSE(d.inControl);
   EXPECT_DOUBLE_EQ(d.walk.vx, 0);
   EXPECT_DOUBLE_EQ(std::abs(d.walk.omega), kGait.omega);
+}
+
+TEST(ShotOnGoal, TheTorsosLineFromTheBallMustCrossTheGoalLineInsideThePosts) {
+  EXPECT_TRUE(shotOnGoal(kField, {11, 0}, 0));
+  // Session 7's seed 4 at 109 s: from (11.78, -1.32) facing straight ahead the ball went to y = -1.29,
+  // past the post at -1.05.
+  EXPECT_FALSE(shotOnGoal(kField, {11.78, -1.32}, 0));
+  EXPECT_TRUE(shotOnGoal(kField, {11.78, -1.32}, std::atan2(1.32, 3.22)));  // at the goal's centre
+  // 0.15 m inside the post is the margin: 0.85 m off the centre at the line is in, 0.95 m is not.
+  EXPECT_TRUE(shotOnGoal(kField, {13, 0.85}, 0));
+  EXPECT_FALSE(shotOnGoal(kField, {13, 0.95}, 0));
+  EXPECT_FALSE(shotOnGoal(kField, {13, 0}, world::kPi));  // facing the own goal
+  EXPECT_FALSE(shotOnGoal(kField, {15.2, 0}, 0));         // beyond the goal line
 }
 
 TEST(LimitTurnWhileStepping, StandingTurnsAtTheFullRateAFullStepAtTheSteppingFraction) {

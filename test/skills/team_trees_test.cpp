@@ -90,6 +90,20 @@ TEST_F(TeamTrees, NearTheirGoalTheAttackerShoots) {
   EXPECT_EQ(w.request.script, "kick_left");
 }
 
+TEST_F(TeamTrees, NearTheirGoalABallOffTheFootIsDribbledNotKicked) {
+  // The ball 4 cm beside the left foot's line (a kick capability of about 0.5, which `kickable` took): the
+  // kick would brush it or miss it and stand 2.9 s at the ball (session 7's seed 4 at 90-96 s), so the
+  // attacker walks it on.
+  auto tree = load("attacker");
+  ASSERT_TRUE(tree);
+  test::SkillWorld w;
+  settle(w, {11.0, 0}, 0, {11.17, 0.095});
+  run(*tree, w);
+  EXPECT_FALSE(tree->ranLastTick("shoot_now")) << trace.compact();
+  EXPECT_TRUE(tree->ranLastTick("dribble_ball")) << trace.compact();
+  EXPECT_EQ(w.request.kind, Kind::kWalk);
+}
+
 TEST_F(TeamTrees, ATeammateNearerTheBallMakesThePlayerSupport) {
   auto tree = load("midfielder");
   ASSERT_TRUE(tree);

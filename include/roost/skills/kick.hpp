@@ -64,8 +64,14 @@ class Kick : public behavior::Leaf {
 // The kick geometry for a robot type (footY from its hip width); defaults for an invalid type.
 KickGeometry kickGeometry(int robotType);
 
-// Registers the kick leaf and the predicate kickable (goal arg min, default 0.5: the kick's value for the
-// ball and pose now is at least that).
+// Whether a kick from `ball` along `heading` (own field frame: the kick goes where the torso faces, within
+// about 1 deg, docs/motion.md) crosses the opponent goal line between the posts, `postMargin` m inside them.
+// Session 7's seed 4: a kick 8.7 deg off from 3.7 m, inside the kick's 25 deg aim tolerance, passed the post.
+bool shotOnGoal(const world::Field& field, const Eigen::Vector2d& ball, double heading,
+                double postMargin = 0.15);
+
+// Registers the kick leaf, the predicate kickable (goal arg min, default 0.5: the kick's value for the
+// ball and pose now is at least that) and kickable_cleanly (value at least 0.8 and shotOnGoal).
 void registerKick(behavior::Registry& registry);
 
 }  // namespace roost::skills
