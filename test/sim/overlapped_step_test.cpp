@@ -11,6 +11,7 @@
 #include <thread>
 #include <vector>
 
+#include "colliding_pairs.hpp"
 #include "roost/protocol/perception_codec.hpp"
 #include "roost/sim/simulation.hpp"
 
@@ -20,43 +21,26 @@
 namespace roost::sim {
 namespace {
 
+using test::Bits;
+using test::firstDifference;
+
 constexpr int kCycles = 80;
-constexpr int kPairs = 11;
 
 struct Trace {
-  std::vector<std::uint64_t> bits;  // every part's pose, torso velocity, the ball, every cycle
-  std::string perceptions;          // every agent's perception as sent, before every step
+  Bits bits;                // every part's pose, torso velocity, the ball, every cycle
+  std::string perceptions;  // every agent's perception as sent, before every step
   std::size_t robotContacts = 0;
   std::size_t multiBatchCycles = 0;  // cycles stepped in more than one dWorldStep
   bool ballTouched = false;
 };
 
-void add(Trace& t, double v) {
-  t.bits.push_back(std::bit_cast<std::uint64_t>(v));
-}
-
 Trace run(unsigned threads, bool overlapped, std::uint32_t orderSeed) {
   Simulation sim(SimConfig{.seed = 7, .threads = threads, .adaptiveThreads = false});
-  std::vector<AgentId> ids;
-  for (int p = 0; p < kPairs; ++p) {
-    const double x = -12.5 + 2.5 * p;
-    for (int k = 0; k < 2; ++k) {
-      const AgentId id = sim.addAgent(p % 5);
-      sim.setTeam(id, p + 1, k == 0 ? protocol::Side::kLeft : protocol::Side::kRight, k == 0 ? "A" : "B");
-      sim.place(id, {x + (k == 0 ? -0.15 : 0.15), 0, 0.385}, k == 0 ? 0 : 180);
-      ids.push_back(id);
-    }
-  }
-  sim.setBall({0.0, 0, 0.042}, {0.3, 0.1, 0});
+  const std::vector<AgentId> ids = test::placeCollidingPairs(sim);
   std::mt19937 order(orderSeed);
   Trace t;
   for (int c = 0; c < kCycles; ++c) {
-    for (std::size_t n = 0; n < ids.size(); ++n) {
-      for (std::size_t i = 0; i < robot::kHingeCount; ++i) {
-        const double phase = 0.37 * static_cast<double>(i + n) + 0.08 * c;
-        sim.setJointVelocity(ids[n], robot::jointAt(i), 3.0 * std::sin(phase));
-      }
-    }
+    test::driveJoints(sim, ids, c);
     // Every agent's perception of the state before the step, as the server sends them.
     std::vector<std::string> perceptions(ids.size());
     const auto perceive = [&](std::size_t n) {
@@ -96,28 +80,21 @@ Trace run(unsigned threads, bool overlapped, std::uint32_t orderSeed) {
         const Eigen::Isometry3d pose = sim.partPose(id, part.id);
         for (int r = 0; r < 3; ++r)
           for (int k = 0; k < 4; ++k)
-            add(t, pose.matrix()(r, k));
+            t.bits.add(pose.matrix()(r, k));
       }
       const Eigen::Vector3d v = sim.torsoLinearVelocity(id);
       for (int k = 0; k < 3; ++k)
-        add(t, v[k]);
+        t.bits.add(v[k]);
     }
     const Eigen::Vector3d ball = sim.ballPosition();
     const Eigen::Vector3d ballV = sim.ballVelocity();
     for (int k = 0; k < 3; ++k) {
-      add(t, ball[k]);
-      add(t, ballV[k]);
+      t.bits.add(ball[k]);
+      t.bits.add(ballV[k]);
     }
   }
   t.ballTouched = sim.lastBallTouch().has_value();
   return t;
-}
-
-std::size_t firstDifference(const Trace& a, const Trace& b) {
-  std::size_t i = 0;
-  while (i < a.bits.size() && i < b.bits.size() && a.bits[i] == b.bits[i])
-    ++i;
-  return i;
 }
 
 TEST(OverlappedStep, IslandsInRandomBatchesGiveTheBitsOfOneStep) {
@@ -127,7 +104,7 @@ TEST(OverlappedStep, IslandsInRandomBatchesGiveTheBitsOfOneStep) {
   for (const auto& [threads, seed] : {std::pair{2U, 11U}, std::pair{1U, 12U}}) {
     const Trace overlapped = run(threads, true, seed);
     ASSERT_EQ(overlapped.bits.size(), serial.bits.size());
-    EXPECT_EQ(firstDifference(overlapped, serial), serial.bits.size())
+    EXPECT_EQ(firstDifference(overlapped.bits, serial.bits), serial.bits.size())
         << threads << " threads, seed " << seed;
     EXPECT_EQ(overlapped.perceptions, serial.perceptions) << threads << " threads, seed " << seed;
     EXPECT_EQ(overlapped.robotContacts, serial.robotContacts);

@@ -177,6 +177,15 @@ bool Simulation::say(AgentId id, const std::string& message) {
   return true;
 }
 
+void Simulation::Impl::applyBallDrag() {
+  const dReal* v = dBodyGetLinearVel(ball);
+  const dReal* w = dBodyGetAngularVel(ball);
+  dBodyAddForce(ball, -physics::kBallLinearDrag * v[0], -physics::kBallLinearDrag * v[1],
+                -physics::kBallLinearDrag * v[2]);
+  dBodyAddTorque(ball, -physics::kBallAngularDrag * w[0], -physics::kBallAngularDrag * w[1],
+                 -physics::kBallAngularDrag * w[2]);
+}
+
 void Simulation::step() {
   Impl& s = *impl_;
   ensureOde();
@@ -199,12 +208,7 @@ void Simulation::step() {
       a->previousTorsoVelocity = a->body->linearVelocity(BodyPartId::kTorso);
       a->body->footLoads() = {};
     }
-    const dReal* v = dBodyGetLinearVel(s.ball);
-    const dReal* w = dBodyGetAngularVel(s.ball);
-    dBodyAddForce(s.ball, -physics::kBallLinearDrag * v[0], -physics::kBallLinearDrag * v[1],
-                  -physics::kBallLinearDrag * v[2]);
-    dBodyAddTorque(s.ball, -physics::kBallAngularDrag * w[0], -physics::kBallAngularDrag * w[1],
-                   -physics::kBallAngularDrag * w[2]);
+    s.applyBallDrag();
     s.stepPhysics();
   }
   ++s.version;

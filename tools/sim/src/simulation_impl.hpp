@@ -82,6 +82,8 @@ struct Simulation::Impl {
   // The fixed order of the top-level geoms, then this step's contact joints.
   void collide();
   // The hinge motors of one robot for the next step: its target velocities, 0 where frozen.
+  // The ball's rolling drag, added to its force accumulator before a step.
+  void applyBallDrag();
   void applyMotors(AgentState& a);
   // Throws std::logic_error between prepareStep and step (what would move, add or remove a body).
   void requireNotPrepared(const char* call) const;

@@ -47,12 +47,7 @@ void Simulation::prepareStep() {
     a->readyToStep = false;  // the foot loads stay for perceive until step()
     a->headBeforeStep = a->body->pose(robot::BodyPartId::kHead).translation();
   }
-  const dReal* v = dBodyGetLinearVel(s.ball);
-  const dReal* w = dBodyGetAngularVel(s.ball);
-  dBodyAddForce(s.ball, -physics::kBallLinearDrag * v[0], -physics::kBallLinearDrag * v[1],
-                -physics::kBallLinearDrag * v[2]);
-  dBodyAddTorque(s.ball, -physics::kBallAngularDrag * w[0], -physics::kBallAngularDrag * w[1],
-                 -physics::kBallAngularDrag * w[2]);
+  s.applyBallDrag();
   s.collide();
   s.gatherVisible();  // what the cameras see now, for the perceptions sent while islands are stepped
 
