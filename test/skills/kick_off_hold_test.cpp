@@ -18,18 +18,30 @@ void run(test::SkillWorld& w, KickOffHold& hold, int n) {
   }
 }
 
+// Our taker (#9, we play left) 0.4 m behind the ball at the centre, the ball in view with the head straight,
+// in our kick-off.
+void setUpOurKickOff(test::SkillWorld& w) {
+  w.place({-0.4, 0}, 0);
+  w.setBall(Eigen::Vector2d(0, 0));
+  w.mode = PlayMode::kKickOffLeft;
+}
+
+// 3 s of our kick-off, then the touch: PlayOn with the ball rolled to (x, 0), and 0.6 s of it.
+void takeKickOff(test::SkillWorld& w, KickOffHold& hold, double x) {
+  run(w, hold, 150);
+  w.mode = PlayMode::kPlayOn;
+  w.setBall(Eigen::Vector2d(x, 0));
+  run(w, hold, 30);
+}
+
 TEST(KickOffHold, TheTakerIsHeldOnceOurKickOffTurnsIntoPlayOn) {
   test::SkillWorld w(protocol::Side::kLeft, 9);
   KickOffHold hold;
-  w.place({-0.4, 0}, 0);  // the ball 0.4 m ahead: in view with the head straight
-  w.setBall(Eigen::Vector2d(0, 0));
-  w.mode = PlayMode::kKickOffLeft;
+  setUpOurKickOff(w);
   run(w, hold, 150);
   EXPECT_FALSE(hold.holding()) << "no hold before the kick-off is taken";
   // The first touch: the referee switches to PlayOn; the ball rolled a little, the taker is beside it.
-  w.mode = PlayMode::kPlayOn;
-  w.setBall(Eigen::Vector2d(0.3, 0));
-  run(w, hold, 30);
+  takeKickOff(w, hold, 0.3);
   EXPECT_TRUE(hold.holding());
 }
 
@@ -38,9 +50,7 @@ TEST(KickOffHold, NobodyIsHeldAfterTheRefereesDropBall) {
   // it. That was no touch of ours, so it may play the ball (session 7, AKickOffTakenFromAfarIsOneCleanTouch).
   test::SkillWorld w(protocol::Side::kLeft, 9);
   KickOffHold hold;
-  w.place({-0.4, 0}, 0);
-  w.setBall(Eigen::Vector2d(0, 0));
-  w.mode = PlayMode::kKickOffLeft;
+  setUpOurKickOff(w);
   run(w, hold, 760);  // 15.2 s
   w.mode = PlayMode::kPlayOn;
   run(w, hold, 30);
@@ -50,13 +60,8 @@ TEST(KickOffHold, NobodyIsHeldAfterTheRefereesDropBall) {
 TEST(KickOffHold, EndsWhenAnotherPlayerMovesTheBall) {
   test::SkillWorld w(protocol::Side::kLeft, 9);
   KickOffHold hold;
-  w.place({-0.4, 0}, 0);  // the ball 0.4 m ahead: in view with the head straight
-  w.setBall(Eigen::Vector2d(0, 0));
-  w.mode = PlayMode::kKickOffLeft;
-  run(w, hold, 150);
-  w.mode = PlayMode::kPlayOn;
-  w.setBall(Eigen::Vector2d(2, 0));
-  run(w, hold, 30);
+  setUpOurKickOff(w);
+  takeKickOff(w, hold, 2);
   ASSERT_TRUE(hold.holding());
   // An opponent 1 m from the ball does not count, nor one that stands at it without touching it (session
   // 4's full matches: the hold ended so, and the taker committed the kick-off foul).
@@ -78,13 +83,8 @@ TEST(KickOffHold, EndsWhenAnotherPlayerMovesTheBall) {
 TEST(KickOffHold, ABallMovedWithNobodyElseAtItIsNoTouch) {
   test::SkillWorld w(protocol::Side::kLeft, 9);
   KickOffHold hold;
-  w.place({-0.4, 0}, 0);
-  w.setBall(Eigen::Vector2d(0, 0));
-  w.mode = PlayMode::kKickOffLeft;
-  run(w, hold, 150);
-  w.mode = PlayMode::kPlayOn;
-  w.setBall(Eigen::Vector2d(2, 0));
-  run(w, hold, 30);
+  setUpOurKickOff(w);
+  takeKickOff(w, hold, 2);
   ASSERT_TRUE(hold.holding());
   w.others = {{"Other", 9, {3.5, 1.5}}};  // 1.5 m away
   for (int i = 1; i <= 10; ++i) {
