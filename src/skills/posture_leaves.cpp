@@ -97,7 +97,7 @@ void registerPostureLeaves(behavior::Registry& registry) {
       .param("back_script", &GetUp::backScript, behavior::Str().def("getup_back").help("lying face up"))
       .param(
           "roll_script", &GetUp::rollScript,
-          behavior::Str().def("roll_to_front").help("from the back onto the front, after failed back runs"))
+          behavior::Str().def("").help("from the back onto the front, after failed back runs; empty: never"))
       .param(
           "roll_after", &GetUp::rollAfter,
           behavior::Int().def(1).range(-1, 10).help("failed back runs in a row before the roll; -1: never"))

@@ -85,10 +85,29 @@ INSTANTIATE_TEST_SUITE_P(BackAndFront, GetUpOnASide, ::testing::Values(1, -1));
 // As motion's autoGetUp (motion::chooseGetUp): a back run whose Success did not last is a failed one, and
 // the next run from the back rolls onto the front; after the roll the back script has its turn again, and
 // a robot that stayed up starts from nothing.
+// By default no roll script is named (none ships): a failed back run is followed by the back script again,
+// never by a request for a script that is not loaded.
+TEST(GetUp, WithoutARollScriptAFailedBackRunIsRetriedFromTheBack) {
+  test::SkillWorld w;
+  w.stand(10);
+  GetUp getUp;
+  for (int run = 0; run < 3; ++run) {
+    w.fall(1);
+    w.resetRequest();
+    getUp.onEnter(w.context);
+    EXPECT_EQ(getUp.tick(w.context, {}), Status::Running);
+    EXPECT_EQ(w.request.script, "getup_back") << "run " << run;
+    w.rise();
+    w.resetRequest();
+    EXPECT_EQ(getUp.tick(w.context, {}), Status::Success);
+  }
+}
+
 TEST(GetUp, RollsOntoTheFrontAfterAFailedRunFromTheBack) {
   test::SkillWorld w;
   w.stand(10);
   GetUp getUp;
+  getUp.rollScript = "roll_to_front";
   getUp.stoodTime = 3;  // s; SkillWorld::fall takes 1.5 s
   const auto runFromTheBack = [&] {
     w.fall(1);

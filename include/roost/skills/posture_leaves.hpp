@@ -31,12 +31,13 @@ class Stand : public behavior::Leaf {
 // `timeout` s (the script then restarts on the next run). Escalation as motion's autoGetUp does it
 // (motion::chooseGetUp): a run from the back that ended in Failure, or whose Success the robot did not keep
 // for `stoodTime` s, failed; after `rollAfter` such runs in a row the next run from the back plays
-// `rollScript` (onto the front) instead.
+// `rollScript` (onto the front) instead; empty (the default while no roll script ships): never, since a
+// request for a script that is not loaded would leave the robot lying with an error.
 class GetUp : public behavior::Leaf {
  public:
   std::string frontScript = "getup_front";
   std::string backScript = "getup_back";
-  std::string rollScript = "roll_to_front";
+  std::string rollScript;  // empty: never roll
   int rollAfter = 1;       // < 0: never roll
   double timeout = 6;      // s
   double stoodTime = 1.5;  // s
