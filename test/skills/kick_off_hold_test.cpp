@@ -34,6 +34,14 @@ void takeKickOff(test::SkillWorld& w, KickOffHold& hold, double x) {
   run(w, hold, 30);
 }
 
+// A kick: the ball rolls from (x, 0) along +x, 0.08 m a cycle for 10 cycles.
+void rollBallAway(test::SkillWorld& w, KickOffHold& hold, double x) {
+  for (int i = 1; i <= 10; ++i) {
+    w.setBall(Eigen::Vector2d(x + 0.08 * i, 0));
+    run(w, hold, 1);
+  }
+}
+
 TEST(KickOffHold, TheTakerIsHeldOnceOurKickOffTurnsIntoPlayOn) {
   test::SkillWorld w(protocol::Side::kLeft, 9);
   KickOffHold hold;
@@ -72,10 +80,7 @@ TEST(KickOffHold, EndsWhenAnotherPlayerMovesTheBall) {
   run(w, hold, 100);
   EXPECT_TRUE(hold.holding()) << "standing at the ball is no touch";
   // It kicks: the ball rolls away from it.
-  for (int i = 1; i <= 10; ++i) {
-    w.setBall(Eigen::Vector2d(2 + 0.08 * i, 0));
-    run(w, hold, 1);
-  }
+  rollBallAway(w, hold, 2);
   run(w, hold, 10);
   EXPECT_FALSE(hold.holding());
 }
@@ -87,10 +92,7 @@ TEST(KickOffHold, ABallMovedWithNobodyElseAtItIsNoTouch) {
   takeKickOff(w, hold, 2);
   ASSERT_TRUE(hold.holding());
   w.others = {{"Other", 9, {3.5, 1.5}}};  // 1.5 m away
-  for (int i = 1; i <= 10; ++i) {
-    w.setBall(Eigen::Vector2d(2 + 0.08 * i, 0));
-    run(w, hold, 1);
-  }
+  rollBallAway(w, hold, 2);
   run(w, hold, 30);
   EXPECT_TRUE(hold.holding());
 }
