@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "drag.hpp"
 #include "roost/robot/kinematics.hpp"
 #include "roost/sim/physics.hpp"
 
@@ -242,12 +243,7 @@ double NaoBody::lowestPoint() const {
 void NaoBody::applyDrag() {
   for (dBodyID b : bodies_) {
     if (b == nullptr) continue;
-    const dReal* v = dBodyGetLinearVel(b);
-    const dReal* w = dBodyGetAngularVel(b);
-    dBodyAddForce(b, -physics::kRobotLinearDrag * v[0], -physics::kRobotLinearDrag * v[1],
-                  -physics::kRobotLinearDrag * v[2]);
-    dBodyAddTorque(b, -physics::kRobotAngularDrag * w[0], -physics::kRobotAngularDrag * w[1],
-                   -physics::kRobotAngularDrag * w[2]);
+    addDrag(b, physics::kRobotLinearDrag, physics::kRobotAngularDrag);
   }
 }
 

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "drag.hpp"
 #include "ode_runtime.hpp"
 #include "roost/sim/field.hpp"
 #include "simulation_impl.hpp"
@@ -178,12 +179,7 @@ bool Simulation::say(AgentId id, const std::string& message) {
 }
 
 void Simulation::Impl::applyBallDrag() {
-  const dReal* v = dBodyGetLinearVel(ball);
-  const dReal* w = dBodyGetAngularVel(ball);
-  dBodyAddForce(ball, -physics::kBallLinearDrag * v[0], -physics::kBallLinearDrag * v[1],
-                -physics::kBallLinearDrag * v[2]);
-  dBodyAddTorque(ball, -physics::kBallAngularDrag * w[0], -physics::kBallAngularDrag * w[1],
-                 -physics::kBallAngularDrag * w[2]);
+  addDrag(ball, physics::kBallLinearDrag, physics::kBallAngularDrag);
 }
 
 void Simulation::step() {
