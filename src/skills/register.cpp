@@ -1,5 +1,6 @@
 #include "roost/skills/register.hpp"
 
+#include "roost/skills/back_up.hpp"
 #include "roost/skills/dribble.hpp"
 #include "roost/skills/head_leaves.hpp"
 #include "roost/skills/kick.hpp"
@@ -20,6 +21,7 @@ void registerSkills(behavior::Registry& registry) {
   registerDribble(registry);
   registerPositioningLeaves(registry);
   registerTeamPredicates(registry);
+  registerBackUp(registry);
 }
 
 }  // namespace roost::skills

@@ -92,19 +92,27 @@ double chaseCost(const Eigen::Vector2d& position, const Eigen::Vector2d& ball, d
   return position.x() > ball.x() + 0.2 ? cost + wrongSidePenalty : cost;
 }
 
-bool isClosestToBall(const world::WorldModel& world, double margin, bool withKeeper) {
-  if (!world.ball().known()) return false;
+int teammatesAheadForBall(const world::WorldModel& world, double margin, bool withKeeper) {
   const Eigen::Vector2d ball = world.ball().position();
   const double mine = chaseCost(world.pose().position, ball);
+  int ahead = 0;
   for (const auto& p : world.players().teammates()) {
     if (p.id == world.unum() || p.fallen || world.time() - p.lastSeen > 2.0) continue;
     if (p.id == 1 && !withKeeper) continue;
     // Clearly nearer, or about as near with a lower number: that teammate goes, so that two players of
     // nearly the same cost do not both go (two of a team near the ball is the crowding foul).
     const double theirs = chaseCost(p.position, ball);
-    if (theirs < mine - margin || (theirs <= mine + margin && p.id > 0 && p.id < world.unum())) return false;
+    if (theirs < mine - margin || (theirs <= mine + margin && p.id > 0 && p.id < world.unum())) ++ahead;
   }
-  return true;
+  return ahead;
+}
+
+bool isClosestToBall(const world::WorldModel& world, double margin, bool withKeeper) {
+  return world.ball().known() && teammatesAheadForBall(world, margin, withKeeper) == 0;
+}
+
+bool isSecondToBall(const world::WorldModel& world, double margin) {
+  return world.ball().known() && teammatesAheadForBall(world, margin, false) == 1;
 }
 
 bool isBallInOwnPenaltyArea(const world::WorldModel& world, double margin) {
@@ -141,6 +149,11 @@ void registerTeamPredicates(behavior::Registry& registry) {
       "no upright teammate heard or seen within 2 s is closer to the ball by more than goal arg margin "
       "(0.3 m; walking round the ball costs 1 m), nor within the margin with a lower number; the keeper "
       "counts only with goal arg with_keeper=1");
+  registry.predicate(
+      "second_to_ball",
+      [](const Context& c, const Goal& g) { return isSecondToBall(worldOf(c), g.arg("margin", 0.3)); },
+      "exactly one upright field player of the team (news within 2 s, the keeper left out) goes before this "
+      "agent by closest_to_ball's rule (goal arg margin, 0.3 m)");
   registry.predicate(
       "kick_off_hold", [](const Context& c) { return playerOf(c).kickOffHold; },
       "this agent took our kick-off and nobody else has touched the ball since (PlayerInfo::kickOffHold)");

@@ -25,6 +25,11 @@ double chaseCost(const Eigen::Vector2d& position, const Eigen::Vector2d& ball, d
 // `withKeeper`) has a chaseCost more than `margin` below this agent's own, or one within `margin` of it
 // and a lower uniform number. False when the ball is unknown.
 bool isClosestToBall(const world::WorldModel& world, double margin, bool withKeeper = false);
+// How many such teammates go before this agent by that rule (0: it is the closest).
+int teammatesAheadForBall(const world::WorldModel& world, double margin, bool withKeeper = false);
+// Exactly one field player (the keeper left out) goes before this agent: it backs the player at the ball
+// up (back_up.hpp). False when the ball is unknown.
+bool isSecondToBall(const world::WorldModel& world, double margin);
 // The ball estimate lies in the own penalty area grown by `margin` m.
 bool isBallInOwnPenaltyArea(const world::WorldModel& world, double margin);
 // The ball estimate is within `distance` m of the opponent goal's centre.
@@ -32,8 +37,8 @@ bool isBallNearTheirGoal(const world::WorldModel& world, double distance);
 
 // their_kick_off, our_set_play, their_set_play, goal_scored, game_over, closest_to_ball (goal args margin,
 // default 0.3 m, and with_keeper, default 0), ball_in_own_penalty_area (goal arg margin, default 0.3 m),
-// ball_near_their_goal (goal arg distance, default 5 m), ball_in_own_half, kick_off_hold
-// (PlayerInfo::kickOffHold).
+// second_to_ball (goal arg margin), ball_near_their_goal (goal arg distance, default 5 m), ball_in_own_half,
+// kick_off_hold (PlayerInfo::kickOffHold).
 void registerTeamPredicates(behavior::Registry& registry);
 
 }  // namespace roost::skills
