@@ -16,6 +16,7 @@
 //   8 as 1, then a robot (held joints, standing) is put at its feet, torso to torso 0.45-0.7 m (seeded)
 //   9 as 1, then that robot is put beside it (left or right, seeded)
 //   10 as 5 (the drop), then the robot at its feet
+//   11 as 1, then a robot lying on its side at its feet, torso to torso 0.55-0.8 m (seeded)
 // Play runs (PlayOn) all the time, with roost-server's self-collision foul judged by its own Referee
 // (trial::SelfCollisionReferee: parts of the robot overlapping >= 4 cm freeze those limbs' joints for 1 s),
 // as in a match; ROOST_TRIAL_SELF_COLLISION=0 switches the rule off (the figures before session 6).
@@ -30,10 +31,10 @@
 // DIR/motions and DIR/gaits. ROOST_TRIAL_N overrides N; ROOST_TRIAL_GAIN the controller gain;
 // ROOST_TRIAL_HOLD=S asks for an upright hold of S s instead of 0.5; ROOST_TRIAL_WINDOW=S counts a success
 // within S s instead of 4 (retries included); ROOST_TRIAL_OTHERS=N puts N more robots 3-8 m away;
-// ROOST_TRIAL_CUT_FAILED=0 keeps playing a failed get-up to its end (MotionConfig::cutFailedGetUp);
-// ROOST_TRIAL_ROLL_AFTER=K and ROOST_TRIAL_ROLL_SCRIPT=NAME set the escalation (rollAfterFailedBack,
-// getUpRoll; K=0 plays NAME at once from the back, for tuning a roll); the counter mean_min_up_y is the
-// lowest chest-up component in the window (-1: was face down).
+// ROOST_TRIAL_SEED0=S starts the seeds at S (default 1); ROOST_TRIAL_CUT_FAILED=0 keeps playing a failed
+// get-up to its end (MotionConfig::cutFailedGetUp); ROOST_TRIAL_ROLL_AFTER=K and ROOST_TRIAL_ROLL_SCRIPT=NAME
+// set the escalation (rollAfterFailedBack, getUpRoll; K=0 plays NAME at once from the back, for tuning a
+// roll); the counter mean_min_up_y is the lowest chest-up component in the window (-1: was face down).
 
 #include <benchmark/benchmark.h>
 
@@ -121,6 +122,16 @@ MotionSystem makeSystem(int robotType) {
   return trial::loadMotionSystem(config);
 }
 
+// ROOST_TRIAL_SEED0=S: the attempts use seeds S, S+1, ... instead of 1, 2, ... (a search trains on other
+// seeds than the ones docs/motion.md reports).
+int firstSeed() {
+  static const int s = [] {
+    const char* v = std::getenv("ROOST_TRIAL_SEED0");
+    return v != nullptr ? std::max(1, std::atoi(v)) : 1;
+  }();
+  return s;
+}
+
 struct Lcg {
   std::uint64_t s;
   double uniform(double lo, double hi) {
@@ -134,7 +145,7 @@ struct FallCase {
   bool walking;
   int fallDir;  // 0 forward, 1 backward, 2 to the left, 3 to the right, -1 seeded, -2 drop, -3 a side
   bool refereeMove;
-  int neighbour = 0;  // 1: a robot stands at the lying robot's feet, 2: beside it (once it lies)
+  int neighbour = 0;  // 1: a robot stands at the lying robot's feet, 2: beside it, 3: lies at its feet
 };
 
 FallCase fallCase(int f) {
@@ -159,8 +170,10 @@ FallCase fallCase(int f) {
       return {{-0.3, 0, 0}, true, 1, false, 1};
     case 9:
       return {{-0.3, 0, 0}, true, 1, false, 2};
-    default:
+    case 10:
       return {{0.3, 0, 0}, true, -2, false, 1};
+    default:
+      return {{-0.3, 0, 0}, true, 1, false, 3};
   }
 }
 
@@ -230,6 +243,9 @@ Attempt attempt(int type, int fall, std::uint64_t seed) {
   const double neighbourDistance = rng.uniform(0.45, 0.7);  // torso to torso, m
   const double neighbourSide = rng.uniform(-1, 1) < 0 ? -1 : 1;
   bool neighbourPlaced = false;
+  motion::JointController neighbourController;
+  std::optional<robot::JointArray> neighbourTargets;
+  bool touchingNeighbour = false;  // for the trace
   trial::SelfCollisionReferee referee(sim);
   int foulsBeforeFall = 0;
   std::vector<std::pair<robot::BodyPartId, robot::BodyPartId>> overlapping;  // for the trace
@@ -272,6 +288,25 @@ Attempt attempt(int type, int fall, std::uint64_t seed) {
       sim.setBall({0, 0, 0.042});
       moved = true;
       continue;
+    }
+    if (neighbour && fc.neighbour == 3 && !neighbourPlaced && t >= 0.5) {
+      // Fall 11: the neighbour is thrown onto its side where it waits (its hips and ankles rolled, then
+      // held there), so that it lies when it is moved to the robot's feet.
+      const auto pose = sim.jointAngles(*neighbour);
+      if (!neighbourTargets) neighbourTargets = toppleTargets(pose, 2, 1.0);
+      const auto velocity = neighbourController.step(pose, *neighbourTargets).velocity;
+      protocol::Action hold;
+      for (std::size_t i = 0; i < robot::kHingeCount; ++i)
+        hold.jointVelocities[i] = velocity[i];
+      sim.setJointVelocities(*neighbour, hold);
+    }
+    if (neighbour && fc.neighbour == 3 && r.fell && !neighbourPlaced && motion.fallDetector().fallen()) {
+      // Lying (as it fell, on its side) with its torso 0.55-0.8 m beyond the robot's feet, dropped from 3 cm.
+      const Eigen::Vector3d axis = truth.torsoOrientation * Eigen::Vector3d(0, 0, -1);
+      const Eigen::Vector2d dir = Eigen::Vector2d(axis.x(), axis.y()).normalized();
+      const Eigen::Vector2d at = truth.torsoPosition.head<2>() + (neighbourDistance + 0.1) * dir;
+      sim.move(*neighbour, {at.x(), at.y(), sim.truth(*neighbour).torsoPosition.z() + 0.03});
+      neighbourPlaced = true;
     }
     if (neighbour && r.fell && !neighbourPlaced && motion.fallDetector().fallen()) {
       // At its feet (the torso's -z axis on the ground) or beside it (its x axis), facing it.
@@ -330,6 +365,23 @@ Attempt attempt(int type, int fall, std::uint64_t seed) {
         overlapping = pairs;
       }
     }
+    if (traceLevel() >= 1 && neighbourPlaced) {  // when the robot starts and stops touching the neighbour
+      bool touching = false;
+      Eigen::Vector3d point = Eigen::Vector3d::Zero();
+      for (const auto& contact : sim.robotContacts()) {
+        if ((contact.a == a && contact.b == *neighbour) || (contact.a == *neighbour && contact.b == a)) {
+          touching = true;
+          point = contact.point;
+        }
+      }
+      if (touching != touchingNeighbour) {
+        std::fprintf(stderr, "    t=%.2f %s the neighbour at z=%.2f (%s line %zu)\n", t,
+                     touching ? "touches" : "leaves", point.z(),
+                     motion.scriptRunning() ? motion.activeScript().c_str() : "-",
+                     motion.scriptPlayer().lineIndex());
+        touchingNeighbour = touching;
+      }
+    }
     if (traceLevel() >= 3 && c % 10 == 0) {
       std::fprintf(stderr, "    t=%.2f z=%.3f tilt=%.1f ball %.2f %.2f %.2f\n", t,
                    sim.truth(a).torsoPosition.z(), tiltDeg(sim.truth(a)), sim.ballPosition().x(),
@@ -344,6 +396,11 @@ Attempt attempt(int type, int fall, std::uint64_t seed) {
                    after.torsoPosition.z(), tiltDeg(after), u.x(), u.y(), u.z(),
                    motion.scriptRunning() ? motion.activeScript().c_str() : "-",
                    motion.scriptPlayer().lineIndex(), r.fouls);
+      if (neighbourPlaced) {  // the neighbour's torso: distance (horizontal, torso to torso) and tilt
+        const auto other = sim.truth(*neighbour);
+        std::fprintf(stderr, " neighbour %.2f m tilt=%.0f",
+                     (other.torsoPosition - after.torsoPosition).head<2>().norm(), tiltDeg(other));
+      }
       if (traceLevel() >= 4) {  // the left arm's and leg's pitch joints, deg
         for (auto j : {JointId::kLArm1, JointId::kLArm2, JointId::kLLeg1, JointId::kLLeg3, JointId::kLLeg4,
                        JointId::kLLeg5}) {
@@ -393,7 +450,7 @@ void BM_GetUpAfterFall(benchmark::State& state) {
     ok = fell = eventually = fouled = fouls = 0;
     times.clear();
     for (int i = 0; i < trials; ++i) {
-      const auto r = attempt(type, fall, static_cast<std::uint64_t>(i + 1));
+      const auto r = attempt(type, fall, static_cast<std::uint64_t>(firstSeed() + i));
       if (r.fell) ++fell;
       if (r.upEventually) ++eventually;
       if (r.fouls > 0) ++fouled;
@@ -440,7 +497,7 @@ BENCHMARK(BM_GetUpAfterFall)
 // The falls with a neighbour (two robots: twice the cost) for the types the team fields.
 BENCHMARK(BM_GetUpAfterFall)
     ->ArgNames({"type", "fall", "trials"})
-    ->ArgsProduct({{0, 2, 4}, {8, 9, 10}, {1}})
+    ->ArgsProduct({{0, 2, 4}, {8, 9, 10, 11}, {1}})
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
 
