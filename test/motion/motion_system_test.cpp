@@ -454,5 +454,31 @@ TEST(MotionSystem, AFailedBackGetUpIsCutAndTheNextOneRollsOntoTheFront) {
   EXPECT_EQ(again.failedBackGetUps(), 1);
 }
 
+// A roll that leaves the robot on its back counts as neither success nor failure of the back get-up: the
+// back get-up has its turn again, and after it fails once more, the roll again (back, roll, back, roll).
+TEST(MotionSystem, ARollThatLeavesTheRobotOnItsBackGivesTheBackGetUpItsTurnAgain) {
+  std::vector<std::string> errors;
+  const auto conf = std::filesystem::path(ROOST_SOURCE_DIR) / "conf";
+  auto gaits = loadGaitDirectory(conf / "gaits", errors);
+  ScriptLibrary scripts;
+  scripts.loadDirectory(conf / "motions");
+  scripts.add(parseScript("posture=zero llj2=20 wait=0.4 min=0.4\n", "roll.mot", "roll_probe"));
+  MotionConfig config;
+  config.getUpRoll = "roll_probe";
+  config.cutFailedGetUp = false;  // every script plays to its end: the order depends on the choice only
+  MotionSystem m(config, scripts, gaits);
+  Plant p;
+  p.in.acc = {0, 9.81, 0};  // lying on the back all the time
+  std::vector<std::string> order;
+  for (int i = 0; i < 3000 && order.size() < 5; ++i) {
+    const int before = m.getUpsStarted();
+    p.cycle(m, MotionRequest{});
+    if (m.getUpsStarted() != before) order.push_back(m.activeScript());
+  }
+  EXPECT_EQ(order,
+            (std::vector<std::string>{"getup_back", "roll_probe", "getup_back", "roll_probe", "getup_back"}));
+  EXPECT_EQ(m.failedBackGetUps(), 0);  // the count after a roll
+}
+
 }  // namespace
 }  // namespace roost::motion
