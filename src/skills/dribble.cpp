@@ -5,6 +5,7 @@
 
 #include "roost/skills/access.hpp"
 #include "roost/skills/attack_target.hpp"
+#include "roost/skills/kick.hpp"
 #include "roost/world/angles.hpp"
 
 namespace roost::skills {
@@ -56,11 +57,14 @@ DribbleDecision decideDribble(const world::Pose2& pose, const Eigen::Vector2d& b
   const double aim = std::atan2(dir.y(), dir.x());
   const double aimError = world::normalizeAngle(aim - pose.heading);
   const WalkGains gains;
-  if (ballLocal.x() > 0 && ballLocal.x() <= p.reach && std::abs(ballLocal.y()) <= p.lane &&
+  // +1: the ball is on the left foot's side; the sideways offset the ball is kept at.
+  const double footSide = ballLocal.y() >= 0 ? 1.0 : -1.0;
+  const double offY = ballLocal.y() - footSide * p.footOffset;
+  if (ballLocal.x() > 0 && ballLocal.x() <= p.reach && std::abs(offY) <= p.lane &&
       std::abs(aimError) <= world::degToRad(p.aimToleranceDeg)) {
     out.inControl = true;
     out.walk.vx = p.speed * max.vx;
-    out.walk.vy = std::clamp(2.0 * ballLocal.y(), -max.vy, max.vy);
+    out.walk.vy = std::clamp(2.0 * offY, -max.vy, max.vy);
     out.walk.omega = std::clamp(gains.turnGain * aimError, -max.omega, max.omega);
     return out;
   }
@@ -78,7 +82,8 @@ DribbleDecision decideDribble(const world::Pose2& pose, const Eigen::Vector2d& b
     t.heading = aim;
     t.headingTolerance = world::degToRad(90);
   } else {
-    t.position = ballField - p.behind * dir;
+    // With a foot offset the spot lies beside the line, so the ball comes in front of the nearer foot.
+    t.position = ballField - p.behind * dir - footSide * p.footOffset * left;
     t.heading = aim;
   }
   const WalkCommand command = walkToward(pose, t, max, gains);
@@ -93,7 +98,7 @@ DribbleDecision decideDribble(const world::Pose2& pose, const Eigen::Vector2d& b
   if (command.arrived) {
     // At the spot but not yet in control (the ball just out of the lane): creep on towards it.
     out.walk.vx = 0.3 * max.vx;
-    out.walk.vy = std::clamp(2.0 * ballLocal.y(), -max.vy, max.vy);
+    out.walk.vy = std::clamp(2.0 * offY, -max.vy, max.vy);
   }
   out.seconds = walkTime(command, max);
   return out;
@@ -118,7 +123,8 @@ std::optional<DribbleDecision> Dribble::decide(const Context& c, const Goal& g) 
                            world.field().halfWidth());
   }
   return decideDribble(world.pose(), world.ball().position(), *local, target, maxWalkOf(c),
-                       {speed, reach, lane, aimToleranceDeg, behind, clearance});
+                       {speed, reach, lane, aimToleranceDeg, behind, clearance, DribbleParams{}.turnFirstDeg,
+                        atFoot ? kickGeometry(playerOf(c).robotType).footY : 0.0});
 }
 
 Capability Dribble::capability(const Context& c, const Goal& g) const {
@@ -162,6 +168,9 @@ void registerDribble(behavior::Registry& registry) {
              Num().def(0.2).range(0.05, 1).unit("m").help("approach spot behind the ball"))
       .param("clearance", &Dribble::clearance,
              Num().def(0.35).range(0, 2).unit("m").help("sideways round the ball from its far side; 0: none"))
+      .param("at_foot", &Dribble::atFoot,
+             behavior::Bool().def(false).help(
+                 "keep the ball in front of the nearer foot (its kick line), not between the feet"))
       .param("evade", &Dribble::evade,
              Num().def(0).range(0, 3).unit("m").help(
                  "an opponent this far ahead of the ball in the lane turns the line; 0: never"))

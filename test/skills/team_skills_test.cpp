@@ -110,6 +110,32 @@ TEST(DribbleDecision, TheBallAtTheFeetFacingTheGoalIsPushedForward) {
   EXPECT_DOUBLE_EQ(d.seconds, 0);
 }
 
+TEST(DribbleDecision, AtTheFootTheBallIsKeptOnTheNearerFootsKickLine) {
+  // Session 8: centred between the feet the ball never lay on a foot's kick line (kick value ~0.3), so no
+  // kick came out of the dribble. With the foot's offset (0.055 m) the sideways step holds it there.
+  DribbleParams p;
+  p.footOffset = 0.055;
+  const world::Pose2 pose{{0, 0}, 0};
+  const auto onLine = decideDribble(pose, {0.2, 0.055}, {0.2, 0.055}, {15, 0}, kMax, p);
+  EXPECT_TRUE(onLine.inControl);
+  EXPECT_NEAR(onLine.walk.vy, 0, 1e-12);  // centred would step left by 2 x 0.055
+  const auto inside = decideDribble(pose, {0.2, 0.02}, {0.2, 0.02}, {15, 0}, kMax, p);
+  EXPECT_TRUE(inside.inControl);
+  EXPECT_LT(inside.walk.vy, 0);  // steps right: the ball moves out to the left foot's line
+  const auto right = decideDribble(pose, {0.2, -0.08}, {0.2, -0.08}, {15, 0}, kMax, p);
+  EXPECT_TRUE(right.inControl);
+  EXPECT_LT(right.walk.vy, 0);  // the right foot's line is at -0.055: steps right
+  // Beyond the lane measured from the foot's line: not in control (centred, 0.15 m off, neither).
+  EXPECT_FALSE(decideDribble(pose, {0.2, 0.15}, {0.2, 0.15}, {15, 0}, kMax, p).inControl);
+  // Behind the ball, the approach spot lies beside the line: the ball ahead-left goes to the left foot, so
+  // the spot is to the right of the line from the goal through the ball.
+  const world::Pose2 back{{-1, -0.3}, 0};
+  const auto d = decideDribble(back, {0, 0}, back.toLocal({0, 0}), {15, 0}, kMax, p);
+  const auto c = decideDribble(back, {0, 0}, back.toLocal({0, 0}), {15, 0}, kMax, {});
+  EXPECT_FALSE(d.inControl);
+  EXPECT_LT(d.walk.omega, c.walk.omega + 1e-12);  // the spot further right than the centred one
+}
+
 TEST(DribbleDecision, OnTheFarSideOfTheBallItWalksRoundItFirst) {
   // Between the ball and the goal, facing the own goal: the ball is ahead, but the push would go backwards.
   const world::Pose2 pose{{1, 0}, world::kPi};

@@ -2,7 +2,8 @@
 // dribble: walk the ball forward towards a target (default attackTarget: into the opponent goal's mouth).
 //  - in control (the ball ahead of the torso within `reach` m and the lane's half width sideways, the torso
 //    facing within `aim_tolerance` of the ball-to-target line): walk forward at `speed`, stepping sideways
-//    to keep the ball centred and turning towards the target, so the feet push the ball on;
+//    to keep the ball centred (with `at_foot`: in front of the nearer foot, on its kick line) and turning
+//    towards the target, so the feet push the ball on;
 //  - otherwise: walk_to the spot `behind` m behind the ball on the line from the target through it, facing
 //    the target, going round the ball first when the robot is on its far side (as go_to_ball does).
 //  - with `evade` > 0: an opponent standing in the lane ahead of the ball (session 6's 120 s matches: in one,
@@ -29,6 +30,10 @@ struct DribbleParams {
   double behind = 0.2;          // m behind the ball to approach
   double clearance = 0.35;      // m sideways round the ball when approaching from its far side
   double turnFirstDeg = 45;     // near the spot (WalkGains::nearDistance) a larger turn is made in place
+  // m: the ball is kept this far to the side of the foot it is nearer to (0: centred between the feet).
+  // With the foot's offset (KickGeometry::footY) the pushed ball lies on that foot's kick line, so a kick
+  // can be taken out of the dribble (session 8: centred, the kick value stayed near 0.3, below 0.8).
+  double footOffset = 0;
 };
 
 struct DribbleDecision {
@@ -64,6 +69,7 @@ class Dribble : public behavior::Leaf {
   double x = 15, y = 0;  // target, own frame (goal args x, y override)
   bool intoGoal = true;  // without goal args x, y: attackTarget instead of x, y
   double speed = 1.0, reach = 0.35, lane = 0.09, aimToleranceDeg = 25, behind = 0.2, clearance = 0.35;
+  bool atFoot = false;  // DribbleParams::footOffset = this robot type's foot offset
   double maxAge = 2;
   double evade = 0, evadeWidth = 0.35, evadeAngleDeg = 20;  // DribbleEvade
   double halfTime = 10;
