@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include <ode/ode.h>
@@ -114,6 +115,13 @@ struct Simulation::Impl {
   std::vector<std::size_t> islandOf;
   std::vector<int> unready;
   bool ballAloneReleased = false;
+  // Which agents[] entry (agents.size() for the ball) owns each body, and the bodies of each: they change
+  // only when a robot joins or leaves, so prepareStep rebuilds them only when the agents' ids differ from
+  // bodyMapAgents.
+  std::vector<AgentId> bodyMapAgents;
+  std::unordered_map<dBodyID, std::size_t> bodyOwner;
+  std::vector<std::vector<dBodyID>> bodiesOfOwner;
+  void updateBodyMap();
   std::vector<std::unique_ptr<AgentState>> agents;
   AgentId nextId = 0;
   std::uint64_t cycle = 0;

@@ -31,6 +31,27 @@ void Simulation::Impl::applyMotors(AgentState& a) {
   a.body->applyMotors(velocity);
 }
 
+void Simulation::Impl::updateBodyMap() {
+  const std::size_t n = agents.size();
+  bool same = bodyMapAgents.size() == n;
+  for (std::size_t i = 0; same && i < n; ++i)
+    same = bodyMapAgents[i] == agents[i]->id;
+  if (same && !bodiesOfOwner.empty()) return;
+  bodyMapAgents.clear();
+  bodyOwner.clear();
+  bodiesOfOwner.assign(n + 1, {});
+  for (std::size_t i = 0; i < n; ++i) {
+    bodyMapAgents.push_back(agents[i]->id);
+    const NaoBody& body = *agents[i]->body;
+    for (const robot::BodyPart* part : body.allParts()) {
+      bodyOwner[body.body(part->id)] = i;
+      bodiesOfOwner[i].push_back(body.body(part->id));
+    }
+  }
+  bodyOwner[ball] = n;  // the ball's owner is n
+  bodiesOfOwner[n].push_back(ball);
+}
+
 void Simulation::Impl::requireNotPrepared(const char* call) const {
   if (prepared) throw std::logic_error(std::string("simulation: ") + call + " between prepareStep and step");
 }
@@ -53,18 +74,9 @@ void Simulation::prepareStep() {
 
   // ODE's islands: each robot is one through its hinges; contacts join robots and the ball.
   const std::size_t n = s.agents.size();
-  const std::size_t ballOwner = n;
-  std::unordered_map<dBodyID, std::size_t> owner;
-  std::vector<std::vector<dBodyID>> bodiesOf(n + 1);
-  for (std::size_t i = 0; i < n; ++i) {
-    const NaoBody& body = *s.agents[i]->body;
-    for (const robot::BodyPart* part : body.allParts()) {
-      owner[body.body(part->id)] = i;
-      bodiesOf[i].push_back(body.body(part->id));
-    }
-  }
-  owner[s.ball] = ballOwner;
-  bodiesOf[ballOwner].push_back(s.ball);
+  s.updateBodyMap();
+  const auto& owner = s.bodyOwner;
+  const auto& bodiesOf = s.bodiesOfOwner;
   std::vector<std::size_t> parent(n + 1);
   std::iota(parent.begin(), parent.end(), std::size_t{0});
   for (const auto& [a, b] : s.contacts->bodyLinks()) {
