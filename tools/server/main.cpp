@@ -76,6 +76,9 @@ int main(int argc, char** argv) {
   app.add_flag("!--no-overlap", options.overlapStep,
                "sync mode: step the whole world after the last (syn) instead of each island once its agents "
                "have answered (the same game)");
+  app.add_flag(
+      "--phase-times", options.phaseTimes,
+      "at the end, log the main thread's CPU and wall time per phase of a cycle (perception, send, ...)");
   app.add_flag("--ground-truth", options.groundTruth, "add mypos, myorien and ballpos to See");
   app.add_flag("!--no-vision-noise", options.visionNoise, "turn off the noise of See");
   app.add_option("--max-frame", options.maxFrameSize, "largest accepted agent message (bytes)")

@@ -274,7 +274,9 @@ void SoccerServer::sayInOrder() {
 }
 
 void SoccerServer::handleNetwork(std::chrono::milliseconds timeout) {
+  const PhaseTimes::Phase caller = phases_.enter(PhaseTimes::kWait);
   const net::PollEvents& events = net_.poll(timeout);
+  phases_.enter(PhaseTimes::kParse);
   for (const net::ConnectionId id : events.accepted) {
     if (monitorListener_ && net_.listenerOf(id) == *monitorListener_) {
       monitors_[id].peer = net_.peer(id);
@@ -312,6 +314,7 @@ void SoccerServer::handleNetwork(std::chrono::milliseconds timeout) {
   }
   for (const std::string& error : events.errors)
     log_->error("{}", error);
+  phases_.enter(caller);
 }
 
 bool SoccerServer::everyAgentSynced() const {
@@ -343,9 +346,15 @@ void SoccerServer::dropSilentAgents() {
 
 void SoccerServer::stepAndSend() {
   // A robot whose (init) came while the step was prepared enters at the next one.
+  if (options_.phaseTimes && !phases_.enabled()) {
+    phases_.enable();
+    phasesFromCycle_ = sim_.cycle();
+  }
+  phases_.enter(PhaseTimes::kJoin);
   const bool prepared = sim_.stepPrepared();
   if (!prepared) enterJoiningRobots();
   sayInOrder();
+  phases_.enter(PhaseTimes::kStep);
   const auto stepStart = Clock::now();
   sim_.step();
   stepSeconds_ += std::chrono::duration<double>(Clock::now() - stepStart).count();
@@ -354,6 +363,7 @@ void SoccerServer::stepAndSend() {
     overlapBatches_ += static_cast<std::uint64_t>(sim_.lastStepBatches());
   }
   runDeferred();
+  phases_.enter(PhaseTimes::kReferee);
   referee_.update();
   if (options_.kickOffAfter && sim_.game().playMode == protocol::PlayMode::kBeforeKickOff &&
       referee_.modeTime() >= *options_.kickOffAfter - 1e-9) {
@@ -370,11 +380,15 @@ void SoccerServer::stepAndSend() {
   }
   lastStep_ = Clock::now();
   // The log and the monitors read the world, so they come before the islands may be stepped.
+  phases_.enter(PhaseTimes::kRecord);
   recordCycle();
+  phases_.enter(PhaseTimes::kMonitors);
   if (!monitors_.empty() &&
       sim_.cycle() % static_cast<std::uint64_t>(std::max(1, options_.monitorInterval)) == 0)
     sendToMonitors();
+  phases_.enter(PhaseTimes::kPrepare);
   prepareNextStep();
+  phases_.enter(PhaseTimes::kOther);
   const bool overlap = sim_.stepPrepared();
   std::vector<net::ConnectionId> order;
   for (auto& [id, s] : sessions_) {
@@ -388,17 +402,22 @@ void SoccerServer::stepAndSend() {
     Session& s = it->second;
     if (s.stage == Stage::kAwaitInit) sendWithoutBody(s);  // real-time mode: until its (init) comes
     if (!s.agent) continue;
+    phases_.enter(PhaseTimes::kPerceive);
     const protocol::Perception perception = sim_.perceive(*s.agent);
     s.perceived = true;
+    phases_.enter(PhaseTimes::kWrite);
     outgoing_.clear();
     if (auto error = protocol::writePerception(perception, outgoing_)) {
       log_->error("{}: cannot write the perception: {}", describe(s), *error);
       continue;
     }
+    phases_.enter(PhaseTimes::kSend);
     net_.send(id, outgoing_);
     // The agents that have answered already: their islands are stepped while the rest are sent.
     if (overlap) handleNetwork(std::chrono::milliseconds(0));
+    phases_.enter(PhaseTimes::kOther);
   }
+  phases_.enter(PhaseTimes::kOther);
   if (!overlap) return;
   for (auto& [id, s] : sessions_)  // a (syn) that came before its perception (handleFrame waits for it)
     if (s.synced && s.agent) sim_.readyToStep(*s.agent);
@@ -544,6 +563,7 @@ int SoccerServer::run() {
       overlappedSteps_, sim_.cycle(),
       overlappedSteps_ == 0 ? 0.0 : static_cast<double>(overlapBatches_) / overlappedSteps_,
       sim_.cycle() == 0 ? 0.0 : 1000 * stepSeconds_ / static_cast<double>(sim_.cycle()));
+  if (phases_.enabled()) log_->info("phase times: {}", phases_.report(sim_.cycle() - phasesFromCycle_));
   gameLog_.flush();
   gameLog_.close();
   if (options_.printSummary) {

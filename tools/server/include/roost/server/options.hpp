@@ -28,6 +28,8 @@ struct ServerOptions {
   // Sync mode: step the islands of robots whose agents have sent (syn) while the others still think
   // (Simulation::prepareStep; the same bits, docs/sim.md "The overlapped step").
   bool overlapStep = true;
+  // Print where the main thread spent each cycle (CPU and wall time per phase) when the server stops.
+  bool phaseTimes = false;
   int maxPlayersPerTeam = 11;
   bool printSummary = false;
   // Kick off by itself after this many simulated seconds in BeforeKickOff, at the start and at half

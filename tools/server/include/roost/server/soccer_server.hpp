@@ -18,6 +18,7 @@
 #include "roost/server/match_summary.hpp"
 #include "roost/server/monitor_scene.hpp"
 #include "roost/server/options.hpp"
+#include "roost/server/phase_times.hpp"
 #include "roost/server/trainer_command.hpp"
 #include "roost/sim/referee.hpp"
 #include "roost/sim/simulation.hpp"
@@ -137,6 +138,8 @@ class SoccerServer {
   std::uint64_t overlappedSteps_ = 0;    // steps prepared (Simulation::prepareStep) and their batches
   std::uint64_t overlapBatches_ = 0;
   double stepSeconds_ = 0;  // wall time in Simulation::step
+  PhaseTimes phases_;       // --phase-times, from the first step on
+  std::uint64_t phasesFromCycle_ = 0;
   std::vector<sim::AgentId> deferredRemovals_;
   std::vector<net::ConnectionId> deferredMonitorScenes_;
   std::vector<std::pair<net::ConnectionId, std::string>> deferredMonitorFrames_;
