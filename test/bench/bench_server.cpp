@@ -3,9 +3,9 @@
 // 22 Nao in-process (collision + dWorldStep only) in the same run. Figures: docs/performance.md "## server".
 //
 // Args of BM_Match22: kick-off (0: they hold their posture in BeforeKickOff, 1: they play after a kick-off),
-// ODE island threads of the server, overlap (0: --no-overlap, the whole world stepped after the last (syn);
-// 1: the default, islands stepped as their agents answer; in BeforeKickOff, where beams are allowed, both
-// are the same). The rate is read from the monitor stream (one frame per simulated second,
+// ODE island threads of the server, overlap (0: --no-overlap, the default since session 8, the whole world
+// stepped after the last (syn); 1: --overlap, islands stepped as their agents answer; in BeforeKickOff,
+// where beams are allowed, both are the same). The rate is read from the monitor stream (one frame per simulated second,
 // --monitor-interval 50), so the monitor costs next to nothing.
 
 #include <benchmark/benchmark.h>
@@ -120,7 +120,7 @@ void BM_Match22(benchmark::State& state) {
         ROOST_SERVER_BIN,     "--sync", "--port",         "0",  "--monitor-port", "0",
         "--monitor-interval", "50",     "--sync-timeout", "20", "--threads",      threads};
     if (kickOff) serverArgs.insert(serverArgs.end(), {"--kickoff-after", "3"});
-    if (!overlap) serverArgs.push_back("--no-overlap");
+    serverArgs.push_back(overlap ? "--overlap" : "--no-overlap");
     Child server(serverArgs, true);
     const int port = server.readNumberAfter("listening on port");
     const int monitorPort = server.readNumberAfter("monitor on port");

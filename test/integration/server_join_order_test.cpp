@@ -25,7 +25,7 @@ class ServerJoinOrderTest : public MatchFixture {
     std::vector<std::string> args{
         "--sync", "--seed",          "3", "--wait-for-players", "22",  "--sync-wait", "600", "--sync-timeout",
         "600",    "--kickoff-after", "1", "--stop-after",       "2.5", "--log-joints"};
-    if (!overlap) args.push_back("--no-overlap");
+    args.push_back(overlap ? "--overlap" : "--no-overlap");
     startServer(args);
     for (std::size_t i = 0; i < order.size(); ++i) {
       std::this_thread::sleep_for(order[i].pauseBefore);

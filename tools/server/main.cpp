@@ -73,9 +73,10 @@ int main(int argc, char** argv) {
   app.add_flag(
       "!--no-adaptive-threads", options.adaptiveThreads,
       "with --threads > 1, step on the pool always instead of the faster of the pool and one thread");
-  app.add_flag("!--no-overlap", options.overlapStep,
-               "sync mode: step the whole world after the last (syn) instead of each island once its agents "
-               "have answered (the same game)");
+  app.add_flag(
+      "--overlap,!--no-overlap", options.overlapStep,
+      "sync mode: step each island once its agents have answered instead of the whole world after the "
+      "last (syn) (the same game; off by default)");
   app.add_flag(
       "--phase-times", options.phaseTimes,
       "at the end, log the main thread's CPU and wall time per phase of a cycle (perception, send, ...)");

@@ -26,8 +26,10 @@ struct ServerOptions {
   unsigned threads = 2;  // ODE island threads (SimConfig::threads; adaptive: the faster of the pool and one)
   bool adaptiveThreads = true;  // SimConfig::adaptiveThreads
   // Sync mode: step the islands of robots whose agents have sent (syn) while the others still think
-  // (Simulation::prepareStep; the same bits, docs/sim.md "The overlapped step").
-  bool overlapStep = true;
+  // (Simulation::prepareStep; the same bits, docs/sim.md "The overlapped step"). Off by default since
+  // session 8: on this machine the serial step was 4-6 % faster and the overlap costs 8-16 % more server
+  // CPU (docs/performance.md, "## server").
+  bool overlapStep = false;
   // Print where the main thread spent each cycle (CPU and wall time per phase) when the server stops.
   bool phaseTimes = false;
   int maxPlayersPerTeam = 11;
