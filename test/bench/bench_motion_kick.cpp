@@ -18,8 +18,9 @@
 // plays NAME instead of kick_left;
 // ROOST_KICK_DX_MM / ROOST_KICK_DY_MM fix dx / dy (mm) for every kick; ROOST_TRIAL_SEED0=S numbers the kicks'
 // seeds from S + 1 instead of 1 (a tuning search trains on other seeds than the ones reported); ROOST_TRIAL_TRACE=1 prints each kick,
-// =2 also every cycle of the kick (script line, the kicking foot's and the ball's speed, torso pitch, the
-// kicking leg's angles).
+// =2 also every cycle of the kick's first 1.2 s (script line, the kicking foot's speed and height, the ball's
+// speed, height and vertical speed, torso pitch, the kicking leg's angles), =3 the same for 3 s (the ball's
+// flight and bounces: a lofted ball goes further than a rolling one, docs/motion.md session 8).
 
 #include <benchmark/benchmark.h>
 
@@ -140,7 +141,7 @@ Kick kick(bool left, int type, std::uint64_t seed) {
     const auto truth = sim.truth(a);
     if (truth.torsoPosition.z() < 0.22) k.fell = true;
     k.ballSpeed = std::max(k.ballSpeed, sim.ballVelocity().norm());
-    if (traceLevel() >= 2 && c < kStandCycles + 60) {
+    if (traceLevel() >= 2 && c < kStandCycles + (traceLevel() >= 3 ? 150 : 60)) {
       const Eigen::Vector3d foot = sim.partPose(a, footId).translation();
       const auto angles = sim.jointAngles(a);
       const auto deg = [&](JointId j) {
@@ -149,10 +150,11 @@ Kick kick(bool left, int type, std::uint64_t seed) {
       const Eigen::Vector3d fwd = truth.torsoOrientation * Eigen::Vector3d::UnitY();
       std::fprintf(
           stderr,
-          "  t=%.2f line=%zu foot v=%.2f (z %.3f) ball v=%.2f pitch=%.1f hip=%.0f knee=%.0f ankle=%.0f "
-          "support hip=%.0f knee=%.0f ankle=%.0f torso x=%.3f\n",
+          "  t=%.2f line=%zu foot v=%.2f (z %.3f) ball v=%.2f (z %.3f vz %+.2f) pitch=%.1f hip=%.0f "
+          "knee=%.0f ankle=%.0f support hip=%.0f knee=%.0f ankle=%.0f torso x=%.3f\n",
           (c - kStandCycles + 1) * kCycle, motion.scriptPlayer().lineIndex(),
-          (foot - footBefore).norm() / kCycle, foot.z(), sim.ballVelocity().norm(),
+          (foot - footBefore).norm() / kCycle, foot.z(), sim.ballVelocity().norm(), sim.ballPosition().z(),
+          sim.ballVelocity().z(),
           robot::radToDeg(std::asin(std::clamp(fwd.z(), -1.0, 1.0))), deg(JointId::kLLeg3),
           deg(JointId::kLLeg4), deg(JointId::kLLeg5), deg(JointId::kRLeg3), deg(JointId::kRLeg4),
           deg(JointId::kRLeg5), truth.torsoPosition.x());

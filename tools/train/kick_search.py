@@ -10,6 +10,13 @@ reported series (seeds 1..20) does not use.
 Score of a candidate: per kick, the distance along the heading (0 if more than 15 deg off; with --max-deg D
 less than 15, scaled down linearly from 1 at D to 0 at 20 deg off), minus 3 for a
 fall, 3 for not being up at the end, 1.5 for a self-collision foul; the score is 0.7 * mean + 0.3 * worst.
+With --robust F (session 8) the score weights the short kicks: 0.3 * mean + 0.7 * the 10th percentile of
+the kick values, minus twice the mean shortfall below F m (max(0, F - v) per kick value v). --mix LEG:TYPE:N,... trains on several legs and robot types at once (the training kicks are
+then the union; the reported legs and types are 0 / 1 and 0, 2, 4). --n, --seed0 as before, per entry.
+--grid LEG:TYPE:DX:DY,... instead trains on single kicks with the ball fixed at dx, dy mm (ROOST_KICK_DX_MM /
+_DY_MM; seeds SEED0+1, +2, ... for the yaw): the distance depends mostly on dx (session 8: 4.2 m at 0.13,
+3.8 m at 0.15 m, dy +-15 mm changes it by 0.03 m), so a few points across the bench's dx range stand for
+the spread; the first 3 points are the screen.
 A candidate first plays the first 4 training kicks and goes on to the rest only if it is not clearly worse.
 The script's waits must sum to at most 2.85 s (the kick skill gives up after 2.9 s).
 
@@ -104,9 +111,16 @@ def kick_value(k):
     return v - 3 * k["fell"] - 3 * k["notup"] - 1.5 * (k["fouls"] > 0)
 
 
+ROBUST = 0.0  # --robust F: above
+
+
 def score(kicks):
     vals = [kick_value(k) for k in kicks]
-    return 0.7 * sum(vals) / len(vals) + 0.3 * min(vals)
+    if not ROBUST:
+        return 0.7 * sum(vals) / len(vals) + 0.3 * min(vals)
+    srt = sorted(vals)
+    p10 = srt[int(0.1 * (len(srt) - 1))]
+    return 0.3 * sum(vals) / len(vals) + 0.7 * p10 - 2 * sum(max(0.0, ROBUST - v) for v in vals) / len(vals)
 
 
 def clamp_params(p):
@@ -136,9 +150,15 @@ def main():
     ap.add_argument("--extended", action="store_true", help="also search kr3 and wP (above)")
     ap.add_argument("--deadline", type=float, default=0, help="stop at this Unix time")
     ap.add_argument("--max-deg", type=float, default=15.0, help="kicks further off count 0 m")
+    ap.add_argument("--robust", type=float, default=0.0, help="the short-kick score (above), its floor in m")
+    ap.add_argument("--mix", help="LEG:TYPE:N,... train on these legs and types (N kicks each)")
+    ap.add_argument("--grid", help="LEG:TYPE:DX:DY,... train on these single kicks (dx, dy in mm)")
     args = ap.parse_args()
-    global MAX_DEG
+    global MAX_DEG, ROBUST
     MAX_DEG = args.max_deg
+    ROBUST = args.robust
+    mix = [tuple(int(x) for x in e.split(":")) for e in args.mix.split(",")] if args.mix else [
+        (0, args.type, args.n)]
     rnd = random.Random(args.rng)
 
     conf = os.path.join(args.out, "conf")
@@ -166,13 +186,32 @@ def main():
             del PARAMS[k]
     clamp_params(best)
 
+    grid = [tuple(int(x) for x in e.split(":")) for e in args.grid.split(",")] if args.grid else None
+
+    def grid_kicks(points, first_index):
+        out = []
+        for i, (leg, t, dx, dy) in enumerate(points):
+            out += run(args.bench, conf, t, leg, args.seed0 + first_index + i, 1,
+                       dict(ROOST_KICK_DX_MM=str(dx), ROOST_KICK_DY_MM=str(dy)))
+        return out
+
     def evaluate(p, screen):
         with open(path, "w") as fh:
             fh.write(script(p, name))
-        first = run(args.bench, conf, args.type, 0, args.seed0, 4)
+        if grid:
+            first = grid_kicks(grid[:3], 0)
+            if screen is not None and score(first) < screen:
+                return score(first), first, False
+            kicks = first + grid_kicks(grid[3:], 3)
+            return score(kicks), kicks, True
+        # The screen: the first 4 kicks of the first entry; then the rest of it and the other entries.
+        leg0, type0, n0 = mix[0]
+        first = run(args.bench, conf, type0, leg0, args.seed0, min(4, n0))
         if screen is not None and score(first) < screen:
             return score(first), first, False
-        rest = run(args.bench, conf, args.type, 0, args.seed0 + 4, args.n - 4)
+        rest = run(args.bench, conf, type0, leg0, args.seed0 + 4, n0 - 4) if n0 > 4 else []
+        for leg, t, n in mix[1:]:
+            rest += run(args.bench, conf, t, leg, args.seed0, n)
         return score(first + rest), first + rest, True
 
     best_score, kicks, _ = evaluate(best, None)
