@@ -5,8 +5,8 @@
 // Args of BM_Match22: kick-off (0: they hold their posture in BeforeKickOff, 1: they play after a kick-off),
 // ODE island threads of the server, overlap (0: --no-overlap, the default since session 8, the whole world
 // stepped after the last (syn); 1: --overlap, islands stepped as their agents answer; in BeforeKickOff,
-// where beams are allowed, both are the same). The rate is read from the monitor stream (one frame per simulated second,
-// --monitor-interval 50), so the monitor costs next to nothing.
+// where beams are allowed, both are the same). The rate is read from the monitor stream (one frame per
+// simulated second, --monitor-interval 50), so the monitor costs next to nothing.
 
 #include <benchmark/benchmark.h>
 #include <fcntl.h>
