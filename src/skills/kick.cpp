@@ -15,6 +15,14 @@ using behavior::Goal;
 using behavior::Num;
 using behavior::Status;
 
+double kickDirection(double heading, bool left, const KickGeometry& g) {
+  return world::normalizeAngle(heading + (left ? 1 : -1) * world::degToRad(g.outwardDeg));
+}
+
+double kickHeading(double direction, bool left, const KickGeometry& g) {
+  return world::normalizeAngle(direction - (left ? 1 : -1) * world::degToRad(g.outwardDeg));
+}
+
 KickChoice chooseKick(const Eigen::Vector2d& ball, const world::Pose2& pose, const Eigen::Vector2d& goal,
                       const KickGeometry& g) {
   KickChoice out;
@@ -24,10 +32,12 @@ KickChoice chooseKick(const Eigen::Vector2d& ball, const world::Pose2& pose, con
   const double dx = (ball.x() - g.spotX) / (ball.x() < g.spotX ? g.nearSideFactor * g.sigmaX : g.sigmaX);
   const double dy = (ball.y() - (out.left ? g.footY : -g.footY)) / g.sigmaY;
   const double reach = std::exp(-0.5 * (dx * dx + dy * dy));
-  // The kick goes where the torso faces: the error between that and the direction from the ball to goal.
+  // The kick goes where the torso faces, turned outward by outwardDeg: the error between that and the
+  // direction from the ball to the goal.
   const Eigen::Vector2d ballField = pose.toField(ball);
   const Eigen::Vector2d toGoal = goal - ballField;
-  const double aimError = world::normalizeAngle(std::atan2(toGoal.y(), toGoal.x()) - pose.heading);
+  const double aimError =
+      world::normalizeAngle(std::atan2(toGoal.y(), toGoal.x()) - kickDirection(pose.heading, out.left, g));
   const double ratio = std::abs(aimError) / world::degToRad(g.aimToleranceDeg);
   const double aim = ratio >= 1 ? 0.0 : 1.0 - ratio * ratio;
   out.value = reach * aim;
@@ -37,6 +47,7 @@ KickChoice chooseKick(const Eigen::Vector2d& ball, const world::Pose2& pose, con
 KickGeometry kickGeometry(int robotType) {
   KickGeometry g;
   if (robot::isValidRobotType(robotType)) g.footY = robot::robotType(robotType).hip1RelTorsoX;
+  g.outwardDeg = kKickOutwardDeg;
   return g;
 }
 
@@ -50,6 +61,7 @@ std::optional<KickChoice> Kick::choice(const Context& c) const {
   g.sigmaX = sigmaX;
   g.sigmaY = sigmaY;
   g.aimToleranceDeg = aimToleranceDeg;
+  g.outwardDeg = outwardDeg;
   KickChoice k = chooseKick(*ball, world.pose(), attackTarget(world.field(), world.ball().position()), g);
   if (foot != "auto") {
     const bool left = foot == "left";
@@ -93,14 +105,16 @@ Status Kick::tick(Context& c, const Goal&) {
 
 namespace {
 
-bool kickableNow(const Context& c, double min) {
+// The kick choice when its value is at least `min` now.
+std::optional<KickChoice> kickableNow(const Context& c, double min) {
   const world::WorldModel& world = worldOf(c);
   const auto age = ballAge(world);
   const auto ball = ballLocal(world);
-  if (world.fallen() || !ball || !age || *age > 1.0) return false;
+  if (world.fallen() || !ball || !age || *age > 1.0) return std::nullopt;
   const KickChoice k = chooseKick(*ball, world.pose(), attackTarget(world.field(), world.ball().position()),
                                   kickGeometry(playerOf(c).robotType));
-  return k.value >= min;
+  if (k.value < min) return std::nullopt;
+  return k;
 }
 
 }  // namespace
@@ -118,14 +132,18 @@ void registerKick(behavior::Registry& registry) {
       "kickable_cleanly",
       [](const Context& c) {
         const world::WorldModel& world = worldOf(c);
-        return kickableNow(c, 0.8) &&
-               shotOnGoal(world.field(), world.ball().position(), world.pose().heading);
+        const auto k = kickableNow(c, 0.8);
+        return k &&
+               shotOnGoal(world.field(), world.ball().position(),
+                          kickDirection(world.pose().heading, k->left, kickGeometry(playerOf(c).robotType)));
       },
       "a kick towards attackTarget has at least 0.8 capability now (go_to_ball's ready: the ball within "
-      "about 2 cm sideways of the foot's line, where the kick hits it) and the torso's line from the ball "
-      "crosses the goal line between the posts, 0.15 m inside them (shotOnGoal)");
+      "about 2 cm sideways of the foot's line, where the kick hits it) and the ball's line (the torso's "
+      "heading turned kKickOutwardDeg outward, kickDirection) crosses the goal line between the posts, "
+      "0.15 m inside them (shotOnGoal)");
   registry.predicate(
-      "kickable", [](const Context& c, const Goal& g) { return kickableNow(c, g.arg("min", 0.5)); },
+      "kickable",
+      [](const Context& c, const Goal& g) { return kickableNow(c, g.arg("min", 0.5)).has_value(); },
       "a kick towards attackTarget (into the opponent goal) has at least goal arg min (default 0.5) "
       "capability now");
   registry
@@ -143,7 +161,13 @@ void registerKick(behavior::Registry& registry) {
       .param("sigma_y", &Kick::sigmaY,
              Num().def(0.035).range(0.005, 0.5).unit("m").help("sideways spread of the capability"))
       .param("aim_tolerance", &Kick::aimToleranceDeg,
-             Num().def(25).range(1, 180).unit("deg").help("largest heading error towards the goal"));
+             Num().def(25).range(1, 180).unit("deg").help("largest heading error towards the goal"))
+      .param("outward", &Kick::outwardDeg,
+             Num()
+                 .def(kKickOutwardDeg)
+                 .range(-20, 20)
+                 .unit("deg")
+                 .help("the ball leaves this much outward of the torso's heading (left kick to the left)"));
 }
 
 }  // namespace roost::skills

@@ -22,12 +22,27 @@ struct KickGeometry {
   // against 3.4 m at 0.13 m), and that first touch makes the swing a second one (a foul at the kick-off).
   double nearSideFactor = 0.35;
   double sigmaY = 0.035;        // m
-  double aimToleranceDeg = 25;  // the torso must face within this of the opponent goal's centre
+  double aimToleranceDeg = 25;  // the ball's line (kickDirection) must be within this of the target
+  // deg: the ball leaves this much outward of the torso's heading (a left kick to the left of it, a right
+  // kick to the right). 0 here; kickGeometry(type) and the kick leaf set kKickOutwardDeg.
+  double outwardDeg = 0;
 };
+
+// The kick's measured outward angle on the fielded types 0, 2 and 4 (docs/motion.md, "Kick series
+// (session 8)": 3.2-3.9 deg, the same sign on every kick).
+inline constexpr double kKickOutwardDeg = 3.5;
+
+// The ball's direction (rad, own field frame) for a kick with the left (or right) foot from a torso
+// heading: heading + outwardDeg for the left foot, heading - outwardDeg for the right.
+double kickDirection(double heading, bool left, const KickGeometry& geometry);
+// The torso heading that sends the ball along `direction`: the inverse of kickDirection (the torso aims
+// outwardDeg inward, towards the kicking foot's other side).
+double kickHeading(double direction, bool left, const KickGeometry& geometry);
 
 // Which foot and how well a kick towards the opponent goal can be made now, from the ball's egocentric
 // position (x forward, y left) and the robot's pose. value 0 when the ball is behind the feet or the aim
-// is off by more than the tolerance.
+// (the ball's line, kickDirection, against the line from the ball to `goal`) is off by more than the
+// tolerance.
 struct KickChoice {
   bool left = true;
   double value = 0;
@@ -44,6 +59,7 @@ class Kick : public behavior::Leaf {
   double maxAge = 1.0;        // s: the ball must have been seen this recently
   // KickGeometry's fields but footY, which comes from PlayerInfo::robotType's hip width.
   double spotX = 0.17, sigmaX = 0.06, sigmaY = 0.035, aimToleranceDeg = 25;
+  double outwardDeg = kKickOutwardDeg;  // KickGeometry::outwardDeg
 
   void onEnter(behavior::Context& c) override;
   behavior::Capability capability(const behavior::Context& c, const behavior::Goal& g) const override;
@@ -61,17 +77,20 @@ class Kick : public behavior::Leaf {
   std::uint32_t run_ = 0;
 };
 
-// The kick geometry for a robot type (footY from its hip width); defaults for an invalid type.
+// The kick geometry for a robot type (footY from its hip width, outwardDeg kKickOutwardDeg); defaults for
+// an invalid type.
 KickGeometry kickGeometry(int robotType);
 
-// Whether a kick from `ball` along `heading` (own field frame: the kick goes where the torso faces, within
-// about 1 deg, docs/motion.md) crosses the opponent goal line between the posts, `postMargin` m inside them.
-// Session 7's seed 4: a kick 8.7 deg off from 3.7 m, inside the kick's 25 deg aim tolerance, passed the post.
+// Whether a kick from `ball` along `heading` (own field frame: the ball's direction; kickable_cleanly passes
+// kickDirection, the torso's heading turned outward) crosses the opponent goal line between the posts,
+// `postMargin` m inside them. Session 7's seed 4: a kick 8.7 deg off from 3.7 m, inside the kick's 25 deg
+// aim tolerance, passed the post.
 bool shotOnGoal(const world::Field& field, const Eigen::Vector2d& ball, double heading,
                 double postMargin = 0.15);
 
 // Registers the kick leaf, the predicate kickable (goal arg min, default 0.5: the kick's value for the
-// ball and pose now is at least that) and kickable_cleanly (value at least 0.8 and shotOnGoal).
+// ball and pose now is at least that) and kickable_cleanly (value at least 0.8 and shotOnGoal along the
+// ball's line, kickDirection). Both use kickGeometry(type), so the kick's outward angle.
 void registerKick(behavior::Registry& registry);
 
 }  // namespace roost::skills
