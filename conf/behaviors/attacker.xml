@@ -33,9 +33,11 @@
          kicked off keeps off the ball until somebody else has touched it (the kick-off rule). -->
     <leaf name="leave_the_ball" type="walk" vx="-0.6" when="kick_off_hold and ball_near"/>
     <use ref="play_ball" when="closest_to_ball and not kick_off_hold"/>
-    <!-- The second nearest backs the player at the ball up, 1.1 m from the ball on the own goal's side
-         (session 8: the baseline won the loose balls by numbers); never nearer (the crowding rule). -->
-    <leaf name="back_up_ball" type="back_up" when="second_to_ball"/>
+    <!-- In the own half the second nearest backs the player at the ball up, 1.1 m from the ball on the
+         own goal's side (session 8: the baseline won the loose balls by numbers); never nearer (the
+         crowding rule). In their half it supports ahead: backing up there too kept the ball further back
+         (docs/soccer.md, session 8). -->
+    <leaf name="back_up_ball" type="back_up" when="second_to_ball and ball_in_own_half"/>
     <leaf name="support" type="position" ball_x="0.7" max_x="12" min_x="-8"
           min_ball_distance="1.2"/>
   </priority>

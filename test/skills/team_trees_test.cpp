@@ -111,14 +111,28 @@ TEST_F(TeamTrees, ATeammateNearerTheBallMakesThePlayerBackItUp) {
     ASSERT_TRUE(tree);
     test::SkillWorld w;
     w.player.home = {-6, 0};
-    w.others = {{test::SkillWorld::kTeam, 9, {-0.5, 0.2}}};
-    settle(w, {-4, 0}, 0, {0, 0});
+    w.others = {{test::SkillWorld::kTeam, 9, {-1.5, 0.2}}};
+    settle(w, {-5, 0}, 0, {-1, 0});
     run(*tree, w);
     EXPECT_TRUE(tree->ranLastTick("back_up_ball")) << trace.compact();
     EXPECT_FALSE(tree->ranLastTick("dribble_ball"));
     EXPECT_EQ(w.request.kind, Kind::kWalk);
     EXPECT_GT(w.request.walk.vx, 0);  // towards the spot 1.1 m before the ball
   }
+}
+
+TEST_F(TeamTrees, InTheirHalfTheSecondNearestSupportsAhead) {
+  // The same as above with the ball 4 m into their half: backing up there kept the ball further back in
+  // the session 8 matches, so the formation spot (ahead for an attacker) it is.
+  auto tree = load("attacker");
+  ASSERT_TRUE(tree);
+  test::SkillWorld w;
+  w.player.home = {-2, 0};
+  w.others = {{test::SkillWorld::kTeam, 9, {3.5, 0.2}}};
+  settle(w, {0, 0}, 0, {4, 0});
+  run(*tree, w);
+  EXPECT_TRUE(tree->ranLastTick("support")) << trace.compact();
+  EXPECT_FALSE(tree->ranLastTick("back_up_ball"));
 }
 
 TEST_F(TeamTrees, TwoTeammatesNearerTheBallMakeThePlayerSupport) {
