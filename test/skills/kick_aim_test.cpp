@@ -77,13 +77,15 @@ bool kickableCleanly(double ballY) {
 
 TEST(KickAim, KickableCleanlyJudgesTheBallsLineNotTheTorsos) {
   // The goal is 2.1 m wide, shotOnGoal keeps 0.15 m off the posts: the line must cross within |y| 0.9.
-  // The torso's line from y 0.85 crosses at 0.85 (inside), the ball's, 3.5 deg outward over 2 m, at
-  // about 0.97 (outside the margin): no clean shot. From 0.75 the ball's line crosses at 0.87: clean.
+  // The torso's line from y 0.85 crosses at 0.85 (inside), the ball's, kKickOutwardDeg (2-5 deg) outward
+  // over 2 m, at 0.92-1.02 (outside the margin): no clean shot. From 0.7 the ball's line crosses at
+  // 0.77-0.87: clean.
   ASSERT_GT(kKickOutwardDeg, 2.0);
+  ASSERT_LT(kKickOutwardDeg, 5.0);
   EXPECT_FALSE(kickableCleanly(0.85));
   EXPECT_FALSE(kickableCleanly(-0.85));  // the right foot's kick goes right
-  EXPECT_TRUE(kickableCleanly(0.75));
-  EXPECT_TRUE(kickableCleanly(-0.75));
+  EXPECT_TRUE(kickableCleanly(0.7));
+  EXPECT_TRUE(kickableCleanly(-0.7));
 }
 
 }  // namespace

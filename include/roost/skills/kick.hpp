@@ -29,8 +29,8 @@ struct KickGeometry {
 };
 
 // The kick's measured outward angle on the fielded types 0, 2 and 4 (docs/motion.md, "Kick series
-// (session 8)": 3.2-3.9 deg, the same sign on every kick).
-inline constexpr double kKickOutwardDeg = 3.5;
+// (session 8)": the mean over their 120 kicks; every kick 2.8-5.1 deg outward, per type and leg 3.2-4.6).
+inline constexpr double kKickOutwardDeg = 4.0;
 
 // The ball's direction (rad, own field frame) for a kick with the left (or right) foot from a torso
 // heading: heading + outwardDeg for the left foot, heading - outwardDeg for the right.
