@@ -118,7 +118,13 @@ std::optional<WalkTarget> GoToBall::target(const Context& c, const Goal&) const 
   const double ballY = world.ballRelative().y();
   if (!leftFoot_ || (*leftFoot_ && ballY < -footY) || (!*leftFoot_ && ballY > footY)) leftFoot_ = ballY >= 0;
   const bool leftFoot = *leftFoot_;
-  const Eigen::Vector2d spot = ball - distance * dir - (leftFoot ? footY : -footY) * leftOfDir;
+  // The kick leaves kKickOutwardDeg outward of the torso's heading: face that much inward, so the ball
+  // goes along dir, with the ball at the kick spot in the robot's own frame.
+  const double heading =
+      kickHeading(std::atan2(dir.y(), dir.x()), leftFoot, kickGeometry(playerOf(c).robotType));
+  const Eigen::Vector2d forward(std::cos(heading), std::sin(heading));
+  const Eigen::Vector2d leftOfForward(-forward.y(), forward.x());
+  const Eigen::Vector2d spot = ball - distance * forward - (leftFoot ? footY : -footY) * leftOfForward;
   // Not behind the ball yet: first to a point beside and behind it, on the robot's side, so the way to
   // the spot does not run through the ball.
   const Eigen::Vector2d fromBall = world.pose().position - ball;
@@ -127,7 +133,7 @@ std::optional<WalkTarget> GoToBall::target(const Context& c, const Goal&) const 
     const double side = fromBall.dot(leftOfDir) >= 0 ? 1.0 : -1.0;
     return makeTarget(ball - (distance + 0.15) * dir + side * clearance * leftOfDir, std::nullopt);
   }
-  return makeTarget(spot, std::atan2(dir.y(), dir.x()));
+  return makeTarget(spot, heading);
 }
 
 FineDecision decideFineStep(const Eigen::Vector2d& spotOffset, double headingError, bool standing,

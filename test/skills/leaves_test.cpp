@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "roost/skills/attack_target.hpp"
 #include "roost/skills/head_leaves.hpp"
 #include "roost/skills/kick.hpp"
 #include "roost/skills/posture_leaves.hpp"
@@ -258,6 +259,33 @@ TEST(GoToBall, SucceedsAtTheSpotWhereTheBallIsInFrontOfAFoot) {
   GoToBall go;
   w.resetRequest();
   EXPECT_EQ(go.tick(w.context, {}), Status::Success);
+}
+
+// The kick leaves kKickOutwardDeg outward of the torso's heading, so the spot faces that much inward and
+// puts the ball at the kick spot of the robot's own frame.
+TEST(GoToBall, FacesInwardByTheKicksOutwardAngle) {
+  struct Probe : GoToBall {
+    using GoToBall::target;
+  };
+  for (const double ballY : {0.3, -0.3}) {  // ball left of the robot: left foot; right: right foot
+    test::SkillWorld w;
+    settle(w, {0, 0}, 0, Eigen::Vector2d(1, ballY));
+    Probe go;
+    const auto t = go.target(w.context, {});
+    ASSERT_TRUE(t && t->heading);
+    const Eigen::Vector2d ball = w.world.ball().position();
+    const Eigen::Vector2d toGoal = attackTarget(w.world.field(), ball) - ball;
+    const double direction = std::atan2(toGoal.y(), toGoal.x());
+    const bool left = ballY > 0;
+    const double inward = (left ? -1 : 1) * degToRad(kKickOutwardDeg);
+    EXPECT_NEAR(world::normalizeAngle(*t->heading - direction), inward, 1e-9);
+    EXPECT_NEAR(kickDirection(*t->heading, left, kickGeometry(0)), direction, 1e-9);
+    // The ball in the frame of a robot standing at the spot with that heading.
+    const Eigen::Vector2d d = ball - t->position;
+    const double c = std::cos(*t->heading), s = std::sin(*t->heading);
+    EXPECT_NEAR(c * d.x() + s * d.y(), go.distance, 1e-9);
+    EXPECT_NEAR(-s * d.x() + c * d.y(), (left ? 1 : -1) * kickGeometry(0).footY, 1e-9);
+  }
 }
 
 TEST(Kick, ChoosesTheFootTheBallIsInFrontOf) {
