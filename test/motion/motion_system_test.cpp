@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <map>
 
 #include <gtest/gtest.h>
 
@@ -396,18 +397,28 @@ TEST(MotionSystem, ChooseGetUpRollsFromTheBackAfterEnoughFailedBackGetUps) {
   EXPECT_EQ(chooseGetUp(false, 9, -1), GetUpKind::kBack);  // never roll
 }
 
+// The shipped gaits and scripts plus "roll_probe", a short stand-in roll, named as the roll script.
+struct RollProbeSetup {
+  RollProbeSetup() {
+    const auto conf = std::filesystem::path(ROOST_SOURCE_DIR) / "conf";
+    gaits = loadGaitDirectory(conf / "gaits", errors);
+    scripts.loadDirectory(conf / "motions");
+    scripts.add(parseScript("posture=zero llj2=20 wait=0.4 min=0.4\n", "roll.mot", "roll_probe"));
+    config.getUpRoll = "roll_probe";
+  }
+  std::vector<std::string> errors;
+  std::map<std::string, Gait> gaits;
+  ScriptLibrary scripts;
+  MotionConfig config;
+};
+
 // A back get-up whose torso rose and fell back is cut as soon as the robot lies again, and the next get-up
 // from the back is the roll; after the roll the front get-up follows, and standing resets the count.
 TEST(MotionSystem, AFailedBackGetUpIsCutAndTheNextOneRollsOntoTheFront) {
-  std::vector<std::string> errors;
-  const auto conf = std::filesystem::path(ROOST_SOURCE_DIR) / "conf";
-  auto gaits = loadGaitDirectory(conf / "gaits", errors);
-  ScriptLibrary scripts;
-  scripts.loadDirectory(conf / "motions");
-  scripts.add(parseScript("posture=zero llj2=20 wait=0.4 min=0.4\n", "roll.mot", "roll_probe"));
-  MotionConfig config;
-  config.getUpRoll = "roll_probe";
-  MotionSystem m(config, scripts, gaits);
+  RollProbeSetup setup;
+  ScriptLibrary& scripts = setup.scripts;
+  MotionConfig& config = setup.config;
+  MotionSystem m(config, scripts, setup.gaits);
   Plant p;
   const auto run = [&](double seconds) {
     for (int i = 0; i < static_cast<int>(std::lround(seconds / kDt)); ++i)
@@ -444,7 +455,7 @@ TEST(MotionSystem, AFailedBackGetUpIsCutAndTheNextOneRollsOntoTheFront) {
   // Without the roll script loaded (or with rollAfterFailedBack < 0) the back get-up is played again.
   MotionConfig noRoll;
   noRoll.rollAfterFailedBack = -1;
-  MotionSystem again(noRoll, scripts, gaits);
+  MotionSystem again(noRoll, scripts, setup.gaits);
   Plant q;
   q.in.acc = {0, 9.81, 0};
   for (int i = 0; i < 1000 && again.getUpsStarted() < 2; ++i)  // the script ends with the robot still down
@@ -457,16 +468,11 @@ TEST(MotionSystem, AFailedBackGetUpIsCutAndTheNextOneRollsOntoTheFront) {
 // A roll that leaves the robot on its back counts as neither success nor failure of the back get-up: the
 // back get-up has its turn again, and after it fails once more, the roll again (back, roll, back, roll).
 TEST(MotionSystem, ARollThatLeavesTheRobotOnItsBackGivesTheBackGetUpItsTurnAgain) {
-  std::vector<std::string> errors;
-  const auto conf = std::filesystem::path(ROOST_SOURCE_DIR) / "conf";
-  auto gaits = loadGaitDirectory(conf / "gaits", errors);
-  ScriptLibrary scripts;
-  scripts.loadDirectory(conf / "motions");
-  scripts.add(parseScript("posture=zero llj2=20 wait=0.4 min=0.4\n", "roll.mot", "roll_probe"));
-  MotionConfig config;
-  config.getUpRoll = "roll_probe";
+  RollProbeSetup setup;
+  ScriptLibrary& scripts = setup.scripts;
+  MotionConfig& config = setup.config;
   config.cutFailedGetUp = false;  // every script plays to its end: the order depends on the choice only
-  MotionSystem m(config, scripts, gaits);
+  MotionSystem m(config, scripts, setup.gaits);
   Plant p;
   p.in.acc = {0, 9.81, 0};  // lying on the back all the time
   std::vector<std::string> order;
