@@ -33,23 +33,14 @@
          kicked off keeps off the ball until somebody else has touched it (the kick-off rule). -->
     <leaf name="leave_the_ball" type="walk" vx="-0.6" when="kick_off_hold and ball_near"/>
     <use ref="play_ball" when="closest_to_ball and not kick_off_hold"/>
-    <!-- In the own half the second nearest backs the player at the ball up, 1.1 m from the ball on the
-         own goal's side (session 8: the baseline won the loose balls by numbers); never nearer (the
-         crowding rule). In their half it supports ahead: backing up there too kept the ball further back
-         (docs/soccer.md, session 8). -->
-    <leaf name="back_up_ball" type="back_up" when="second_to_ball and ball_in_own_half"/>
     <leaf name="support" type="position" ball_x="0.4" max_x="-2" min_x="-12.8"
           min_ball_distance="1.2"/>
   </priority>
 
-  <!-- Near their goal: shoot whenever a kick into the goal is possible from where the robot stands;
-       elsewhere kick forward whenever the ball lies right for it; otherwise dribble towards the goal:
-       walking the ball on needs no exact spot. -->
+  <!-- Near their goal: shoot whenever a kick towards the goal is possible from where the robot stands;
+       otherwise (and elsewhere) dribble towards the goal: walking the ball on needs no exact spot. -->
   <priority name="play_ball">
     <leaf name="shoot_now" type="kick" when="ball_near_their_goal and kickable_cleanly" commit="true"/>
-    <!-- Elsewhere a clean kick towards the goal whenever the ball lies right for it (session 8): 4 m in
-         2.9 s, where the dribble walks it through the scrum. -->
-    <leaf name="kick_forward" type="kick" when="not ball_near_their_goal and kickable_forward" commit="true"/>
     <leaf name="dribble_ball" type="dribble" when="ball_seen_recently" clearance="0.25"/>
     <!-- The ball not seen for 2 s: turn on the spot while the head looks around. -->
     <leaf name="find_ball" type="walk" omega="0.8"/>

@@ -104,76 +104,16 @@ TEST_F(TeamTrees, NearTheirGoalABallOffTheFootIsDribbledNotKicked) {
   EXPECT_EQ(w.request.kind, Kind::kWalk);
 }
 
-TEST_F(TeamTrees, ATeammateNearerTheBallMakesThePlayerBackItUp) {
-  for (const char* name : {"defender", "midfielder", "attacker"}) {
-    SCOPED_TRACE(name);
-    auto tree = load(name);
-    ASSERT_TRUE(tree);
-    test::SkillWorld w;
-    w.player.home = {-6, 0};
-    w.others = {{test::SkillWorld::kTeam, 9, {-1.5, 0.2}}};
-    settle(w, {-5, 0}, 0, {-1, 0});
-    run(*tree, w);
-    EXPECT_TRUE(tree->ranLastTick("back_up_ball")) << trace.compact();
-    EXPECT_FALSE(tree->ranLastTick("dribble_ball"));
-    EXPECT_EQ(w.request.kind, Kind::kWalk);
-    EXPECT_GT(w.request.walk.vx, 0);  // towards the spot 1.1 m before the ball
-  }
-}
-
-TEST_F(TeamTrees, InTheirHalfTheSecondNearestSupportsAhead) {
-  // The same as above with the ball 4 m into their half: backing up there kept the ball further back in
-  // the session 8 matches, so the formation spot (ahead for an attacker) it is.
-  auto tree = load("attacker");
-  ASSERT_TRUE(tree);
-  test::SkillWorld w;
-  w.player.home = {-2, 0};
-  w.others = {{test::SkillWorld::kTeam, 9, {3.5, 0.2}}};
-  settle(w, {0, 0}, 0, {4, 0});
-  run(*tree, w);
-  EXPECT_TRUE(tree->ranLastTick("support")) << trace.compact();
-  EXPECT_FALSE(tree->ranLastTick("back_up_ball"));
-}
-
-TEST_F(TeamTrees, TwoTeammatesNearerTheBallMakeThePlayerSupport) {
+TEST_F(TeamTrees, ATeammateNearerTheBallMakesThePlayerSupport) {
   auto tree = load("midfielder");
   ASSERT_TRUE(tree);
   test::SkillWorld w;
   w.player.home = {-6, 0};
-  w.others = {{test::SkillWorld::kTeam, 9, {-0.5, 0.2}}, {test::SkillWorld::kTeam, 8, {-1.5, -0.6}}};
+  w.others = {{test::SkillWorld::kTeam, 9, {-0.5, 0.2}}};
   settle(w, {-4, 0}, 0, {0, 0});
   run(*tree, w);
   EXPECT_TRUE(tree->ranLastTick("support")) << trace.compact();
-  EXPECT_FALSE(tree->ranLastTick("back_up_ball"));
   EXPECT_FALSE(tree->ranLastTick("dribble_ball"));
-}
-
-TEST_F(TeamTrees, AwayFromTheirGoalACleanBallIsKickedForward) {
-  // Midfield and the own half: the ball at the left foot's kick spot, facing the goal: kick it on (4 m in
-  // 2.9 s) instead of dribbling it through the scrum.
-  for (const char* name : {"defender", "midfielder", "attacker"}) {
-    for (double x : {-6.0, 0.0, 6.0}) {
-      SCOPED_TRACE(std::string(name) + " at x " + std::to_string(x));
-      auto tree = load(name);
-      ASSERT_TRUE(tree);
-      test::SkillWorld w;
-      settle(w, {x, 0}, 0, {x + 0.17, 0.055});
-      run(*tree, w);
-      EXPECT_TRUE(tree->ranLastTick("kick_forward")) << trace.compact();
-      EXPECT_EQ(w.request.kind, Kind::kScript) << trace.compact();
-      EXPECT_EQ(w.request.script, "kick_left");
-    }
-  }
-}
-
-TEST_F(TeamTrees, AwayFromTheirGoalABallOffTheFootIsDribbled) {
-  auto tree = load("midfielder");
-  ASSERT_TRUE(tree);
-  test::SkillWorld w;
-  settle(w, {0, 0}, 0, {0.17, 0.095});
-  run(*tree, w);
-  EXPECT_FALSE(tree->ranLastTick("kick_forward")) << trace.compact();
-  EXPECT_TRUE(tree->ranLastTick("dribble_ball")) << trace.compact();
 }
 
 TEST_F(TeamTrees, TheirRestartKeepsTheDistance) {
