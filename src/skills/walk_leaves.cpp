@@ -129,7 +129,7 @@ std::optional<WalkTarget> GoToBall::target(const Context& c, const Goal&) const 
   // the spot does not run through the ball.
   const Eigen::Vector2d fromBall = world.pose().position - ball;
   // The waypoint lies a little deeper than the spot so that walking to it does end the detour.
-  if (clearance > 0 && fromBall.dot(dir) > -distance) {
+  if (clearance > 0 && fromBall.dot(dir) > -(behind < 0 ? distance : behind)) {
     const double side = fromBall.dot(leftOfDir) >= 0 ? 1.0 : -1.0;
     return makeTarget(ball - (distance + 0.15) * dir + side * clearance * leftOfDir, std::nullopt);
   }
@@ -267,9 +267,12 @@ void registerWalkLeaves(behavior::Registry& registry) {
              Num().def(0.035).range(0.005, 0.3).unit("m").help("fine: step again beyond this"))
       .param("fine_heading", &GoToBall::fineHeadingDeg,
              Num().def(5).range(0.5, 45).unit("deg").help("fine: stand within this heading error"))
-      .param(
-          "settle", &GoToBall::settle,
-          Num().def(0.3).range(0, 10).unit("s").help("fine: Success after standing at the spot this long"));
+      .param("settle", &GoToBall::settle,
+             Num().def(0.3).range(0, 10).unit("s").help("fine: Success after standing at the spot this long"))
+      .param("behind", &GoToBall::behind,
+             Num().def(-1).range(-1, 2).unit("m").help(
+                 "no detour round the ball once the robot is this far behind it on the line; negative: "
+                 "distance (a robot nearer the ball than the spot steps back instead of walking round)"));
   walkToParams(toBall, 0.01, 2.0);
 
   registry.leaf<TurnTo>("turn_to", "turns in place to face a field point or the ball")

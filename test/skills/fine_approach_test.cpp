@@ -120,6 +120,40 @@ TEST(GoToBallFine, FarFromTheSpotItWalksAsBefore) {
   EXPECT_GT(w.request.walk.vx, 0.1);  // beyond the fine step's 0.1 m/s
 }
 
+TEST(GoToBallFine, NearerTheBallThanTheSpotItStepsBackWithBehind) {
+  test::SkillWorld w;
+  // Ball at (1, 0), the robot 10 cm behind it on the left foot's line, 7 cm nearer than the spot (0.83):
+  // by default that is not "behind the ball" yet, and the robot walks round it (the waypoint 0.35 m to
+  // the right); with behind = 0.05 it steps straight back onto the spot (session 9: the shot near their
+  // goal starts where the dribble left the ball, 0.1-0.2 m ahead).
+  settle(w, {0.9, -0.055}, {1, 0});
+  GoToBall round;
+  round.fine = 0.15;
+  round.onEnter(w.context);
+  w.resetRequest();
+  ASSERT_EQ(round.tick(w.context, {}), Status::Running);
+  ASSERT_EQ(w.request.kind, Kind::kWalk);
+  EXPECT_LT(w.request.walk.vy, -0.1);
+
+  GoToBall back;
+  back.fine = 0.15;
+  back.behind = 0.05;
+  back.onEnter(w.context);
+  w.resetRequest();
+  ASSERT_EQ(back.tick(w.context, {}), Status::Running);
+  ASSERT_EQ(w.request.kind, Kind::kWalk);
+  EXPECT_LT(w.request.walk.vx, -0.03);
+  EXPECT_LT(std::abs(w.request.walk.vy), 0.02);
+
+  // Beside the ball (not 5 cm behind it) the detour stays.
+  settle(w, {0.98, -0.2}, {1, 0});
+  back.onEnter(w.context);
+  w.resetRequest();
+  ASSERT_EQ(back.tick(w.context, {}), Status::Running);
+  EXPECT_LT(w.request.walk.vx, 0.0);
+  EXPECT_LT(w.request.walk.vy, -0.05);
+}
+
 TEST(GoToBallFine, KeepsTheFootForABallStraightAhead) {
   test::SkillWorld w;
   // Ball 1 m straight ahead, 1 cm to the left: the spot is for the left foot, 5.5 cm right of the ball's

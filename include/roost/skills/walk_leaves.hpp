@@ -76,7 +76,8 @@ class GoHome : public WalkToBase {
 // through the ball, and the foot's offset (KickGeometry::footY) to the side, so the ball ends up in front
 // of the foot it is nearer to now; facing the goal. No target while the ball is unknown or was last seen
 // more than `max_age` s ago. While the robot is not yet behind the ball (as seen from the goal) it first
-// walks to a point `clearance` m beside the ball on its own side and `distance` + 0.15 m behind it. Success
+// walks to a point `clearance` m beside the ball on its own side and `distance` + 0.15 m behind it ("behind":
+// at least `behind` m behind the ball along the line; negative, the default: `distance`). Success
 // as soon as a kick from where it stands would have capability `ready` (chooseKick), or at the spot itself
 // (within the tight default tolerances, which keep the controller correcting until then).
 //
@@ -100,6 +101,7 @@ class GoToBall : public WalkToBase {
   double fineResume = 0.035;  // m
   double fineHeadingDeg = 5;  // deg
   double settle = 0.3;        // s
+  double behind = -1;         // m: no detour once this far behind the ball; negative: distance
 
   void onEnter(behavior::Context& c) override;
   behavior::Status tick(behavior::Context& c, const behavior::Goal& g) override;
