@@ -28,9 +28,12 @@ Gait takeDefaultGait(const std::map<std::string, Gait>& gaits, const std::string
 
 }  // namespace
 
-GetUpKind chooseGetUp(bool lyingFront, int failedBackInARow, int rollAfter) {
+GetUpKind chooseGetUp(bool lyingFront, int failedBackInARow, int rollAfter, int shuffleAfter,
+                      GetUpKind last) {
   if (lyingFront) return GetUpKind::kFront;
+  if (last == GetUpKind::kShuffle) return GetUpKind::kBack;  // moved away: now the rock-up
   if (rollAfter >= 0 && failedBackInARow >= rollAfter) return GetUpKind::kRoll;
+  if (shuffleAfter >= 0 && failedBackInARow >= shuffleAfter) return GetUpKind::kShuffle;
   return GetUpKind::kBack;
 }
 
@@ -98,7 +101,8 @@ void MotionSystem::startScript(const std::string& name, bool mirrored, double no
 }
 
 bool MotionSystem::isGetUp(const std::string& name) const {
-  return name == config_.getUpFront || name == config_.getUpBack || name == config_.getUpRoll;
+  return name == config_.getUpFront || name == config_.getUpBack || name == config_.getUpRoll ||
+         name == config_.getUpShuffle;
 }
 
 void MotionSystem::updateGetUpEscalation(double dt) {
@@ -170,11 +174,15 @@ const MotionOutput& MotionSystem::step(const MotionInput& in, const MotionReques
     } else if (lastGetUp_ == GetUpKind::kRoll) {
       failedBack_ = 0;  // rolled (onto the front, or not): the back get-up has its turn again
     }
+    // (After a shuffle the robot lies as planned: neither a success nor a failure.)
     const int rollAfter = findScript(config_.getUpRoll) ? config_.rollAfterFailedBack : -1;
-    const GetUpKind kind = chooseGetUp(fall_.state() == BodyState::kLyingFront, failedBack_, rollAfter);
-    const auto& name = kind == GetUpKind::kFront  ? config_.getUpFront
-                       : kind == GetUpKind::kRoll ? config_.getUpRoll
-                                                  : config_.getUpBack;
+    const int shuffleAfter = findScript(config_.getUpShuffle) ? config_.shuffleAfterFailedBack : -1;
+    const GetUpKind kind = chooseGetUp(fall_.state() == BodyState::kLyingFront, failedBack_, rollAfter,
+                                       shuffleAfter, lastGetUp_);
+    const auto& name = kind == GetUpKind::kFront     ? config_.getUpFront
+                       : kind == GetUpKind::kRoll    ? config_.getUpRoll
+                       : kind == GetUpKind::kShuffle ? config_.getUpShuffle
+                                                     : config_.getUpBack;
     if (findScript(name)) {
       gait_.reset();
       startScript(name, false, in.time, in);

@@ -41,16 +41,20 @@ void GetUp::onEnter(Context& c) {
   }
   // Did the last run from the back fail? Then it counts towards the roll; a roll gives the back its turn
   // again.
+  // A shuffle leaves the robot lying as planned: neither counts, and the back script follows it.
   const bool fellAgain = lastFailed_ || c.time - lastEnd_ < stoodTime;
   if (kind_ == motion::GetUpKind::kBack && fellAgain) {
     ++failedBack_;
   } else if (kind_ == motion::GetUpKind::kRoll || !fellAgain) {
     failedBack_ = 0;
   }
-  kind_ = motion::chooseGetUp(front, failedBack_, rollScript.empty() ? -1 : rollAfter);
-  script_ = kind_ == motion::GetUpKind::kFront  ? frontScript
-            : kind_ == motion::GetUpKind::kRoll ? rollScript
-                                                : backScript;
+  kind_ = motion::chooseGetUp(front, failedBack_, rollScript.empty() ? -1 : rollAfter,
+                              shuffleScript.empty() ? -1 : shuffleAfter,
+                              fellAgain ? kind_ : motion::GetUpKind::kNone);
+  script_ = kind_ == motion::GetUpKind::kFront     ? frontScript
+            : kind_ == motion::GetUpKind::kRoll    ? rollScript
+            : kind_ == motion::GetUpKind::kShuffle ? shuffleScript
+                                                   : backScript;
 }
 
 Capability GetUp::capability(const Context& c, const Goal&) const {
@@ -64,7 +68,8 @@ Status GetUp::tick(Context& c, const Goal&) {
     lastEnd_ = c.time;
     return Status::Success;
   }
-  if (c.time - start_ > timeout && world.fallen()) {
+  const double runTime = kind_ == motion::GetUpKind::kShuffle ? shuffleTime : timeout;
+  if (c.time - start_ > runTime && world.fallen()) {
     lastFailed_ = true;
     lastEnd_ = c.time;
     return Status::Failure;
@@ -101,6 +106,14 @@ void registerPostureLeaves(behavior::Registry& registry) {
       .param(
           "roll_after", &GetUp::rollAfter,
           behavior::Int().def(1).range(-1, 10).help("failed back runs in a row before the roll; -1: never"))
+      .param("shuffle_script", &GetUp::shuffleScript,
+             behavior::Str().def("").help(
+                 "pushes the robot towards its head, after failed back runs; empty: never"))
+      .param("shuffle_after", &GetUp::shuffleAfter,
+             behavior::Int().def(1).range(-1, 10).help(
+                 "failed back runs in a row before the shuffle; -1: never"))
+      .param("shuffle_time", &GetUp::shuffleTime,
+             behavior::Num().def(2.2).range(0.5, 10).unit("s").help("the shuffle run's length"))
       .param("stood_time", &GetUp::stoodTime,
              behavior::Num().def(1.5).range(0, 10).unit("s").help("upright this long after Success: up"))
       .param("timeout", &GetUp::timeout,

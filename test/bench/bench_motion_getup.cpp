@@ -17,6 +17,9 @@
 //   9 as 1, then that robot is put beside it (left or right, seeded)
 //   10 as 5 (the drop), then the robot at its feet
 //   11 as 1, then a robot lying on its side at its feet, torso to torso 0.55-0.8 m (seeded)
+//   12 as 11, but the lying robot is a type 3 with its own MotionSystem (autoGetUp on), which tries to get
+//      up and fails, its legs and arms thrashing at our feet, as the baseline's types 1 and 3 do in the
+//      matches (docs/motion.md, "Down more than 10 s in the session-8 matches")
 // Play runs (PlayOn) all the time, with roost-server's self-collision foul judged by its own Referee
 // (trial::SelfCollisionReferee: parts of the robot overlapping >= 4 cm freeze those limbs' joints for 1 s),
 // as in a match; ROOST_TRIAL_SELF_COLLISION=0 switches the rule off (the figures before session 6).
@@ -35,6 +38,8 @@
 // get-up to its end (MotionConfig::cutFailedGetUp); ROOST_TRIAL_ROLL_AFTER=K and ROOST_TRIAL_ROLL_SCRIPT=NAME
 // set the escalation (rollAfterFailedBack, getUpRoll; K=0 plays NAME at once from the back, for tuning a
 // roll); the counter mean_min_up_y is the lowest chest-up component in the window (-1: was face down).
+// ROOST_TRIAL_SHUFFLE_AFTER=K and ROOST_TRIAL_SHUFFLE_SCRIPT=NAME set the other escalation
+// (shuffleAfterFailedBack, getUpShuffle; K=-1 switches it off: the figures before session 9).
 
 #include <benchmark/benchmark.h>
 
@@ -119,6 +124,8 @@ MotionSystem makeSystem(int robotType) {
   if (const char* r = std::getenv("ROOST_TRIAL_ROLL_AFTER")) config.rollAfterFailedBack = std::atoi(r);
   if (const char* c = std::getenv("ROOST_TRIAL_CUT_FAILED")) config.cutFailedGetUp = std::atoi(c) != 0;
   if (const char* s = std::getenv("ROOST_TRIAL_ROLL_SCRIPT")) config.getUpRoll = s;
+  if (const char* k = std::getenv("ROOST_TRIAL_SHUFFLE_AFTER")) config.shuffleAfterFailedBack = std::atoi(k);
+  if (const char* s = std::getenv("ROOST_TRIAL_SHUFFLE_SCRIPT")) config.getUpShuffle = s;
   return trial::loadMotionSystem(config);
 }
 
@@ -145,7 +152,8 @@ struct FallCase {
   bool walking;
   int fallDir;  // 0 forward, 1 backward, 2 to the left, 3 to the right, -1 seeded, -2 drop, -3 a side
   bool refereeMove;
-  int neighbour = 0;  // 1: a robot stands at the lying robot's feet, 2: beside it, 3: lies at its feet
+  int neighbour = 0;  // 1: a robot stands at the lying robot's feet, 2: beside it, 3: lies at its feet,
+                      // 4: lies at its feet and tries to get up (a type 3 with its own MotionSystem)
 };
 
 FallCase fallCase(int f) {
@@ -172,8 +180,10 @@ FallCase fallCase(int f) {
       return {{-0.3, 0, 0}, true, 1, false, 2};
     case 10:
       return {{0.3, 0, 0}, true, -2, false, 1};
-    default:
+    case 11:
       return {{-0.3, 0, 0}, true, 1, false, 3};
+    default:
+      return {{-0.3, 0, 0}, true, 1, false, 4};
   }
 }
 
@@ -235,8 +245,11 @@ Attempt attempt(int type, int fall, std::uint64_t seed) {
   // Falls 8-10: a second robot (no agent: its joints held, it stands like a statue) waits off the field
   // and is put next to the robot once it lies, as the matches' failed back get-ups had one (docs/motion.md).
   std::optional<sim::AgentId> neighbour;
+  constexpr int kThrashingType = 3;  // fall 12's neighbour: a type that does not get up under the rule
+  std::optional<MotionSystem> neighbourMotion;
+  const bool lyingNeighbour = fc.neighbour == 3 || fc.neighbour == 4;
   if (fc.neighbour > 0) {
-    neighbour = sim.addAgent(0);
+    neighbour = sim.addAgent(fc.neighbour == 4 ? kThrashingType : 0);
     sim.setTeam(*neighbour, 1, protocol::Side::kRight, "Others");
     sim.beam(*neighbour, -8, 8, 0);
   }
@@ -279,7 +292,7 @@ Attempt attempt(int type, int fall, std::uint64_t seed) {
     }
     if (!r.fell && truth.torsoPosition.z() < 0.2) {
       r.fell = true;
-      foulsBeforeFall = referee.fouls();
+      foulsBeforeFall = referee.fouls(protocol::Side::kLeft);
     }
     if (r.fell && fc.refereeMove && !moved && motion.fallDetector().fallen()) {
       // The referee puts the lying robot just outside the touch line.
@@ -289,7 +302,7 @@ Attempt attempt(int type, int fall, std::uint64_t seed) {
       moved = true;
       continue;
     }
-    if (neighbour && fc.neighbour == 3 && !neighbourPlaced && t >= 0.5) {
+    if (neighbour && lyingNeighbour && !neighbourPlaced && t >= 0.5) {
       // Fall 11: the neighbour is thrown onto its side where it waits (its hips and ankles rolled, then
       // held there), so that it lies when it is moved to the robot's feet.
       const auto pose = sim.jointAngles(*neighbour);
@@ -300,13 +313,21 @@ Attempt attempt(int type, int fall, std::uint64_t seed) {
         hold.jointVelocities[i] = velocity[i];
       sim.setJointVelocities(*neighbour, hold);
     }
-    if (neighbour && fc.neighbour == 3 && r.fell && !neighbourPlaced && motion.fallDetector().fallen()) {
+    if (neighbourMotion) {  // fall 12: the neighbour's own motion layer, lying, gets up (or tries)
+      const auto& out = neighbourMotion->step(inputFrom(sim.perceive(*neighbour), t), MotionRequest{});
+      protocol::Action own;
+      for (std::size_t i = 0; i < robot::kHingeCount; ++i)
+        own.jointVelocities[i] = out.velocity[i];
+      sim.setJointVelocities(*neighbour, own);
+    }
+    if (neighbour && lyingNeighbour && r.fell && !neighbourPlaced && motion.fallDetector().fallen()) {
       // Lying (as it fell, on its side) with its torso 0.55-0.8 m beyond the robot's feet, dropped from 3 cm.
       const Eigen::Vector3d axis = truth.torsoOrientation * Eigen::Vector3d(0, 0, -1);
       const Eigen::Vector2d dir = Eigen::Vector2d(axis.x(), axis.y()).normalized();
       const Eigen::Vector2d at = truth.torsoPosition.head<2>() + (neighbourDistance + 0.1) * dir;
       sim.move(*neighbour, {at.x(), at.y(), sim.truth(*neighbour).torsoPosition.z() + 0.03});
       neighbourPlaced = true;
+      if (fc.neighbour == 4) neighbourMotion.emplace(makeSystem(kThrashingType));
     }
     if (neighbour && r.fell && !neighbourPlaced && motion.fallDetector().fallen()) {
       // At its feet (the torso's -z axis on the ground) or beside it (its x axis), facing it.
@@ -350,7 +371,7 @@ Attempt attempt(int type, int fall, std::uint64_t seed) {
     }
     sim.step();
     referee.update();
-    r.fouls = r.fell ? referee.fouls() - foulsBeforeFall : 0;
+    r.fouls = r.fell ? referee.fouls(protocol::Side::kLeft) - foulsBeforeFall : 0;
     if (traceLevel() >= 1 && trial::selfCollisionRule()) {  // where each overlap >= 4 cm starts and ends
       const auto pairs = sim.selfCollisions(a, 0.04);
       if (pairs != overlapping) {
@@ -497,7 +518,7 @@ BENCHMARK(BM_GetUpAfterFall)
 // The falls with a neighbour (two robots: twice the cost) for the types the team fields.
 BENCHMARK(BM_GetUpAfterFall)
     ->ArgNames({"type", "fall", "trials"})
-    ->ArgsProduct({{0, 2, 4}, {8, 9, 10, 11}, {1}})
+    ->ArgsProduct({{0, 2, 4}, {8, 9, 10, 11, 12}, {1}})
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
 

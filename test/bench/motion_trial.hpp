@@ -79,11 +79,18 @@ class SelfCollisionReferee {
     referee_.update();
     static const bool trace = std::getenv("ROOST_TRIAL_TRACE") != nullptr;
     for (const auto& e : referee_.takeEvents()) {
-      if (e.foul == "self_collision") ++fouls_;
+      if (e.foul == "self_collision") {
+        ++fouls_;
+        if (e.offenderSide == protocol::Side::kLeft) ++leftFouls_;
+      }
       if (trace) std::fprintf(stderr, "  referee t=%.2f: %s\n", e.time, e.describe().c_str());
     }
   }
   int fouls() const { return fouls_; }
+  // Only one side's (a trial's own robot plays left; the robots put beside it play right).
+  int fouls(protocol::Side side) const {
+    return side == protocol::Side::kLeft ? leftFouls_ : fouls_ - leftFouls_;
+  }
 
  private:
   static sim::RefereeConfig config() {
@@ -97,6 +104,7 @@ class SelfCollisionReferee {
   bool on_;
   sim::Referee referee_;
   int fouls_ = 0;
+  int leftFouls_ = 0;
 };
 
 // A trial whose one always-working case failed sets this; runBenchmarks then exits non-zero, so the ctest

@@ -397,6 +397,21 @@ TEST(MotionSystem, ChooseGetUpRollsFromTheBackAfterEnoughFailedBackGetUps) {
   EXPECT_EQ(chooseGetUp(false, 9, -1), GetUpKind::kBack);  // never roll
 }
 
+// The other escalation: after failed back get-ups the shuffle (away from a robot at the feet), then the
+// back get-up; a roll, when one is loaded, comes first; on the front always the front get-up.
+TEST(MotionSystem, ChooseGetUpShufflesAfterFailedBackGetUpsThenPlaysTheBackGetUp) {
+  EXPECT_EQ(chooseGetUp(false, 0, -1, 1), GetUpKind::kBack);  // the first try from the back: no shuffle
+  EXPECT_EQ(chooseGetUp(false, 1, -1, 1), GetUpKind::kShuffle);
+  EXPECT_EQ(chooseGetUp(false, 1, -1, 1, GetUpKind::kShuffle), GetUpKind::kBack);  // shuffled: now rise
+  EXPECT_EQ(chooseGetUp(false, 2, -1, 1, GetUpKind::kBack), GetUpKind::kShuffle);  // failed again
+  EXPECT_EQ(chooseGetUp(false, 1, -1, 2), GetUpKind::kBack);
+  EXPECT_EQ(chooseGetUp(false, 2, -1, 2), GetUpKind::kShuffle);
+  EXPECT_EQ(chooseGetUp(false, 0, -1, 0), GetUpKind::kShuffle);  // 0: shuffle before every back get-up
+  EXPECT_EQ(chooseGetUp(false, 1, 1, 1), GetUpKind::kRoll);      // the roll first
+  EXPECT_EQ(chooseGetUp(true, 1, -1, 1, GetUpKind::kShuffle), GetUpKind::kFront);
+  EXPECT_EQ(chooseGetUp(false, 9, -1, -1), GetUpKind::kBack);  // never shuffle
+}
+
 // The shipped gaits and scripts plus "roll_probe", a short stand-in roll, named as the roll script.
 struct RollProbeSetup {
   RollProbeSetup() {
@@ -455,6 +470,7 @@ TEST(MotionSystem, AFailedBackGetUpIsCutAndTheNextOneRollsOntoTheFront) {
   // Without the roll script loaded (or with rollAfterFailedBack < 0) the back get-up is played again.
   MotionConfig noRoll;
   noRoll.rollAfterFailedBack = -1;
+  noRoll.shuffleAfterFailedBack = -1;  // (the shipped shuffle would come next otherwise: the test below)
   MotionSystem again(noRoll, scripts, setup.gaits);
   Plant q;
   q.in.acc = {0, 9.81, 0};
@@ -484,6 +500,35 @@ TEST(MotionSystem, ARollThatLeavesTheRobotOnItsBackGivesTheBackGetUpItsTurnAgain
   EXPECT_EQ(order,
             (std::vector<std::string>{"getup_back", "roll_probe", "getup_back", "roll_probe", "getup_back"}));
   EXPECT_EQ(m.failedBackGetUps(), 0);  // the count after a roll
+}
+
+// With the shipped scripts (shuffle_back among them) and no roll: a robot that stays on its back plays
+// getup_back, shuffle_back, getup_back, ...; the shuffle counts as neither success nor failure, so the
+// failed back get-ups add up. With shuffleAfterFailedBack < 0 it is getup_back every time.
+TEST(MotionSystem, FailedBackGetUpsAlternateWithTheShuffle) {
+  RollProbeSetup setup;
+  for (const int shuffleAfter : {1, -1}) {
+    MotionConfig config;  // roll_to_front is not loaded: no roll
+    config.cutFailedGetUp = false;
+    config.shuffleAfterFailedBack = shuffleAfter;
+    MotionSystem m(config, setup.scripts, setup.gaits);
+    Plant p;
+    p.in.acc = {0, 9.81, 0};  // lying on the back all the time
+    std::vector<std::string> order;
+    for (int i = 0; i < 5000 && order.size() < 5; ++i) {
+      const int before = m.getUpsStarted();
+      p.cycle(m, MotionRequest{});
+      if (m.getUpsStarted() != before) order.push_back(m.activeScript());
+    }
+    if (shuffleAfter == 1) {
+      EXPECT_EQ(order, (std::vector<std::string>{"getup_back", "shuffle_back", "getup_back", "shuffle_back",
+                                                 "getup_back"}));
+      EXPECT_EQ(m.failedBackGetUps(), 2);
+    } else {
+      EXPECT_EQ(order, std::vector<std::string>(5, "getup_back"));
+      EXPECT_EQ(m.failedBackGetUps(), 4);
+    }
+  }
 }
 
 }  // namespace

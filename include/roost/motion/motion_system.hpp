@@ -20,7 +20,9 @@
 // - A get-up has failed when the torso rose (upright) during it and the robot lies again, or when it ended
 //   with the robot still lying: the next get-up starts at once (a failed script is cut). After
 //   rollAfterFailedBack failed back get-ups in a row the next one from the back is the roll script, which
-//   turns the robot onto its front, where the front get-up takes over (chooseGetUp).
+//   turns the robot onto its front, where the front get-up takes over (chooseGetUp). Otherwise, after
+//   shuffleAfterFailedBack failed back get-ups in a row, the shuffle script first pushes the robot along
+//   the ground towards its head, away from a robot at its feet, and the back get-up follows.
 
 #include <array>
 #include <cstdint>
@@ -64,9 +66,13 @@ struct MotionInput {
 
 // Which get-up to play: from the front the front get-up; from the back the back get-up, unless
 // `failedBackInARow` back get-ups in a row have failed and that is at least `rollAfter` (>= 0), then the roll
-// onto the front. `rollAfter` < 0: never roll. Shared by MotionSystem's autoGetUp and the get_up leaf.
-enum class GetUpKind : std::uint8_t { kNone, kFront, kBack, kRoll };
-GetUpKind chooseGetUp(bool lyingFront, int failedBackInARow, int rollAfter);
+// onto the front, or else at least `shuffleAfter` (>= 0), then the shuffle: the robot pushes itself along the
+// ground towards its head (away from a robot lying or standing at its feet, the matches' commonest cause of
+// a failed back get-up, docs/motion.md), and right after a shuffle (`last`) the back get-up. < 0: never.
+// Shared by MotionSystem's autoGetUp and the get_up leaf.
+enum class GetUpKind : std::uint8_t { kNone, kFront, kBack, kRoll, kShuffle };
+GetUpKind chooseGetUp(bool lyingFront, int failedBackInARow, int rollAfter, int shuffleAfter = -1,
+                      GetUpKind last = GetUpKind::kNone);
 
 enum class JointOwner : std::uint8_t { kPosture, kScript, kGait, kHead };
 
@@ -101,6 +107,10 @@ struct MotionConfig {
   // having stood for getUpStoodTime.
   std::string getUpRoll = "roll_to_front";
   int rollAfterFailedBack = 1;
+  // The other escalation (chooseGetUp; the roll, when loaded, comes first): after shuffleAfterFailedBack
+  // failed back get-ups in a row the shuffle script, then the back get-up (< 0 or not loaded: never).
+  std::string getUpShuffle = "shuffle_back";
+  int shuffleAfterFailedBack = 1;
   double getUpStoodTime = 1.5;  // s upright (the fall detector) that count as up: the failures reset
   // Cut a get-up whose torso rose and that lies again (the next starts at once) instead of playing its
   // remaining lines on the ground (~1.5 s for getup_back).

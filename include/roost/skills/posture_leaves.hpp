@@ -32,15 +32,22 @@ class Stand : public behavior::Leaf {
 // (motion::chooseGetUp): a run from the back that ended in Failure, or whose Success the robot did not keep
 // for `stoodTime` s, failed; after `rollAfter` such runs in a row the next run from the back plays
 // `rollScript` (onto the front) instead; empty (the default while no roll script ships): never, since a
-// request for a script that is not loaded would leave the robot lying with an error.
+// request for a script that is not loaded would leave the robot lying with an error. Without a roll, after
+// `shuffleAfter` failed runs in a row the next run from the back plays `shuffleScript` (shuffle_back: the
+// robot pushes itself towards its head, away from a robot at its feet) for `shuffleTime` s and ends in
+// Failure, and the run after it plays the back script; empty (the default): never. (In the agent motion's
+// autoGetUp does all this itself, with the shuffle on; the leaf's requests wait while it plays.)
 class GetUp : public behavior::Leaf {
  public:
   std::string frontScript = "getup_front";
   std::string backScript = "getup_back";
-  std::string rollScript;  // empty: never roll
-  int rollAfter = 1;       // < 0: never roll
-  double timeout = 6;      // s
-  double stoodTime = 1.5;  // s
+  std::string rollScript;     // empty: never roll
+  int rollAfter = 1;          // < 0: never roll
+  std::string shuffleScript;  // empty: never shuffle
+  int shuffleAfter = 1;       // < 0: never shuffle
+  double shuffleTime = 2.2;   // s, the shuffle run's length (shuffle_back takes at most 2.0 s)
+  double timeout = 6;         // s
+  double stoodTime = 1.5;     // s
 
   void onEnter(behavior::Context& c) override;
   behavior::Capability capability(const behavior::Context& c, const behavior::Goal& g) const override;

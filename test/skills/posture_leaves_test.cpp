@@ -1,0 +1,92 @@
+// The get_up leaf's shuffle (motion::chooseGetUp, as motion's autoGetUp): after a failed run from the back
+// it plays shuffle_back for shuffleTime s, which ends in Failure with the robot still lying, and the run
+// after it plays the back script; a roll, when named, comes first.
+
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "roost/skills/posture_leaves.hpp"
+#include "skill_world.hpp"
+
+namespace roost::skills {
+namespace {
+
+using behavior::Status;
+
+struct GetUpRuns {
+  test::SkillWorld w;
+  GetUp getUp;
+  GetUpRuns() {
+    w.stand(10);
+    getUp.stoodTime = 3;  // s; SkillWorld::fall takes 1.5 s
+  }
+  // The leaf (re)started with the robot lying on its back: the script its first tick asks for.
+  std::string start() {
+    w.resetRequest();
+    getUp.onEnter(w.context);
+    EXPECT_EQ(getUp.tick(w.context, {}), Status::Running);
+    return w.request.script;
+  }
+  std::string runFromTheBack() {
+    w.fall(1);
+    return start();
+  }
+  Status tick() {
+    w.resetRequest();
+    return getUp.tick(w.context, {});
+  }
+  void satUpAndFellBack() {  // the world model says upright for a moment: Success that does not last
+    w.rise();
+    EXPECT_EQ(tick(), Status::Success);
+  }
+};
+
+TEST(GetUp, AfterAFailedBackRunShufflesThenPlaysTheBackScript) {
+  GetUpRuns r;
+  r.getUp.shuffleScript = "shuffle_back";
+  EXPECT_EQ(r.runFromTheBack(), "getup_back");
+  r.satUpAndFellBack();
+  EXPECT_EQ(r.runFromTheBack(), "shuffle_back");
+  EXPECT_EQ(r.getUp.failedBackRuns(), 1);
+  r.w.fall(1);  // 1.5 s into the shuffle: still running
+  EXPECT_EQ(r.tick(), Status::Running);
+  EXPECT_EQ(r.w.request.script, "shuffle_back");
+  r.w.fall(1);  // 3 s: past shuffleTime, still lying
+  EXPECT_EQ(r.tick(), Status::Failure);
+  EXPECT_EQ(r.start(), "getup_back");  // the tree restarts the leaf at once: now the rise
+  EXPECT_EQ(r.getUp.failedBackRuns(), 1);
+  r.satUpAndFellBack();
+  EXPECT_EQ(r.runFromTheBack(), "shuffle_back");  // failed again: shuffle again
+  EXPECT_EQ(r.getUp.failedBackRuns(), 2);
+  r.w.fall(1);
+  r.w.fall(1);
+  EXPECT_EQ(r.tick(), Status::Failure);
+  EXPECT_EQ(r.start(), "getup_back");
+  r.w.rise();
+  EXPECT_EQ(r.tick(), Status::Success);
+  r.w.stand(200);  // 4 s up: the count starts from nothing
+  EXPECT_EQ(r.runFromTheBack(), "getup_back");
+  EXPECT_EQ(r.getUp.failedBackRuns(), 0);
+}
+
+TEST(GetUp, TheRollComesBeforeTheShuffleAndNoShuffleWithoutAScript) {
+  GetUpRuns r;
+  r.getUp.shuffleScript = "shuffle_back";
+  r.getUp.rollScript = "roll_to_front";
+  EXPECT_EQ(r.runFromTheBack(), "getup_back");
+  r.satUpAndFellBack();
+  EXPECT_EQ(r.runFromTheBack(), "roll_to_front");
+  GetUpRuns q;  // the default: no shuffle script named
+  EXPECT_EQ(q.runFromTheBack(), "getup_back");
+  q.satUpAndFellBack();
+  EXPECT_EQ(q.runFromTheBack(), "getup_back");
+  EXPECT_EQ(q.getUp.failedBackRuns(), 1);
+  q.getUp.shuffleScript = "shuffle_back";
+  q.getUp.shuffleAfter = -1;  // named, but switched off
+  q.satUpAndFellBack();
+  EXPECT_EQ(q.runFromTheBack(), "getup_back");
+}
+
+}  // namespace
+}  // namespace roost::skills
