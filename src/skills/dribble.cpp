@@ -16,24 +16,41 @@ using behavior::Goal;
 using behavior::Num;
 using behavior::Status;
 
-Eigen::Vector2d dribbleTarget(const Eigen::Vector2d& ballField, const Eigen::Vector2d& target,
-                              const std::vector<Eigen::Vector2d>& opponents, const DribbleEvade& e,
-                              double fieldHalfWidth) {
+std::optional<double> blockerAhead(const Eigen::Vector2d& ballField, const Eigen::Vector2d& target,
+                                   const std::vector<Eigen::Vector2d>& opponents, double ahead,
+                                   double width) {
   const Eigen::Vector2d line = target - ballField;
   const double length = line.norm();
-  if (!(e.ahead > 0) || !(length > 1e-6) || !ballField.allFinite()) return target;
+  if (!(ahead > 0) || !(length > 1e-6) || !ballField.allFinite()) return std::nullopt;
   const Eigen::Vector2d dir = line / length;
   const Eigen::Vector2d left(-dir.y(), dir.x());
   std::optional<double> blockerSide;  // the nearest blocker's offset to the left of the line
-  double nearest = e.ahead;
+  double nearest = ahead;
   for (const auto& o : opponents) {
     const Eigen::Vector2d r = o - ballField;
     const double along = r.dot(dir), across = r.dot(left);
-    if (!std::isfinite(along) || along <= 0 || along > nearest || std::abs(across) > e.width) continue;
+    if (!std::isfinite(along) || along <= 0 || along > nearest || std::abs(across) > width) continue;
     nearest = along;
     blockerSide = across;
   }
+  return blockerSide;
+}
+
+std::vector<Eigen::Vector2d> standingOpponents(const world::WorldModel& world, double maxAge) {
+  std::vector<Eigen::Vector2d> out;
+  for (const auto& p : world.players().opponents())
+    if (!p.fallen && world.time() - p.lastSeen <= maxAge) out.push_back(p.position);
+  return out;
+}
+
+Eigen::Vector2d dribbleTarget(const Eigen::Vector2d& ballField, const Eigen::Vector2d& target,
+                              const std::vector<Eigen::Vector2d>& opponents, const DribbleEvade& e,
+                              double fieldHalfWidth) {
+  const std::optional<double> blockerSide = blockerAhead(ballField, target, opponents, e.ahead, e.width);
   if (!blockerSide) return target;
+  const Eigen::Vector2d dir = (target - ballField).normalized();
+  const Eigen::Vector2d left(-dir.y(), dir.x());
+  const double length = (target - ballField).norm();
   double turn = *blockerSide > 0 ? -1.0 : *blockerSide < 0 ? 1.0 : 0.0;  // +1: to the left
   if (turn == 0) turn = (left.y() * ballField.y() <= 0) ? 1.0 : -1.0;    // straight ahead: towards y = 0
   const double a = turn * world::degToRad(e.angleDeg);
@@ -116,11 +133,8 @@ std::optional<DribbleDecision> Dribble::decide(const Context& c, const Goal& g) 
   if (world.fallen() || !local || !age || *age > maxAge) return std::nullopt;
   Eigen::Vector2d target = targetOf(world, g);
   if (evade > 0) {
-    std::vector<Eigen::Vector2d> blockers;
-    for (const auto& p : world.players().opponents())
-      if (!p.fallen && world.time() - p.lastSeen <= 1.0) blockers.push_back(p.position);
-    target = dribbleTarget(world.ball().position(), target, blockers, {evade, evadeWidth, evadeAngleDeg},
-                           world.field().halfWidth());
+    target = dribbleTarget(world.ball().position(), target, standingOpponents(world, 1.0),
+                           {evade, evadeWidth, evadeAngleDeg}, world.field().halfWidth());
   }
   return decideDribble(world.pose(), world.ball().position(), *local, target, maxWalkOf(c),
                        {speed, reach, lane, aimToleranceDeg, behind, clearance, DribbleParams{}.turnFirstDeg,

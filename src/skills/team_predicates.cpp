@@ -3,6 +3,8 @@
 #include <cmath>
 
 #include "roost/skills/access.hpp"
+#include "roost/skills/attack_target.hpp"
+#include "roost/skills/dribble.hpp"
 #include "roost/skills/predicates.hpp"
 
 namespace roost::skills {
@@ -127,6 +129,13 @@ bool isBallNearTheirGoal(const world::WorldModel& world, double distance) {
   return world.ball().known() && (world.ball().position() - world.field().opponentGoal()).norm() <= distance;
 }
 
+bool isOpponentAheadOfBall(const world::WorldModel& world, double ahead, double width) {
+  if (!world.ball().known()) return false;
+  const Eigen::Vector2d ball = world.ball().position();
+  return blockerAhead(ball, attackTarget(world.field(), ball), standingOpponents(world, 1.0), ahead, width)
+      .has_value();
+}
+
 void registerTeamPredicates(behavior::Registry& registry) {
   registry.predicate(
       "their_kick_off", [](const Context& c) { return isTheirKickOff(worldOf(c)); },
@@ -167,6 +176,15 @@ void registerTeamPredicates(behavior::Registry& registry) {
       "ball_near_their_goal",
       [](const Context& c, const Goal& g) { return isBallNearTheirGoal(worldOf(c), g.arg("distance", 5.0)); },
       "the ball estimate is within goal arg distance (5 m) of the opponent goal's centre");
+  registry.predicate(
+      "opponent_ahead_of_ball",
+      [](const Context& c, const Goal& g) {
+        return isOpponentAheadOfBall(worldOf(c), g.arg("ahead", 0.6), g.arg("width", 0.3));
+      },
+      "an upright opponent seen within 1 s stands in the lane ahead of the ball towards attackTarget: at "
+      "most "
+      "goal arg ahead (0.6 m) beyond it, goal arg width (0.3 m) to either side (blockerAhead); a kick now "
+      "hits it (session 9)");
   registry.predicate(
       "ball_in_own_half",
       [](const Context& c) { return worldOf(c).ball().known() && worldOf(c).ball().position().x() < 0; },

@@ -308,6 +308,23 @@ TEST(DribbleTarget, TurnsAwayFromAnOpponentInTheLaneAhead) {
   EXPECT_TRUE(dribbleTarget(ball, goal, {{0.5, 0.1}}, DribbleEvade{0, 0.35, 20, 1.5}, 10).isApprox(goal));
 }
 
+TEST(OpponentAheadOfBall, OnlyAnUprightOpponentInTheLaneBeyondTheBall) {
+  // The ball at (11.17, 0.055) in front of the robot, the goal 3.8 m ahead: an opponent 0.28 m beyond the
+  // ball blocks a kick; one behind the ball, 0.6 m to the side or 1 m beyond it does not, nor a teammate.
+  const auto blocked = [](std::vector<world::test::TruePlayer> others) {
+    test::SkillWorld w;
+    w.others = std::move(others);
+    settle(w, {11.0, 0}, 0, Eigen::Vector2d(11.17, 0.055));
+    return isOpponentAheadOfBall(w.world, 0.6, 0.3);
+  };
+  EXPECT_TRUE(blocked({{"Other", 1, {11.45, 0.12}}}));
+  EXPECT_FALSE(blocked({{"Other", 1, {10.6, 0.3}}}));
+  EXPECT_FALSE(blocked({{"Other", 1, {11.4, 0.7}}}));
+  EXPECT_FALSE(blocked({{"Other", 1, {12.2, 0.0}}}));
+  EXPECT_FALSE(blocked({{test::SkillWorld::kTeam, 9, {11.45, 0.12}}}));
+  EXPECT_FALSE(blocked({}));
+}
+
 TEST(DribbleTarget, DoesNotTurnIntoTheTouchLine) {
   const DribbleEvade e{0.8, 0.35, 20, 1.5};
   // The ball 1 m from the left touch line (y = 9), the opponent right of the line: turning left would head

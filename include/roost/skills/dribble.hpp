@@ -49,6 +49,15 @@ struct DribbleEvade {
   double touchMargin = 1.5;  // m: a turn towards a touch line this near the ball goes to the other side
 };
 
+// The nearest of `opponents` (own frame) standing in the lane ahead of the ball towards `target`: beyond the
+// ball by more than 0 and at most `ahead` m along the line, at most `width` m to either side of it. Its
+// offset to the left of the line (m), or nothing (also for `ahead` <= 0 or the ball at the target).
+std::optional<double> blockerAhead(const Eigen::Vector2d& ballField, const Eigen::Vector2d& target,
+                                   const std::vector<Eigen::Vector2d>& opponents, double ahead, double width);
+
+// The opponents the world model holds upright and saw within `maxAge` s, own frame.
+std::vector<Eigen::Vector2d> standingOpponents(const world::WorldModel& world, double maxAge);
+
 // The point to dribble to: `target`, or, when one of `opponents` (own frame) stands in the lane ahead of
 // the ball, the point as far from the ball on the line turned by `angleDeg` away from the nearest such
 // opponent (away from the touch line when the ball is within `touchMargin` of it, ties towards y = 0).

@@ -34,10 +34,14 @@ bool isSecondToBall(const world::WorldModel& world, double margin);
 bool isBallInOwnPenaltyArea(const world::WorldModel& world, double margin);
 // The ball estimate is within `distance` m of the opponent goal's centre.
 bool isBallNearTheirGoal(const world::WorldModel& world, double distance);
+// An upright opponent seen within 1 s stands beyond the ball within `ahead` m along the line to attackTarget
+// and `width` m to either side of it (blockerAhead).
+bool isOpponentAheadOfBall(const world::WorldModel& world, double ahead, double width);
 
 // their_kick_off, our_set_play, their_set_play, goal_scored, game_over, closest_to_ball (goal args margin,
 // default 0.3 m, and with_keeper, default 0), ball_in_own_penalty_area (goal arg margin, default 0.3 m),
-// second_to_ball (goal arg margin), ball_near_their_goal (goal arg distance, default 5 m), ball_in_own_half,
+// second_to_ball (goal arg margin), ball_near_their_goal (goal arg distance, default 5 m),
+// opponent_ahead_of_ball (goal args ahead, 0.6 m, and width, 0.3 m), ball_in_own_half,
 // kick_off_hold (PlayerInfo::kickOffHold).
 void registerTeamPredicates(behavior::Registry& registry);
 
