@@ -100,8 +100,44 @@ TEST_F(TeamTrees, NearTheirGoalABallOffTheFootIsDribbledNotKicked) {
   settle(w, {11.0, 0}, 0, {11.17, 0.095});
   run(*tree, w);
   EXPECT_FALSE(tree->ranLastTick("shoot_now")) << trace.compact();
-  EXPECT_TRUE(tree->ranLastTick("dribble_ball")) << trace.compact();
+  EXPECT_TRUE(tree->ranLastTick("dribble_past")) << trace.compact();
   EXPECT_EQ(w.request.kind, Kind::kWalk);
+}
+
+TEST_F(TeamTrees, NearTheirGoalAnOpponentInFrontOfTheBallStopsTheKick) {
+  // The ball at the left foot's kick spot, as in NearTheirGoalTheAttackerShoots, and an opponent (their
+  // keeper, session 9's seed 2 at 109-150 s) standing 0.28 m beyond it on the line to the goal: a kick would
+  // hit its feet and stand 2.9 s. Every field player walks the ball past it instead, turning to the free side
+  // (the opponent a little left of the line: to the right).
+  for (const char* name : {"defender", "midfielder", "attacker"}) {
+    SCOPED_TRACE(name);
+    auto tree = load(name);
+    ASSERT_TRUE(tree);
+    test::SkillWorld w;
+    w.others = {{"Other", 1, {11.45, 0.12}}};
+    settle(w, {11.0, 0}, 0, {11.17, 0.055});
+    ASSERT_EQ(w.world.players().opponents().size(), 1u);
+    run(*tree, w);
+    EXPECT_FALSE(tree->ranLastTick("shoot_now")) << trace.compact();
+    EXPECT_TRUE(tree->ranLastTick("dribble_past")) << trace.compact();
+    EXPECT_EQ(w.request.kind, Kind::kWalk) << trace.compact();
+    EXPECT_LT(w.request.walk.omega, 0) << trace.compact();
+  }
+}
+
+TEST_F(TeamTrees, NearTheirGoalAnOpponentBesideOrBehindTheBallDoesNotStopTheKick) {
+  for (const Eigen::Vector2d& o :
+       {Eigen::Vector2d(10.6, 0.3), Eigen::Vector2d(11.3, 0.6), Eigen::Vector2d(12.2, 0.0)}) {
+    SCOPED_TRACE(o.transpose());
+    auto tree = load("attacker");
+    ASSERT_TRUE(tree);
+    test::SkillWorld w;
+    w.others = {{"Other", 1, o}};
+    settle(w, {11.0, 0}, 0, {11.17, 0.055});
+    run(*tree, w);
+    EXPECT_TRUE(tree->ranLastTick("shoot_now")) << trace.compact();
+    EXPECT_EQ(w.request.kind, Kind::kScript) << trace.compact();
+  }
 }
 
 TEST_F(TeamTrees, ATeammateNearerTheBallMakesThePlayerSupport) {
