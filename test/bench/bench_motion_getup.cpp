@@ -39,7 +39,8 @@
 // set the escalation (rollAfterFailedBack, getUpRoll; K=0 plays NAME at once from the back, for tuning a
 // roll); the counter mean_min_up_y is the lowest chest-up component in the window (-1: was face down).
 // ROOST_TRIAL_SHUFFLE_AFTER=K and ROOST_TRIAL_SHUFFLE_SCRIPT=NAME set the other escalation
-// (shuffleAfterFailedBack, getUpShuffle; K=-1 switches it off: the figures before session 9).
+// (shuffleAfterFailedBack, getUpShuffle; K=-1 switches it off: the figures before session 9);
+// ROOST_TRIAL_NEIGHBOUR_TYPE=T makes fall 12's neighbour a type T (default 3).
 
 #include <benchmark/benchmark.h>
 
@@ -245,7 +246,12 @@ Attempt attempt(int type, int fall, std::uint64_t seed) {
   // Falls 8-10: a second robot (no agent: its joints held, it stands like a statue) waits off the field
   // and is put next to the robot once it lies, as the matches' failed back get-ups had one (docs/motion.md).
   std::optional<sim::AgentId> neighbour;
-  constexpr int kThrashingType = 3;  // fall 12's neighbour: a type that does not get up under the rule
+  // Fall 12's neighbour: a type that does not get up under the rule (ROOST_TRIAL_NEIGHBOUR_TYPE=T: type T,
+  // e.g. 0, the type that lay at our robots' feet most often in the session-8 matches).
+  static const int kThrashingType = [] {
+    const char* t = std::getenv("ROOST_TRIAL_NEIGHBOUR_TYPE");
+    return t != nullptr ? std::clamp(std::atoi(t), 0, 4) : 3;
+  }();
   std::optional<MotionSystem> neighbourMotion;
   const bool lyingNeighbour = fc.neighbour == 3 || fc.neighbour == 4;
   if (fc.neighbour > 0) {
