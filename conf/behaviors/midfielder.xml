@@ -44,9 +44,10 @@
           commit="true"/>
     <!-- Near their goal an opponent (mostly their keeper) stands on the goal side of the ball most of the
          time: a kick into it stands 2.9 s for nothing, and a push into it keeps the ball where it is. Walk the
-         ball past it instead (evade turns the line 20 deg to its free side; session 9). -->
+         ball past it instead (evade: an opponent within 0.6 m ahead and 0.2 m of the line turns the line 20 deg to
+         its free side; session 9). -->
     <leaf name="dribble_past" type="dribble" when="ball_near_their_goal and ball_seen_recently" clearance="0.25"
-          evade="0.6"/>
+          evade="0.6" evade_width="0.2"/>
     <leaf name="dribble_ball" type="dribble" when="ball_seen_recently" clearance="0.25"/>
     <!-- The ball not seen for 2 s: turn on the spot while the head looks around. -->
     <leaf name="find_ball" type="walk" omega="0.8"/>
