@@ -48,21 +48,21 @@ Eigen::Vector2d dribbleTarget(const Eigen::Vector2d& ballField, const Eigen::Vec
                               double fieldHalfWidth) {
   const std::optional<double> blockerSide = blockerAhead(ballField, target, opponents, e.ahead, e.width);
   if (!blockerSide) return target;
-  const Eigen::Vector2d dir = (target - ballField).normalized();
+  const Eigen::Vector2d line = target - ballField;  // blockerAhead: finite and not zero
+  const Eigen::Vector2d dir = line.normalized();
   const Eigen::Vector2d left(-dir.y(), dir.x());
-  const double length = (target - ballField).norm();
   double turn = *blockerSide > 0 ? -1.0 : *blockerSide < 0 ? 1.0 : 0.0;  // +1: to the left
   if (turn == 0) turn = (left.y() * ballField.y() <= 0) ? 1.0 : -1.0;    // straight ahead: towards y = 0
+  const auto rotated = [&](double a) {
+    return Eigen::Vector2d(std::cos(a) * dir.x() - std::sin(a) * dir.y(),
+                           std::sin(a) * dir.x() + std::cos(a) * dir.y());
+  };
   const double a = turn * world::degToRad(e.angleDeg);
-  Eigen::Vector2d turned(std::cos(a) * dir.x() - std::sin(a) * dir.y(),
-                         std::sin(a) * dir.x() + std::cos(a) * dir.y());
+  Eigen::Vector2d turned = rotated(a);
   // Not into the touch line: the ball near it and the turned line heading for it take the other side.
-  if (std::abs(ballField.y()) > fieldHalfWidth - e.touchMargin &&
-      (turned.y() - dir.y()) * ballField.y() > 0) {
-    const double b = -a;
-    turned = {std::cos(b) * dir.x() - std::sin(b) * dir.y(), std::sin(b) * dir.x() + std::cos(b) * dir.y()};
-  }
-  return ballField + length * turned;
+  if (std::abs(ballField.y()) > fieldHalfWidth - e.touchMargin && (turned.y() - dir.y()) * ballField.y() > 0)
+    turned = rotated(-a);
+  return ballField + line.norm() * turned;
 }
 
 DribbleDecision decideDribble(const world::Pose2& pose, const Eigen::Vector2d& ballField,

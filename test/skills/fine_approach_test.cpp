@@ -62,15 +62,20 @@ void settle(test::SkillWorld& w, Eigen::Vector2d position, Eigen::Vector2d ball)
   ASSERT_TRUE(w.world.ball().known());
 }
 
+// A fresh run of `go`: onEnter, then its first tick with the request cleared.
+Status enterAndTick(GoToBall& go, test::SkillWorld& w) {
+  go.onEnter(w.context);
+  w.resetRequest();
+  return go.tick(w.context, {});
+}
+
 TEST(GoToBallFine, FineStepsTheLastCentimetres) {
   test::SkillWorld w;
   // Ball at (1, 0): the left foot's spot is (0.83, -0.055); the robot stands 6 cm short of it.
   settle(w, {0.77, -0.055}, {1, 0});
   GoToBall go;
   go.fine = 0.15;
-  go.onEnter(w.context);
-  w.resetRequest();
-  EXPECT_EQ(go.tick(w.context, {}), Status::Running);
+  EXPECT_EQ(enterAndTick(go, w), Status::Running);
   EXPECT_EQ(w.request.kind, Kind::kWalk);
   // The fine step (about the offset per second), not the walk controller's minimum step of 0.09 m/s.
   EXPECT_GT(w.request.walk.vx, 0.03);
@@ -90,9 +95,7 @@ TEST(GoToBallFine, StandsAtTheSpotAndSucceedsAfterSettling) {
   GoToBall go;
   go.fine = 0.15;
   go.settle = 0.3;
-  go.onEnter(w.context);
-  w.resetRequest();
-  EXPECT_EQ(go.tick(w.context, {}), Status::Running);
+  EXPECT_EQ(enterAndTick(go, w), Status::Running);
   EXPECT_EQ(w.request.kind, Kind::kPosture);  // the agent's default stand
   int ticks = 1;
   Status s = Status::Running;
@@ -113,9 +116,7 @@ TEST(GoToBallFine, FarFromTheSpotItWalksAsBefore) {
   settle(w, {0.3, -0.055}, {1, 0});
   GoToBall go;
   go.fine = 0.15;
-  go.onEnter(w.context);
-  w.resetRequest();
-  EXPECT_EQ(go.tick(w.context, {}), Status::Running);
+  EXPECT_EQ(enterAndTick(go, w), Status::Running);
   EXPECT_EQ(w.request.kind, Kind::kWalk);
   EXPECT_GT(w.request.walk.vx, 0.1);  // beyond the fine step's 0.1 m/s
 }
@@ -129,27 +130,21 @@ TEST(GoToBallFine, NearerTheBallThanTheSpotItStepsBackWithBehind) {
   settle(w, {0.9, -0.055}, {1, 0});
   GoToBall round;
   round.fine = 0.15;
-  round.onEnter(w.context);
-  w.resetRequest();
-  ASSERT_EQ(round.tick(w.context, {}), Status::Running);
+  ASSERT_EQ(enterAndTick(round, w), Status::Running);
   ASSERT_EQ(w.request.kind, Kind::kWalk);
   EXPECT_LT(w.request.walk.vy, -0.1);
 
   GoToBall back;
   back.fine = 0.15;
   back.behind = 0.05;
-  back.onEnter(w.context);
-  w.resetRequest();
-  ASSERT_EQ(back.tick(w.context, {}), Status::Running);
+  ASSERT_EQ(enterAndTick(back, w), Status::Running);
   ASSERT_EQ(w.request.kind, Kind::kWalk);
   EXPECT_LT(w.request.walk.vx, -0.03);
   EXPECT_LT(std::abs(w.request.walk.vy), 0.02);
 
   // Beside the ball (not 5 cm behind it) the detour stays.
   settle(w, {0.98, -0.2}, {1, 0});
-  back.onEnter(w.context);
-  w.resetRequest();
-  ASSERT_EQ(back.tick(w.context, {}), Status::Running);
+  ASSERT_EQ(enterAndTick(back, w), Status::Running);
   EXPECT_LT(w.request.walk.vx, 0.0);
   EXPECT_LT(w.request.walk.vy, -0.05);
 }
@@ -160,9 +155,7 @@ TEST(GoToBallFine, KeepsTheFootForABallStraightAhead) {
   // line, so the robot turns a little to the right.
   settle(w, {-1, 0}, {0, 0.01});
   GoToBall go;
-  go.onEnter(w.context);
-  w.resetRequest();
-  ASSERT_EQ(go.tick(w.context, {}), Status::Running);
+  ASSERT_EQ(enterAndTick(go, w), Status::Running);
   EXPECT_LT(w.request.walk.omega, 0.0);
   // The ball now 2 cm to the right: still the left foot's spot (further right), where a leaf that had
   // chosen nothing yet takes the right foot's (to the left).
@@ -172,9 +165,7 @@ TEST(GoToBallFine, KeepsTheFootForABallStraightAhead) {
   ASSERT_EQ(go.tick(w.context, {}), Status::Running);
   EXPECT_LT(w.request.walk.omega, 0.0);
   GoToBall fresh;
-  fresh.onEnter(w.context);
-  w.resetRequest();
-  ASSERT_EQ(fresh.tick(w.context, {}), Status::Running);
+  ASSERT_EQ(enterAndTick(fresh, w), Status::Running);
   EXPECT_GT(w.request.walk.omega, 0.0);
 }
 
