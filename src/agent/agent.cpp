@@ -3,7 +3,10 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
+#include <csignal>
 #include <cstdio>
+#include <optional>
 #include <string_view>
 
 #include "roost/agent/cycle_cpu.hpp"
@@ -42,6 +45,36 @@ class Recorder {
   std::FILE* in_ = nullptr;
   std::FILE* out_ = nullptr;
 };
+
+int stopRequested(const AgentOptions& options) {
+  return options.stopRequested ? options.stopRequested() : 0;
+}
+
+std::string signalName(int signal) {
+  if (signal == SIGTERM) return "SIGTERM";
+  if (signal == SIGINT) return "SIGINT";
+  return "signal " + std::to_string(signal);
+}
+
+// The next frame within options.serverTimeout, waiting in slices of at most kStopPollInterval so that a
+// stop request is seen soon; nullopt (and the request in stopSignal) when one came first. A slice that
+// times out leaves the connection as it was, so a frame arriving across slices is not lost.
+std::optional<net::Received> receiveOrStop(net::Connection& connection, const AgentOptions& options,
+                                           int& stopSignal) {
+  using Clock = std::chrono::steady_clock;
+  const auto deadline = Clock::now() + options.serverTimeout;
+  for (;;) {
+    if ((stopSignal = stopRequested(options)) != 0) return std::nullopt;
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
+    net::Received message =
+        connection.receiveFrame(std::clamp(left, std::chrono::milliseconds(0), kStopPollInterval));
+    if (message.status != net::Status::kTimeout) return message;
+    if (left <= kStopPollInterval) {
+      message.reason = "no frame within " + std::to_string(options.serverTimeout.count()) + " ms";
+      return message;
+    }
+  }
+}
 
 }  // namespace
 
@@ -92,7 +125,15 @@ int runAgent(const AgentOptions& options, const AgentConfig& config) {
     return 1;
   }
   for (;;) {
-    net::Received message = connection->receiveFrame(options.serverTimeout);
+    int stopSignal = 0;
+    std::optional<net::Received> received = receiveOrStop(*connection, options, stopSignal);
+    if (!received) {
+      logger->info("stopped by {} after {} cycles; leaving the server", signalName(stopSignal),
+                   player.cyclesSeen());
+      connection->close();
+      return 0;
+    }
+    net::Received& message = *received;
     if (message.status == net::Status::kClosed) {
       logger->info("the server closed the connection ({}) after {} cycles; exiting", message.reason,
                    player.cyclesSeen());

@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <string>
 
 #include "roost/agent/player.hpp"
@@ -23,10 +24,16 @@ struct AgentOptions {
   // ".replies", one per line (an empty line where nothing was sent): a match to replay offline
   // (bench_agent's BM_AgentReplay, docs/agent-log.md).
   std::string recordPath;
+  // Polled between messages and at least every kStopPollInterval while waiting for one: a non-zero value
+  // (the signal's number) ends the loop cleanly, as if the server had closed (roost-agent wires it to
+  // pendingStopSignal()).
+  std::function<int()> stopRequested;
 };
 
-// Returns the process exit status: 0 when the server closed the connection, 1 when it could not be
-// reached, fell silent, or the connection failed.
+inline constexpr std::chrono::milliseconds kStopPollInterval{200};
+
+// Returns the process exit status: 0 when the server closed the connection or a stop was requested, 1 when
+// it could not be reached, fell silent, or the connection failed.
 int runAgent(const AgentOptions& options, const AgentConfig& config);
 
 }  // namespace roost::agent

@@ -11,6 +11,7 @@
 #include "roost/agent/agent.hpp"
 #include "roost/agent/config.hpp"
 #include "roost/agent/leaves.hpp"
+#include "roost/agent/stop_signal.hpp"
 #include "roost/behavior/check.hpp"
 #include "roost/protocol/decode.hpp"
 
@@ -77,6 +78,8 @@ int main(int argc, char** argv) {
 
   spdlog::set_level(spdlog::level::from_str(logLevel));
   std::signal(SIGPIPE, SIG_IGN);
+  roost::agent::installStopSignalHandlers();
+  options.stopRequested = roost::agent::pendingStopSignal;
   if (robotType >= 0) options.player.robotType = robotType;
   options.serverTimeout = std::chrono::milliseconds(static_cast<long>(serverTimeout * 1000));
   try {
