@@ -3,6 +3,7 @@
 // (the opponent's restarts), and the keeper's spot between the ball and the own goal.
 
 #include <optional>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -25,8 +26,27 @@ struct FormationParams {
 Eigen::Vector2d formationSpot(const Eigen::Vector2d& home, const Eigen::Vector2d& ball,
                               const FormationParams& p);
 
+// Where a loose ball is won (session 10): `distance` m from the ball, `angleDeg` off the direction to the
+// opponent goal's side (+x of the own frame; 0 = straight ahead of the ball, 90 = beside it, 180 = behind
+// it) on the side `side` (+1: +y, -1: -y), clamped to [minX, maxX] x [-maxAbsY, maxAbsY].
+Eigen::Vector2d nearBallSpot(const Eigen::Vector2d& ball, int side, double distance, double angleDeg,
+                             const FormationParams& clamp);
+
+// The side of the ball a supporter at home takes: the side its home lies on, towards the field's long
+// axis when the home is level with the ball (within 0.5 m).
+int nearBallSide(const Eigen::Vector2d& home, const Eigen::Vector2d& ball);
+
+// `spot` pushed radially out of the circle of `distance` round each of `lying` (robots on the ground: the
+// legs reach ~0.5 m from the torso, and a robot getting up needs room), the nearest first; `spot` itself
+// when none is that near or distance is 0.
+Eigen::Vector2d awayFromLying(const Eigen::Vector2d& spot, const std::vector<Eigen::Vector2d>& lying,
+                              double distance);
+
 // position: walk_to the formation spot of PlayerInfo::home and the ball estimate, facing the ball; without
 // a ball estimate the spot of a ball at the centre spot. Success at the spot (then the agent stands).
+// With near_ball > 0 and a ball estimate the spot is nearBallSpot instead (near_angle, the side of
+// nearBallSide, the same clamp and min_ball_distance); with lying_distance > 0 the spot keeps that far
+// from every robot seen lying within 2 s (awayFromLying). Both 0 by default: the formation spot as before.
 class Position : public WalkToBase {
  public:
   Position() {
@@ -34,7 +54,10 @@ class Position : public WalkToBase {
     headingToleranceDeg = 20;
   }
   double ballX = 0.5, ballY = 0.3, minX = -14, maxX = 13, maxAbsY = 9, minBallDistance = 0;
+  double nearBall = 0, nearAngleDeg = 60, lyingDistance = 0;
   FormationParams formation() const { return {ballX, ballY, minX, maxX, maxAbsY, minBallDistance}; }
+  // The spot for this world (home: PlayerInfo::home).
+  Eigen::Vector2d spot(const world::WorldModel& world, const Eigen::Vector2d& home) const;
 
  protected:
   std::optional<WalkTarget> target(const behavior::Context& c, const behavior::Goal& g) const override;
