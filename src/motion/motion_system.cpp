@@ -86,13 +86,14 @@ const MotionScript* MotionSystem::findScript(const std::string& name) const {
   return scripts_.find(name);
 }
 
-void MotionSystem::startScript(const std::string& name, bool mirrored, double now, const MotionInput&) {
+void MotionSystem::startScript(const std::string& name, bool mirrored, double now, const MotionInput&,
+                               std::size_t firstLine) {
   const MotionScript* script = findScript(name);
   if (!script) {
     out_.error = "unknown script '" + name + "'";
     return;
   }
-  player_.start(*script, now, out_.targets, mirrored);
+  player_.start(*script, now, out_.targets, mirrored, firstLine);
   scriptActive_ = true;
   settling_ = false;
   activeScript_ = name;
@@ -166,8 +167,12 @@ const MotionOutput& MotionSystem::step(const MotionInput& in, const MotionReques
   updateSettling(in, dt);
   updateGetUpEscalation(dt);
   bool gettingUp = autoGetUpActive_ && player_.running();
-  // A get-up that raised the torso and lies again has failed: it is cut, and the next one starts now.
-  if (config_.cutFailedGetUp && gettingUp && rose_ && fall_.fallen()) gettingUp = false;
+  // A get-up that raised the torso and lies again has failed: it is cut, and the next one starts now. So
+  // has a back get-up that lies once it is past its rock-up (backFailIfLyingFromLine): the torso did not
+  // come up, and the rest of the script would be played on the ground.
+  const bool pastRockUp = lastGetUp_ == GetUpKind::kBack && config_.backFailIfLyingFromLine > 0 &&
+                          player_.lineIndex() >= config_.backFailIfLyingFromLine;
+  if (config_.cutFailedGetUp && gettingUp && fall_.fallen() && (rose_ || pastRockUp)) gettingUp = false;
   if (config_.autoGetUp && fall_.fallen() && !gettingUp) {
     if (lastGetUp_ == GetUpKind::kBack) {
       ++failedBack_;
@@ -185,7 +190,8 @@ const MotionOutput& MotionSystem::step(const MotionInput& in, const MotionReques
                                                      : config_.getUpBack;
     if (findScript(name)) {
       gait_.reset();
-      startScript(name, false, in.time, in);
+      const bool afterShuffle = kind == GetUpKind::kBack && lastGetUp_ == GetUpKind::kShuffle;
+      startScript(name, false, in.time, in, afterShuffle ? config_.backAfterShuffleFromLine : 0);
       autoGetUpActive_ = true;
       lastGetUp_ = kind;
       rose_ = false;

@@ -8,7 +8,7 @@
 namespace roost::motion {
 
 void ScriptPlayer::start(const MotionScript& script, double now, const robot::JointArray& angles,
-                         bool mirrored) {
+                         bool mirrored, std::size_t firstLine) {
   script_ = mirrored ? script.mirrored(script.name) : script;
   frame_ = {};
   for (std::size_t i = 0; i < robot::kMaxJointCount; ++i) {
@@ -16,7 +16,7 @@ void ScriptPlayer::start(const MotionScript& script, double now, const robot::Jo
   }
   running_ = !script_.lines.empty();
   finished_ = !running_;
-  if (running_) enterLine(0, now);
+  if (running_) enterLine(std::min(firstLine, script_.lines.size() - 1), now);
 }
 
 void ScriptPlayer::stop() {

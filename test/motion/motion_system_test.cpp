@@ -531,5 +531,71 @@ TEST(MotionSystem, FailedBackGetUpsAlternateWithTheShuffle) {
   }
 }
 
+// A back get-up that still lies when it reaches backFailIfLyingFromLine (the rock-up did not bring the
+// torso up) is cut there and the next get-up starts at once; with 0 it plays its last lines on the ground.
+// A torso half up (45 deg: neither upright nor lying) is not cut.
+TEST(MotionSystem, ABackGetUpStillLyingPastItsRockUpIsCut) {
+  RollProbeSetup setup;
+  for (const std::size_t failLine : {std::size_t{6}, std::size_t{0}}) {
+    MotionConfig config;
+    config.backFailIfLyingFromLine = failLine;
+    MotionSystem m(config, setup.scripts, setup.gaits);
+    Plant p;
+    p.in.acc = {0, 9.81, 0};  // lying on the back all the time
+    std::size_t lastLine = 0;
+    double firstStart = -1, secondStart = -1;
+    for (int i = 0; i < 1000 && secondStart < 0; ++i) {
+      const int before = m.getUpsStarted();
+      if (m.scriptRunning()) lastLine = m.scriptPlayer().lineIndex();
+      p.cycle(m, MotionRequest{});
+      if (m.getUpsStarted() != before) (firstStart < 0 ? firstStart : secondStart) = p.in.time;
+    }
+    ASSERT_GT(secondStart, 0);
+    EXPECT_EQ(m.failedBackGetUps(), 1);
+    EXPECT_EQ(m.activeScript(), "shuffle_back");
+    if (failLine == 6) {
+      EXPECT_EQ(lastLine, 6u);  // cut in the first cycle of the push
+    } else {
+      EXPECT_EQ(lastLine, 8u);  // played to its end
+    }
+  }
+  // Half up from the swing on (lines 3-): the script goes on past line 6.
+  MotionSystem m(MotionConfig{}, setup.scripts, setup.gaits);
+  Plant p;
+  p.in.acc = {0, 9.81, 0};
+  std::size_t maxLine = 0;
+  for (int i = 0; i < 1000 && m.getUpsStarted() < 2; ++i) {
+    if (m.scriptRunning() && m.scriptPlayer().lineIndex() >= 3)
+      p.in.acc = {0, 9.81 * M_SQRT1_2, 9.81 * M_SQRT1_2};
+    if (m.scriptRunning()) maxLine = std::max(maxLine, m.scriptPlayer().lineIndex());
+    if (m.getUpsStarted() == 1 && !m.scriptRunning() && maxLine == 8) break;
+    p.cycle(m, MotionRequest{});
+  }
+  EXPECT_EQ(maxLine, 8u);
+  EXPECT_EQ(m.getUpsStarted(), 1);
+}
+
+// The back get-up that follows a shuffle starts at backAfterShuffleFromLine (1, the default: the shuffle
+// ends with the arms spread, as line 0 sets them); the first back get-up, and every one with 0, at line 0.
+TEST(MotionSystem, TheBackGetUpAfterAShuffleSkipsItsRestLines) {
+  RollProbeSetup setup;
+  for (const std::size_t fromLine : {std::size_t{1}, std::size_t{2}, std::size_t{0}}) {
+    MotionConfig config;
+    config.backAfterShuffleFromLine = fromLine;
+    MotionSystem m(config, setup.scripts, setup.gaits);
+    Plant p;
+    p.in.acc = {0, 9.81, 0};  // lying on the back all the time
+    std::vector<std::pair<std::string, std::size_t>> starts;
+    for (int i = 0; i < 5000 && starts.size() < 4; ++i) {
+      const int before = m.getUpsStarted();
+      p.cycle(m, MotionRequest{});
+      if (m.getUpsStarted() != before) starts.emplace_back(m.activeScript(), m.scriptPlayer().lineIndex());
+    }
+    using S = std::vector<std::pair<std::string, std::size_t>>;
+    EXPECT_EQ(starts,
+              (S{{"getup_back", 0}, {"shuffle_back", 0}, {"getup_back", fromLine}, {"shuffle_back", 0}}));
+  }
+}
+
 }  // namespace
 }  // namespace roost::motion

@@ -87,6 +87,26 @@ TEST(ScriptPlayer, MirroredStart) {
   EXPECT_NEAR(player.frame().targets[index(JointId::kRLeg2)], degToRad(-12), 1e-12);
 }
 
+// A start at a later line skips the lines before it: their joints are not owned, the line's are; a first
+// line past the end starts the last line.
+TEST(ScriptPlayer, StartsAtAGivenLine) {
+  ScriptPlayer player;
+  const auto script = parse("llj3=10 wait=0.1\nrlj3=20 wait=0.1\nllj4=-30 wait=0.1\n");
+  robot::JointArray angles{};
+  player.start(script, 0.0, angles, false, 1);
+  EXPECT_TRUE(player.running());
+  EXPECT_EQ(player.lineIndex(), 1u);
+  EXPECT_EQ(player.frame().owned, 1u << index(JointId::kRLeg3));
+  EXPECT_NEAR(player.frame().targets[index(JointId::kRLeg3)], degToRad(20), 1e-12);
+  player.step(0.1, angles);
+  EXPECT_EQ(player.lineIndex(), 2u);
+  player.step(0.2, angles);
+  EXPECT_TRUE(player.finished());
+  player.start(script, 1.0, angles, false, 7);
+  EXPECT_EQ(player.lineIndex(), 2u);
+  EXPECT_EQ(player.frame().owned, 1u << index(JointId::kLLeg4));
+}
+
 TEST(ScriptPlayer, NaNAngleNeverCountsAsReached) {
   ScriptPlayer player;
   robot::JointArray angles{};

@@ -20,8 +20,10 @@ struct ScriptFrame {
 class ScriptPlayer {
  public:
   // Starts `script` (copied) at time `now`. Joints the script sets only in later lines hold `angles`
-  // until then. A mirrored start plays the script with left and right swapped.
-  void start(const MotionScript& script, double now, const robot::JointArray& angles, bool mirrored = false);
+  // until then. A mirrored start plays the script with left and right swapped. `firstLine` > 0 skips the
+  // lines before it (at most to the last line).
+  void start(const MotionScript& script, double now, const robot::JointArray& angles, bool mirrored = false,
+             std::size_t firstLine = 0);
   void stop();
 
   // Advances by the measured angles at time `now` and returns this cycle's targets.
