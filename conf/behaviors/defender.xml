@@ -46,12 +46,6 @@
          time: a kick into it stands 2.9 s for nothing, and a push into it keeps the ball where it is. Walk the
          ball past it instead (evade: an opponent within 0.6 m ahead and 0.2 m of the line turns the line 20 deg to
          its free side; session 9). -->
-    <!-- Nothing in the lane: walk the ball on in front of the nearer foot (at_foot, on its kick line), so that
-         shoot_now's clean kick comes up. Between the feet (dribble_past, dribble_ball) the kick value stays
-         below 0.3: in session 9's short matches kickable_cleanly held in 2.5 of the 96 s our player was at
-         the ball within 5 m of their goal, though the lane was clear most of that time (session 10). -->
-    <leaf name="dribble_to_shot" type="dribble" when="ball_near_their_goal and ball_seen_recently and not opponent_ahead_of_ball"
-          clearance="0.25" at_foot="true"/>
     <leaf name="dribble_past" type="dribble" when="ball_near_their_goal and ball_seen_recently" clearance="0.25"
           evade="0.6" evade_width="0.2"/>
     <leaf name="dribble_ball" type="dribble" when="ball_seen_recently" clearance="0.25"/>

@@ -1,6 +1,5 @@
 // conf/behaviors/{keeper,defender,midfielder,attacker,baseline}.xml with the agent's registry, ticked against
 // synthetic worlds: every tree loads cleanly, and each play mode leads to the behavior the tree promises.
-#include <cmath>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -94,43 +93,15 @@ TEST_F(TeamTrees, NearTheirGoalTheAttackerShoots) {
 TEST_F(TeamTrees, NearTheirGoalABallOffTheFootIsDribbledNotKicked) {
   // The ball 4 cm beside the left foot's line (a kick capability of about 0.5, which `kickable` took): the
   // kick would brush it or miss it and stand 2.9 s at the ball (session 7's seed 4 at 90-96 s), so the
-  // attacker walks it on, stepping left so that the ball comes onto the left foot's kick line (session 10).
+  // attacker walks it on.
   auto tree = load("attacker");
   ASSERT_TRUE(tree);
   test::SkillWorld w;
   settle(w, {11.0, 0}, 0, {11.17, 0.095});
   run(*tree, w);
   EXPECT_FALSE(tree->ranLastTick("shoot_now")) << trace.compact();
-  EXPECT_TRUE(tree->ranLastTick("dribble_to_shot")) << trace.compact();
+  EXPECT_TRUE(tree->ranLastTick("dribble_past")) << trace.compact();
   EXPECT_EQ(w.request.kind, Kind::kWalk);
-  EXPECT_GT(w.request.walk.vx, 0) << trace.compact();
-  EXPECT_GT(w.request.walk.vy, 0.03) << trace.compact();
-}
-
-TEST_F(TeamTrees, NearTheirGoalWithTheLaneClearTheBallIsWalkedOntoAFootsKickLine) {
-  // The ball centred between the feet, where the kick value is below 0.3 (the left foot's line is 5.5 cm
-  // beside it): near their goal with nobody in the lane every field player walks it on stepping right, so
-  // that it comes in front of the left foot and shoot_now can kick; away from their goal the same ball
-  // stays centred (dribble_ball: no sideways step).
-  for (const char* name : {"defender", "midfielder", "attacker"}) {
-    SCOPED_TRACE(name);
-    auto tree = load(name);
-    ASSERT_TRUE(tree);
-    test::SkillWorld w;
-    settle(w, {11.0, 0}, 0, {11.17, 0.0});
-    run(*tree, w);
-    EXPECT_FALSE(tree->ranLastTick("shoot_now")) << trace.compact();
-    EXPECT_TRUE(tree->ranLastTick("dribble_to_shot")) << trace.compact();
-    EXPECT_EQ(w.request.kind, Kind::kWalk);
-    EXPECT_GT(w.request.walk.vx, 0) << trace.compact();
-    EXPECT_LT(w.request.walk.vy, -0.05) << trace.compact();
-
-    test::SkillWorld far;
-    settle(far, {4.0, 0}, 0, {4.17, 0.0});
-    run(*tree, far);
-    EXPECT_TRUE(tree->ranLastTick("dribble_ball")) << trace.compact();
-    EXPECT_LT(std::abs(far.request.walk.vy), 0.02) << trace.compact();
-  }
 }
 
 TEST_F(TeamTrees, NearTheirGoalAnOpponentInFrontOfTheBallStopsTheKick) {
