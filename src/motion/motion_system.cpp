@@ -168,10 +168,10 @@ const MotionOutput& MotionSystem::step(const MotionInput& in, const MotionReques
   updateGetUpEscalation(dt);
   bool gettingUp = autoGetUpActive_ && player_.running();
   // A get-up that raised the torso and lies again has failed: it is cut, and the next one starts now. So
-  // has a back get-up that lies once it is past its rock-up (backFailIfLyingFromLine): the torso did not
+  // has one that lies once it is past its script's fail=lying line (after the rock-up): the torso did not
   // come up, and the rest of the script would be played on the ground.
-  const bool pastRockUp = lastGetUp_ == GetUpKind::kBack && config_.backFailIfLyingFromLine > 0 &&
-                          player_.lineIndex() >= config_.backFailIfLyingFromLine;
+  const auto failFrom = player_.script().failIfLyingFrom();
+  const bool pastRockUp = config_.failIfLyingMark && failFrom && player_.lineIndex() >= *failFrom;
   if (config_.cutFailedGetUp && gettingUp && fall_.fallen() && (rose_ || pastRockUp)) gettingUp = false;
   if (config_.autoGetUp && fall_.fallen() && !gettingUp) {
     if (lastGetUp_ == GetUpKind::kBack) {
@@ -188,10 +188,12 @@ const MotionOutput& MotionSystem::step(const MotionInput& in, const MotionReques
                        : kind == GetUpKind::kRoll    ? config_.getUpRoll
                        : kind == GetUpKind::kShuffle ? config_.getUpShuffle
                                                      : config_.getUpBack;
-    if (findScript(name)) {
+    if (const MotionScript* script = findScript(name)) {
       gait_.reset();
       const bool afterShuffle = kind == GetUpKind::kBack && lastGetUp_ == GetUpKind::kShuffle;
-      startScript(name, false, in.time, in, afterShuffle ? config_.backAfterShuffleFromLine : 0);
+      const std::size_t entry =
+          afterShuffle && config_.entryAfterShuffle ? script->entryAfterShuffleLine() : 0;
+      startScript(name, false, in.time, in, entry);
       autoGetUpActive_ = true;
       lastGetUp_ = kind;
       rose_ = false;

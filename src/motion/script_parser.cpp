@@ -120,6 +120,12 @@ ScriptLine parseLine(const std::vector<Token>& words, const LineParser& p, int l
       const double deg = p.number(value, valueColumn, "lean");
       if (deg < -45 || deg > 45) p.fail(valueColumn, "lean must be in [-45, 45] deg");
       line.lean = robot::degToRad(deg);
+    } else if (key == "fail") {
+      if (value != "lying") p.fail(valueColumn, "fail must be 'lying'");
+      line.failIfLying = true;
+    } else if (key == "entry") {
+      if (value != "after_shuffle") p.fail(valueColumn, "entry must be 'after_shuffle'");
+      line.entryAfterShuffle = true;
     } else if (key == "speed") {
       const double degs = p.number(value, valueColumn, "speed");
       if (degs <= 0 || robot::degToRad(degs) > robot::kDefaultMaxSpeed + 1e-9) {
@@ -201,6 +207,9 @@ MotionScript parseScript(std::string_view text, std::string sourceName, std::str
     }
     if (mirrorLine != 0) p.fail(words[0].column, "'mirror' must be the only statement of a script file");
     script.lines.push_back(parseLine(words, p, lineNo));
+    if (script.lines.back().entryAfterShuffle && script.entryAfterShuffleLine() + 1 != script.lines.size()) {
+      p.fail(words[0].column, "entry=after_shuffle is already set on an earlier line");
+    }
   }
   if (script.lines.empty() && script.mirrorOf.empty()) {
     throw MotionFileError(script.source, lineNo, "script has no lines");
@@ -229,6 +238,18 @@ MotionScript MotionScript::mirrored(std::string newName) const {
   return m;
 }
 
+std::optional<std::size_t> MotionScript::failIfLyingFrom() const {
+  for (std::size_t i = 0; i < lines.size(); ++i)
+    if (lines[i].failIfLying) return i;
+  return std::nullopt;
+}
+
+std::size_t MotionScript::entryAfterShuffleLine() const {
+  for (std::size_t i = 0; i < lines.size(); ++i)
+    if (lines[i].entryAfterShuffle) return i;
+  return 0;
+}
+
 std::string formatScript(const MotionScript& script) {
   std::ostringstream out;
   out.precision(10);
@@ -243,6 +264,8 @@ std::string formatScript(const MotionScript& script) {
     out << "wait=" << line.wait << " tol=" << robot::radToDeg(line.tolerance);
     if (line.minTime > 0) out << " min=" << line.minTime;
     if (line.lean) out << " lean=" << robot::radToDeg(*line.lean);
+    if (line.failIfLying) out << " fail=lying";
+    if (line.entryAfterShuffle) out << " entry=after_shuffle";
     out << "\n";
   }
   return out.str();

@@ -40,9 +40,9 @@
 // roll); the counter mean_min_up_y is the lowest chest-up component in the window (-1: was face down).
 // ROOST_TRIAL_SHUFFLE_AFTER=K and ROOST_TRIAL_SHUFFLE_SCRIPT=NAME set the other escalation
 // (shuffleAfterFailedBack, getUpShuffle; K=-1 switches it off: the figures before session 9);
-// ROOST_TRIAL_NEIGHBOUR_TYPE=T makes fall 12's neighbour a type T (default 3). ROOST_TRIAL_BACK_FAIL_LINE=L
-// and ROOST_TRIAL_AFTER_SHUFFLE_LINE=L set MotionConfig::backFailIfLyingFromLine / backAfterShuffleFromLine
-// (0: off).
+// ROOST_TRIAL_NEIGHBOUR_TYPE=T makes fall 12's neighbour a type T (default 3). ROOST_TRIAL_FAIL_MARK=0
+// and ROOST_TRIAL_ENTRY_MARK=0 switch off MotionConfig::failIfLyingMark / entryAfterShuffle (the scripts'
+// fail=lying and entry=after_shuffle lines: the figures before session 10).
 
 #include <benchmark/benchmark.h>
 
@@ -129,12 +129,8 @@ MotionSystem makeSystem(int robotType) {
   if (const char* s = std::getenv("ROOST_TRIAL_ROLL_SCRIPT")) config.getUpRoll = s;
   if (const char* k = std::getenv("ROOST_TRIAL_SHUFFLE_AFTER")) config.shuffleAfterFailedBack = std::atoi(k);
   if (const char* s = std::getenv("ROOST_TRIAL_SHUFFLE_SCRIPT")) config.getUpShuffle = s;
-  if (const char* l = std::getenv("ROOST_TRIAL_BACK_FAIL_LINE")) {
-    config.backFailIfLyingFromLine = static_cast<std::size_t>(std::max(0, std::atoi(l)));
-  }
-  if (const char* l = std::getenv("ROOST_TRIAL_AFTER_SHUFFLE_LINE")) {
-    config.backAfterShuffleFromLine = static_cast<std::size_t>(std::max(0, std::atoi(l)));
-  }
+  if (const char* m = std::getenv("ROOST_TRIAL_FAIL_MARK")) config.failIfLyingMark = std::atoi(m) != 0;
+  if (const char* m = std::getenv("ROOST_TRIAL_ENTRY_MARK")) config.entryAfterShuffle = std::atoi(m) != 0;
   return trial::loadMotionSystem(config);
 }
 

@@ -531,14 +531,15 @@ TEST(MotionSystem, FailedBackGetUpsAlternateWithTheShuffle) {
   }
 }
 
-// A back get-up that still lies when it reaches backFailIfLyingFromLine (the rock-up did not bring the
-// torso up) is cut there and the next get-up starts at once; with 0 it plays its last lines on the ground.
-// A torso half up (45 deg: neither upright nor lying) is not cut.
+// A back get-up that still lies when it reaches its fail=lying line (6 in the shipped scripts: the rock-up
+// did not bring the torso up) is cut there and the next get-up starts at once; without the mark it plays
+// its last lines on the ground. A torso half up (45 deg: neither upright nor lying) is not cut.
 TEST(MotionSystem, ABackGetUpStillLyingPastItsRockUpIsCut) {
   RollProbeSetup setup;
-  for (const std::size_t failLine : {std::size_t{6}, std::size_t{0}}) {
+  ASSERT_EQ(setup.scripts.find("getup_back")->failIfLyingFrom(), std::optional<std::size_t>(6));
+  for (const bool mark : {true, false}) {
     MotionConfig config;
-    config.backFailIfLyingFromLine = failLine;
+    config.failIfLyingMark = mark;
     MotionSystem m(config, setup.scripts, setup.gaits);
     Plant p;
     p.in.acc = {0, 9.81, 0};  // lying on the back all the time
@@ -553,7 +554,7 @@ TEST(MotionSystem, ABackGetUpStillLyingPastItsRockUpIsCut) {
     ASSERT_GT(secondStart, 0);
     EXPECT_EQ(m.failedBackGetUps(), 1);
     EXPECT_EQ(m.activeScript(), "shuffle_back");
-    if (failLine == 6) {
+    if (mark) {
       EXPECT_EQ(lastLine, 6u);  // cut in the first cycle of the push
     } else {
       EXPECT_EQ(lastLine, 8u);  // played to its end
@@ -575,13 +576,20 @@ TEST(MotionSystem, ABackGetUpStillLyingPastItsRockUpIsCut) {
   EXPECT_EQ(m.getUpsStarted(), 1);
 }
 
-// The back get-up that follows a shuffle starts at backAfterShuffleFromLine (1, the default: the shuffle
-// ends with the arms spread, as line 0 sets them); the first back get-up, and every one with 0, at line 0.
-TEST(MotionSystem, TheBackGetUpAfterAShuffleSkipsItsRestLines) {
-  RollProbeSetup setup;
+// The back get-up that follows a shuffle starts at its entry=after_shuffle line (1 in the shipped script:
+// the shuffle ends with the arms spread, as line 0 sets them; a script marking line 2 starts there); the
+// first back get-up, and every one with the mark ignored, at line 0.
+TEST(MotionSystem, TheBackGetUpAfterAShuffleStartsAtItsEntryLine) {
   for (const std::size_t fromLine : {std::size_t{1}, std::size_t{2}, std::size_t{0}}) {
+    RollProbeSetup setup;
+    if (fromLine == 2) {
+      MotionScript moved = *setup.scripts.find("getup_back");
+      moved.lines[1].entryAfterShuffle = false;
+      moved.lines[2].entryAfterShuffle = true;
+      setup.scripts.add(moved);
+    }
     MotionConfig config;
-    config.backAfterShuffleFromLine = fromLine;
+    config.entryAfterShuffle = fromLine != 0;
     MotionSystem m(config, setup.scripts, setup.gaits);
     Plant p;
     p.in.acc = {0, 9.81, 0};  // lying on the back all the time

@@ -89,6 +89,23 @@ TEST(ScriptParser, PostureThenOverride) {
   }
 }
 
+// The get-up marks: from the fail=lying line on a lying robot has failed; entry=after_shuffle is where the
+// get-up after a shuffle starts. Both survive formatScript and mirroring.
+TEST(ScriptParser, GetUpMarks) {
+  const auto s = parse("llj3=10\nllj3=20 entry=after_shuffle\nllj3=30\nllj3=40 fail=lying\nllj3=50\n");
+  EXPECT_EQ(s.entryAfterShuffleLine(), 1u);
+  EXPECT_EQ(s.failIfLyingFrom(), std::optional<std::size_t>(3));
+  EXPECT_TRUE(s.lines[3].failIfLying);
+  EXPECT_FALSE(s.lines[4].failIfLying);
+  for (const auto& again : {parse(formatScript(s)), s.mirrored("m")}) {
+    EXPECT_EQ(again.entryAfterShuffleLine(), 1u);
+    EXPECT_EQ(again.failIfLyingFrom(), std::optional<std::size_t>(3));
+  }
+  const auto plain = parse("llj3=10\n");
+  EXPECT_EQ(plain.entryAfterShuffleLine(), 0u);
+  EXPECT_FALSE(plain.failIfLyingFrom());
+}
+
 TEST(ScriptParser, BadInputsNameLineAndColumn) {
   expectError("llj3=25\nxyz=3\n", 2, 1, "unknown joint or option 'xyz'");
   expectError("llj3=abc\n", 1, 6, "bad number 'abc'");
@@ -108,6 +125,9 @@ TEST(ScriptParser, BadInputsNameLineAndColumn) {
   expectError("llj3=10 lean=50\n", 1, 14, "lean must be in [-45, 45] deg");
   expectError("llj3=10 lean=nan\n", 1, 14, "");
   expectError("posture=fly\n", 1, 9, "unknown posture 'fly'");
+  expectError("llj3=10 fail=up\n", 1, 14, "fail must be 'lying'");
+  expectError("llj3=10 entry=start\n", 1, 15, "entry must be 'after_shuffle'");
+  expectError("llj3=10 entry=after_shuffle\nllj3=20 entry=after_shuffle\n", 2, 1, "already set");
   expectError("llj3=10\nmirror other\n", 2, 1, "only statement");
   expectError("mirror other\nllj3=10\n", 2, 1, "only statement");
   expectError("mirror\n", 1, 1, "expected 'mirror SCRIPT_NAME'");

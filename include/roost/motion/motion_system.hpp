@@ -18,7 +18,7 @@
 //   posture with the ankles' lean feedback until it is quiet (MotionConfig::settle*); only then does a
 //   walk or another script start (the walk with its normal start ramp).
 // - A get-up has failed when the torso rose (upright) during it and the robot lies again, when a back
-//   get-up lies once it is past its rock-up (MotionConfig::backFailIfLyingFromLine), or when it ended with
+//   get-up lies once it is past its rock-up (the script's line marked fail=lying), or when it ended with
 //   the robot still lying: the next get-up starts at once (a failed script is cut). After
 //   rollAfterFailedBack failed back get-ups in a row the next one from the back is the roll script, which
 //   turns the robot onto its front, where the front get-up takes over (chooseGetUp). Otherwise, after
@@ -112,19 +112,19 @@ struct MotionConfig {
   // failed back get-ups in a row the shuffle script, then the back get-up (< 0 or not loaded: never).
   std::string getUpShuffle = "shuffle_back";
   int shuffleAfterFailedBack = 1;
-  // The back get-up that follows a shuffle starts at this line of its script (0: the whole script). The
-  // shuffle ends lying flat with the arms spread, what the shipped back scripts' line 0 (arms spread,
-  // 0.5-0.6 s) is for; line 1, 1.05 s at rest in the stand posture, stays: the rock-up needs the rest
-  // (a shorter one, 0.3-0.8 s, cost get-ups on bench_motion_getup falls 11 and 12; docs/motion.md).
-  std::size_t backAfterShuffleFromLine = 1;
+  // The back get-up that follows a shuffle starts at its script's line marked entry=after_shuffle (false:
+  // at line 0). The shuffle ends lying flat with the arms spread, what the shipped back scripts' line 0
+  // (arms spread, 0.5-0.6 s) is for, so they mark line 1, 1.05 s at rest in the stand posture: the rock-up
+  // needs the rest (a shorter one, 0.3-0.8 s, cost get-ups on bench_motion_getup falls 11 and 12).
+  bool entryAfterShuffle = true;
   double getUpStoodTime = 1.5;  // s upright (the fall detector) that count as up: the failures reset
   // Cut a get-up whose torso rose and that lies again (the next starts at once) instead of playing its
   // remaining lines on the ground (~1.5 s for getup_back).
   bool cutFailedGetUp = true;
-  // A back get-up (autoGetUp) that lies (the fall detector: more than ~70 deg from vertical for 0.3 s) at
-  // or after this line of its script has failed and is cut as well (with cutFailedGetUp): the shipped back
-  // scripts rock up to sitting in lines 2-5, so from line 6 (the push) on the torso is up. 0: never.
-  std::size_t backFailIfLyingFromLine = 6;
+  // A get-up (autoGetUp) that lies (the fall detector: more than ~70 deg from vertical for 0.3 s) at or
+  // after its script's line marked fail=lying has failed and is cut as well (with cutFailedGetUp): the
+  // shipped back scripts rock up to sitting in lines 2-5 and mark line 6 (the push), where the torso is up.
+  bool failIfLyingMark = true;
   // The ankles' lean feedback on script lines with `lean=` and while settling (balance.hpp).
   StanceGains stance;
   // After a get-up script ends, the robot holds the stand posture (lean feedback on) until the gyro and

@@ -28,6 +28,11 @@ struct ScriptLine {
   // rad, set by `lean=DEG`: during this line the ankles hold the torso at this forward lean (negative:
   // backwards) and upright sideways, from the gyroscope and accelerometer (MotionSystem's StanceBalance).
   std::optional<double> lean;
+  // `fail=lying` (get-up scripts): from this line on, a robot the fall detector finds lying has failed to
+  // get up, and MotionSystem's automatic get-up cuts the script there (e.g. the line after the rock-up).
+  bool failIfLying = false;
+  // `entry=after_shuffle` (back get-ups): the automatic get-up that follows the shuffle starts here.
+  bool entryAfterShuffle = false;
 };
 
 struct MotionScript {
@@ -38,6 +43,10 @@ struct MotionScript {
 
   // Left and right swapped (robot::mirrorJoint / mirrorSign); a head yaw flips sign.
   MotionScript mirrored(std::string newName) const;
+  // The first line marked fail=lying, or nullopt.
+  std::optional<std::size_t> failIfLyingFrom() const;
+  // The line marked entry=after_shuffle, or 0.
+  std::size_t entryAfterShuffleLine() const;
 };
 
 inline constexpr double kDefaultScriptWait = 2.0;                        // s

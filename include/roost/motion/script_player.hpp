@@ -33,6 +33,7 @@ class ScriptPlayer {
   bool finished() const { return finished_; }
   const std::string& scriptName() const { return script_.name; }
   std::size_t lineIndex() const { return line_; }
+  const MotionScript& script() const { return script_; }  // the one playing (or played last)
   const ScriptFrame& frame() const { return frame_; }
 
  private:
