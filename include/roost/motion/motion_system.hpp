@@ -17,9 +17,9 @@
 // - When a get-up script ends (started by autoGetUp or requested), the robot settles: it holds the stand
 //   posture with the ankles' lean feedback until it is quiet (MotionConfig::settle*); only then does a
 //   walk or another script start (the walk with its normal start ramp).
-// - A get-up has failed when the torso rose (upright) during it and the robot lies again, when a back
-//   get-up lies once it is past its rock-up (the script's line marked fail=lying), or when it ended with
-//   the robot still lying: the next get-up starts at once (a failed script is cut). After
+// - A get-up has failed when the torso rose (upright) during it and the robot lies again, when a get-up
+//   lies once it is past its script's line marked fail=lying (the back get-ups' push after the rock-up), or
+//   when it ended with the robot still lying: the next get-up starts at once (a failed script is cut). After
 //   rollAfterFailedBack failed back get-ups in a row the next one from the back is the roll script, which
 //   turns the robot onto its front, where the front get-up takes over (chooseGetUp). Otherwise, after
 //   shuffleAfterFailedBack failed back get-ups in a row, the shuffle script first pushes the robot along
