@@ -3,18 +3,22 @@
      (own goal at -x), in metres and degrees, used for the beam before kick-off and after goals. -->
 <agent>
   <controller gain="8"/>
+  <!-- The same bodies as conf/agent.xml, player by player, so that a match against the baseline compares the
+       trees and nothing else. Until session 11 the baseline fielded types 1 and 3 as #2, #3, #8 and #10:
+       those bodies do not get up under the self-collision foul (docs/motion.md), fell after the kick-off and
+       lay or knelt for the whole match, so the baseline played with seven (docs/soccer.md, session 11). -->
   <players>
     <player unum="1"  type="0" class="keeper"     x="-14.0" y="0.0"/>
-    <player unum="2"  type="1" class="defender"   x="-10.0" y="-4.0"/>
-    <player unum="3"  type="1" class="defender"   x="-10.0" y="4.0"/>
+    <player unum="2"  type="4" class="defender"   x="-10.0" y="-4.0"/>
+    <player unum="3"  type="4" class="defender"   x="-10.0" y="4.0"/>
     <player unum="4"  type="2" class="defender"   x="-11.0" y="0.0"/>
-    <player unum="5"  type="2" class="midfielder" x="-6.0"  y="-6.0"/>
+    <player unum="5"  type="0" class="midfielder" x="-6.0"  y="-6.0"/>
     <player unum="6"  type="0" class="midfielder" x="-6.0"  y="0.0"/>
     <player unum="7"  type="2" class="midfielder" x="-6.0"  y="6.0"/>
-    <player unum="8"  type="3" class="attacker"   x="-2.5"  y="-7.0"/>
+    <player unum="8"  type="0" class="attacker"   x="-2.5"  y="-7.0"/>
     <player unum="9"  type="0" class="attacker"   x="-0.7"  y="0.0"/>
-    <player unum="10" type="3" class="attacker"   x="-2.5"  y="7.0"/>
-    <player unum="11" type="4" class="attacker"   x="-3.0"  y="-2.5"/>
+    <player unum="10" type="0" class="attacker"   x="-2.5"  y="7.0"/>
+    <player unum="11" type="0" class="attacker"   x="-3.0"  y="-2.5"/>
   </players>
   <!-- The baseline team (docs/soccer.md): every class plays behaviors/baseline.xml. -->
   <player-classes default="field">
