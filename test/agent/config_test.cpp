@@ -55,6 +55,19 @@ TEST(AgentConfig, ShippedConfigurationHasElevenPlayersWithLegalRobotTypes) {
   EXPECT_LE(counts[0] + counts[1], 9);
 }
 
+// A match against the baseline compares the trees: the same robot type for every uniform number (until
+// session 11 the baseline fielded types 1 and 3, which never got up; docs/soccer.md).
+TEST(AgentConfig, TheBaselineFieldsOurTeamsBodies) {
+  const auto ours = loadAgentConfig(std::string(ROOST_SOURCE_DIR) + "/conf/agent.xml");
+  const auto baseline = loadAgentConfig(std::string(ROOST_SOURCE_DIR) + "/conf/agent-baseline.xml");
+  ASSERT_EQ(baseline.players.size(), ours.players.size());
+  for (const auto& [unum, p] : ours.players) {
+    EXPECT_EQ(baseline.player(unum).robotType, p.robotType) << "#" << unum;
+    EXPECT_DOUBLE_EQ(baseline.player(unum).beamX, p.beamX) << "#" << unum;
+    EXPECT_DOUBLE_EQ(baseline.player(unum).beamY, p.beamY) << "#" << unum;
+  }
+}
+
 TEST(AgentConfig, ReadsPlayersAndGain) {
   TempFile file(R"(<agent><controller gain="5.5"/><players>
       <player unum="3" type="2" class="defender" x="-9" y="2.5" rot="45"/></players></agent>)");
