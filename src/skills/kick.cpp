@@ -127,7 +127,32 @@ bool shotOnGoal(const world::Field& field, const Eigen::Vector2d& ball, double h
   return std::abs(yAtLine) <= field.dims().goalWidth / 2 - postMargin;
 }
 
+KickChoice dribbleShot(const Eigen::Vector2d& ball, const world::Pose2& pose, const world::Field& field,
+                       const KickGeometry& g, const DribbleShotWindow& w) {
+  KickChoice out;
+  out.left = ball.y() >= 0;
+  if (!ball.allFinite() || ball.x() < w.minX || ball.x() > w.maxX) return out;
+  const double outward = std::abs(ball.y()) - g.footY;  // > 0: outside the foot's line
+  if (outward > w.outside || outward < -w.inside) return out;
+  if (!shotOnGoal(field, pose.toField(ball), kickDirection(pose.heading, out.left, g))) return out;
+  out.value = 1;
+  return out;
+}
+
 void registerKick(behavior::Registry& registry) {
+  registry.predicate(
+      "kickable_from_dribble",
+      [](const Context& c) {
+        const world::WorldModel& world = worldOf(c);
+        const auto age = ballAge(world);
+        const auto ball = ballLocal(world);
+        if (world.fallen() || !ball || !age || *age > 1.0) return false;
+        return dribbleShot(*ball, world.pose(), world.field(), kickGeometry(playerOf(c).robotType)).value > 0;
+      },
+      "the ball, seen within 1 s, lies where the dribble leaves it and kick_left / kick_right still reach it "
+      "(DribbleShotWindow: 0.165-0.195 m ahead of the torso, from the torso's centre line to 0.015 m "
+      "outside the foot's line) and the kicking foot's ball line crosses the goal line 0.15 m inside the "
+      "posts (shotOnGoal)");
   registry.predicate(
       "kickable_cleanly",
       [](const Context& c) {

@@ -16,7 +16,9 @@
 //
 // Environment: ROOST_TRIAL_N overrides N; ROOST_TRIAL_CONF=DIR reads DIR/motions; ROOST_KICK_SCRIPT=NAME
 // plays NAME instead of kick_left;
-// ROOST_KICK_DX_MM / ROOST_KICK_DY_MM fix dx / dy (mm) for every kick; ROOST_TRIAL_SEED0=S numbers the kicks'
+// ROOST_KICK_DX_MM / ROOST_KICK_DY_MM fix dx / dy (mm) for every kick; ROOST_KICK_WINDOW_MM=DXLO,DXHI,DYLO,DYHI
+// draws them from that window instead (mm; dy < 0 is towards the other foot; session 11: where the
+// dribble leaves the ball, 0.107-0.207 m ahead of the foot's centre, dy -0.055..0.025 m); ROOST_TRIAL_SEED0=S numbers the kicks'
 // seeds from S + 1 instead of 1 (a tuning search trains on other seeds than the ones reported); ROOST_TRIAL_TRACE=1 prints each kick,
 // =2 also every cycle of the kick's first 1.2 s (script line, the kicking foot's speed and height, the ball's
 // speed, height and vertical speed, torso pitch, the kicking leg's angles), =3 the same for 3 s (the ball's
@@ -106,6 +108,13 @@ Kick kick(bool left, int type, std::uint64_t seed) {
   auto motion = trial::loadMotionSystem(config);
   MotionRequest request;  // the stand posture
   double dx = rng.uniform(0.125, 0.15), dy = rng.uniform(-0.015, 0.015);
+  if (const char* w = std::getenv("ROOST_KICK_WINDOW_MM")) {  // "dx_lo,dx_hi,dy_lo,dy_hi"
+    double lo = 0, hi = 0, ylo = 0, yhi = 0;
+    if (std::sscanf(w, "%lf,%lf,%lf,%lf", &lo, &hi, &ylo, &yhi) == 4) {
+      dx = rng.uniform(lo, hi) / 1000.0;
+      dy = rng.uniform(ylo, yhi) / 1000.0;
+    }
+  }
   if (const char* fixed = std::getenv("ROOST_KICK_DX_MM")) dx = std::atof(fixed) / 1000.0;
   if (const char* fixed = std::getenv("ROOST_KICK_DY_MM")) dy = std::atof(fixed) / 1000.0;
   Eigen::Vector3d ballStart = Eigen::Vector3d::Zero(), footBefore = Eigen::Vector3d::Zero();

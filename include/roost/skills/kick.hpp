@@ -88,9 +88,32 @@ KickGeometry kickGeometry(int robotType);
 bool shotOnGoal(const world::Field& field, const Eigen::Vector2d& ball, double heading,
                 double postMargin = 0.15);
 
+// Session 11: where the dribble leaves the ball (0.14-0.24 m ahead of the torso, |y| up to 0.08 m:
+// docs/soccer.md "Session 10: attack") against where kick_left / kick_right still send it in the in-process
+// trials (bench_motion_kick with ROOST_KICK_WINDOW_MM; docs/soccer.md "Session 11: attack"): the ball's
+// centre 0.132-0.162 m ahead of the kicking foot's centre (the foot's centre is ~0.033 m ahead of the
+// torso's) and from 0.055 m inside the foot's line (between the feet) to 0.015 m outside it: 60 of 60 kicks
+// of type 0 (both legs) 3.67-4.48 m, 3.6-5.1 deg outward, no fall, no foul (types 2 and 4: 20 of 20 each).
+// Nearer than 0.132 m with the ball more than 0.02 m inside the foot's line the lift brushes it and the
+// kicker falls (8 of 20); from 0.172 m on the swing passes over it (12 of 12 at 0.14-1.36 m, 9 falls);
+// more than 0.015 m outside the foot's line 4 of 8 go 9-27 deg off.
+struct DribbleShotWindow {
+  double minX = 0.165;  // m ahead of the torso centre
+  double maxX = 0.195;
+  double inside = 0.055;   // m from the foot's line towards the other foot (0.055: the torso's centre line)
+  double outside = 0.015;  // m from the foot's line away from the other foot
+};
+
+// A kick from the ball's egocentric position (x forward, y left) and the pose: the foot by the side the ball
+// is on (as chooseKick), value 1 inside the window with the ball's line (kickDirection of that foot)
+// crossing the goal line between the posts (shotOnGoal), 0 otherwise.
+KickChoice dribbleShot(const Eigen::Vector2d& ballLocal, const world::Pose2& pose, const world::Field& field,
+                       const KickGeometry& geometry, const DribbleShotWindow& window = {});
+
 // Registers the kick leaf, the predicate kickable (goal arg min, default 0.5: the kick's value for the
 // ball and pose now is at least that) and kickable_cleanly (value at least 0.8 and shotOnGoal along the
-// ball's line, kickDirection). Both use kickGeometry(type), so the kick's outward angle.
+// ball's line, kickDirection) and kickable_from_dribble (dribbleShot: the ball seen within 1 s, not fallen).
+// All use kickGeometry(type), so the kick's outward angle.
 void registerKick(behavior::Registry& registry);
 
 }  // namespace roost::skills
