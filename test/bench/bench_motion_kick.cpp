@@ -16,13 +16,14 @@
 //
 // Environment: ROOST_TRIAL_N overrides N; ROOST_TRIAL_CONF=DIR reads DIR/motions; ROOST_KICK_SCRIPT=NAME
 // plays NAME instead of kick_left;
-// ROOST_KICK_DX_MM / ROOST_KICK_DY_MM fix dx / dy (mm) for every kick; ROOST_KICK_WINDOW_MM=DXLO,DXHI,DYLO,DYHI
-// draws them from that window instead (mm; dy < 0 is towards the other foot; session 11: where the
-// dribble leaves the ball, 0.107-0.207 m ahead of the foot's centre, dy -0.055..0.025 m); ROOST_TRIAL_SEED0=S numbers the kicks'
-// seeds from S + 1 instead of 1 (a tuning search trains on other seeds than the ones reported); ROOST_TRIAL_TRACE=1 prints each kick,
-// =2 also every cycle of the kick's first 1.2 s (script line, the kicking foot's speed and height, the ball's
-// speed, height and vertical speed, torso pitch, the kicking leg's angles), =3 the same for 3 s (the ball's
-// flight and bounces: a lofted ball goes further than a rolling one, docs/motion.md session 8).
+// ROOST_KICK_DX_MM / ROOST_KICK_DY_MM fix dx / dy (mm) for every kick;
+// ROOST_KICK_WINDOW_MM=DXLO,DXHI,DYLO,DYHI draws them from that window instead (mm; dy < 0 is towards the
+// other foot; session 11: where the dribble leaves the ball, 0.107-0.207 m ahead of the foot's centre, dy
+// -0.055..0.025 m); ROOST_TRIAL_SEED0=S numbers the kicks' seeds from S + 1 instead of 1 (a tuning search
+// trains on other seeds than the ones reported); ROOST_TRIAL_TRACE=1 prints each kick, =2 also every cycle of
+// the kick's first 1.2 s (script line, the kicking foot's speed and height, the ball's speed, height and
+// vertical speed, torso pitch, the kicking leg's angles), =3 the same for 3 s (the ball's flight and bounces:
+// a lofted ball goes further than a rolling one, docs/motion.md session 8).
 
 #include <benchmark/benchmark.h>
 
@@ -122,9 +123,36 @@ Kick kick(bool left, int type, std::uint64_t seed) {
   Kick k;
   constexpr int kStandCycles = 100, kKickCycles = 350;
   const auto footId = left ? robot::BodyPartId::kLFoot : robot::BodyPartId::kRFoot;
+  // ROOST_KICK_WALK_VX=V (session 11): the robot walks forward at V m/s from 0.4 s on instead of standing,
+  // and the kick is requested out of that walk, the ball put still dx + 0.033 m ahead of the torso's centre
+  // and footY + dy beside it (the torso frame the skills use; the foot's centre stands ~0.033 m ahead of
+  // the torso's when standing), as a dribble that turns into a kick.
+  const char* walkEnv = std::getenv("ROOST_KICK_WALK_VX");
+  const double walkVx = walkEnv != nullptr ? std::atof(walkEnv) : 0.0;
   for (int c = 0; c < kStandCycles + kKickCycles; ++c) {
     const auto in = inputFrom(sim.perceive(a), c * kCycle);
-    if (c == kStandCycles) {
+    if (walkVx > 0 && c == 20) {
+      request.kind = MotionRequest::Kind::kWalk;
+      request.walk.vx = walkVx;
+    }
+    if (c == kStandCycles && walkVx > 0) {
+      const auto t = sim.truth(a);
+      heading = yawOf(t);
+      const Eigen::Vector3d ahead(std::cos(heading), std::sin(heading), 0);
+      const Eigen::Vector3d leftOf(-std::sin(heading), std::cos(heading), 0);
+      const double footY = robot::robotType(type).hip1RelTorsoX;
+      ballStart = t.torsoPosition + (dx + 0.033) * ahead + (left ? 1 : -1) * footY * leftOf + dy * leftOf;
+      ballStart.z() = 0.042;
+      sim.setBall(ballStart);
+      request = MotionRequest{};
+      request.kind = MotionRequest::Kind::kScript;
+      request.script = kickScript();
+      request.mirrored = !left;
+      // ROOST_KICK_INTERRUPT=1: the kick request interrupts the gait (MotionRequest::interrupt) instead of
+      // waiting for it to stop.
+      request.interrupt = std::getenv("ROOST_KICK_INTERRUPT") != nullptr;
+      footBefore = sim.partPose(a, footId).translation();
+    } else if (c == kStandCycles) {
       const auto foot = sim.partPose(a, footId);
       heading = yawOf(sim.truth(a));
       const Eigen::Vector3d ahead(std::cos(heading), std::sin(heading), 0);
@@ -157,16 +185,15 @@ Kick kick(bool left, int type, std::uint64_t seed) {
         return robot::radToDeg(angles[robot::index(left ? j : robot::mirrorJoint(j))]);
       };
       const Eigen::Vector3d fwd = truth.torsoOrientation * Eigen::Vector3d::UnitY();
-      std::fprintf(
-          stderr,
-          "  t=%.2f line=%zu foot v=%.2f (z %.3f) ball v=%.2f (z %.3f vz %+.2f) pitch=%.1f hip=%.0f "
-          "knee=%.0f ankle=%.0f support hip=%.0f knee=%.0f ankle=%.0f torso x=%.3f\n",
-          (c - kStandCycles + 1) * kCycle, motion.scriptPlayer().lineIndex(),
-          (foot - footBefore).norm() / kCycle, foot.z(), sim.ballVelocity().norm(), sim.ballPosition().z(),
-          sim.ballVelocity().z(),
-          robot::radToDeg(std::asin(std::clamp(fwd.z(), -1.0, 1.0))), deg(JointId::kLLeg3),
-          deg(JointId::kLLeg4), deg(JointId::kLLeg5), deg(JointId::kRLeg3), deg(JointId::kRLeg4),
-          deg(JointId::kRLeg5), truth.torsoPosition.x());
+      std::fprintf(stderr,
+                   "  t=%.2f line=%zu foot v=%.2f (z %.3f) ball v=%.2f (z %.3f vz %+.2f) pitch=%.1f hip=%.0f "
+                   "knee=%.0f ankle=%.0f support hip=%.0f knee=%.0f ankle=%.0f torso x=%.3f\n",
+                   (c - kStandCycles + 1) * kCycle, motion.scriptPlayer().lineIndex(),
+                   (foot - footBefore).norm() / kCycle, foot.z(), sim.ballVelocity().norm(),
+                   sim.ballPosition().z(), sim.ballVelocity().z(),
+                   robot::radToDeg(std::asin(std::clamp(fwd.z(), -1.0, 1.0))), deg(JointId::kLLeg3),
+                   deg(JointId::kLLeg4), deg(JointId::kLLeg5), deg(JointId::kRLeg3), deg(JointId::kRLeg4),
+                   deg(JointId::kRLeg5), truth.torsoPosition.x());
       footBefore = foot;
     }
   }

@@ -97,6 +97,9 @@ bool shotOnGoal(const world::Field& field, const Eigen::Vector2d& ball, double h
 // Nearer than 0.132 m with the ball more than 0.02 m inside the foot's line the lift brushes it and the
 // kicker falls (8 of 20); from 0.172 m on the swing passes over it (12 of 12 at 0.14-1.36 m, 9 falls);
 // more than 0.015 m outside the foot's line 4 of 8 go 9-27 deg off.
+// All this with the kicker standing still when the kick starts. Out of a walk (ROOST_KICK_WALK_VX 0.15-0.3,
+// the ball put still in the same window) the gait's last steps knock the ball on before the script starts:
+// median 0.07-0.32 m. So kickable_from_dribble is not in the shipped trees (docs/soccer.md "Session 11").
 struct DribbleShotWindow {
   double minX = 0.165;  // m ahead of the torso centre
   double maxX = 0.195;
