@@ -173,6 +173,18 @@ const MotionOutput& MotionSystem::step(const MotionInput& in, const MotionReques
   const auto failFrom = player_.script().failIfLyingFrom();
   const bool pastRockUp = config_.failIfLyingMark && failFrom && player_.lineIndex() >= *failFrom;
   if (config_.cutFailedGetUp && gettingUp && fall_.fallen() && (rose_ || pastRockUp)) gettingUp = false;
+  const bool shuffleFirst = config_.shuffleFirstIfFeetBlocked && r.feetBlocked && failedBack_ == 0 &&
+                            findScript(config_.getUpShuffle) != nullptr;
+  if (shuffleFirst && gettingUp && lastGetUp_ == GetUpKind::kBack && firstBackGetUp_ &&
+      player_.lineIndex() <= player_.script().entryAfterShuffleLine()) {
+    // The first back get-up is still at rest before its rock-up and the feet are blocked: the shuffle now
+    // (neither a success nor a failure; the back get-up follows it).
+    gait_.reset();
+    startScript(config_.getUpShuffle, false, in.time, in);
+    lastGetUp_ = GetUpKind::kShuffle;
+    rose_ = false;
+    ++getUpsStarted_;
+  }
   if (config_.autoGetUp && fall_.fallen() && !gettingUp) {
     if (lastGetUp_ == GetUpKind::kBack) {
       ++failedBack_;
@@ -181,7 +193,9 @@ const MotionOutput& MotionSystem::step(const MotionInput& in, const MotionReques
     }
     // (After a shuffle the robot lies as planned: neither a success nor a failure.)
     const int rollAfter = findScript(config_.getUpRoll) ? config_.rollAfterFailedBack : -1;
-    const int shuffleAfter = findScript(config_.getUpShuffle) ? config_.shuffleAfterFailedBack : -1;
+    const int shuffleAfter = shuffleFirst                       ? 0
+                             : findScript(config_.getUpShuffle) ? config_.shuffleAfterFailedBack
+                                                                : -1;
     const GetUpKind kind = chooseGetUp(fall_.state() == BodyState::kLyingFront, failedBack_, rollAfter,
                                        shuffleAfter, lastGetUp_);
     const auto& name = kind == GetUpKind::kFront     ? config_.getUpFront
@@ -194,6 +208,7 @@ const MotionOutput& MotionSystem::step(const MotionInput& in, const MotionReques
       const std::size_t entry =
           afterShuffle && config_.entryAfterShuffle ? script->entryAfterShuffleLine() : 0;
       startScript(name, false, in.time, in, entry);
+      firstBackGetUp_ = kind == GetUpKind::kBack && lastGetUp_ == GetUpKind::kNone;
       autoGetUpActive_ = true;
       lastGetUp_ = kind;
       rose_ = false;

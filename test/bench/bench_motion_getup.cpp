@@ -20,6 +20,9 @@
 //   12 as 11, but the lying robot is a type 3 with its own MotionSystem (autoGetUp on), which tries to get
 //      up and fails, its legs and arms thrashing at our feet, as the baseline's types 1 and 3 do in the
 //      matches (docs/motion.md, "Down more than 10 s in the session-8 matches")
+//   13 as 1, then the ball is put between the lying robot's feet (0.38 m from the torso along the legs, as
+//      the session-10 matches' ball players lay with it after falling in a duel: docs/motion.md "Session 11")
+//   14 as 8 (a robot standing at the feet), with the ball between the feet as 13
 // Play runs (PlayOn) all the time, with roost-server's self-collision foul judged by its own Referee
 // (trial::SelfCollisionReferee: parts of the robot overlapping >= 4 cm freeze those limbs' joints for 1 s),
 // as in a match; ROOST_TRIAL_SELF_COLLISION=0 switches the rule off (the figures before session 6).
@@ -42,7 +45,8 @@
 // (shuffleAfterFailedBack, getUpShuffle; K=-1 switches it off: the figures before session 9);
 // ROOST_TRIAL_NEIGHBOUR_TYPE=T makes fall 12's neighbour a type T (default 3). ROOST_TRIAL_FAIL_MARK=0
 // and ROOST_TRIAL_ENTRY_MARK=0 switch off MotionConfig::failIfLyingMark / entryAfterShuffle (the scripts'
-// fail=lying and entry=after_shuffle lines: the figures before session 10).
+// fail=lying and entry=after_shuffle lines: the figures before session 10). ROOST_TRIAL_FEET_BLOCKED=1 sets
+// the request's feetBlocked while a robot or the ball is at the feet (falls 8, 10-14; session 11).
 
 #include <benchmark/benchmark.h>
 
@@ -58,6 +62,7 @@
 
 #include "motion_trial.hpp"
 #include "roost/motion/motion_system.hpp"
+#include "roost/sim/physics.hpp"
 #include "roost/sim/simulation.hpp"
 
 namespace {
@@ -157,9 +162,18 @@ struct FallCase {
   bool walking;
   int fallDir;  // 0 forward, 1 backward, 2 to the left, 3 to the right, -1 seeded, -2 drop, -3 a side
   bool refereeMove;
-  int neighbour = 0;  // 1: a robot stands at the lying robot's feet, 2: beside it, 3: lies at its feet,
-                      // 4: lies at its feet and tries to get up (a type 3 with its own MotionSystem)
+  int neighbour = 0;        // 1: a robot stands at the lying robot's feet, 2: beside it, 3: lies at its feet,
+                            // 4: lies at its feet and tries to get up (a type 3 with its own MotionSystem)
+  bool ballAtFeet = false;  // the ball put between the feet once it lies (falls 13, 14)
 };
+
+bool feetBlockedHint() {
+  static const bool on = [] {
+    const char* v = std::getenv("ROOST_TRIAL_FEET_BLOCKED");
+    return v != nullptr && std::atoi(v) != 0;
+  }();
+  return on;
+}
 
 FallCase fallCase(int f) {
   switch (f) {
@@ -187,6 +201,10 @@ FallCase fallCase(int f) {
       return {{0.3, 0, 0}, true, -2, false, 1};
     case 11:
       return {{-0.3, 0, 0}, true, 1, false, 3};
+    case 13:
+      return {{-0.3, 0, 0}, true, 1, false, 0, true};
+    case 14:
+      return {{-0.3, 0, 0}, true, 1, false, 1, true};
     default:
       return {{-0.3, 0, 0}, true, 1, false, 4};
   }
@@ -284,6 +302,7 @@ Attempt attempt(int type, int fall, std::uint64_t seed) {
   double getUpStart = -1, holdStart = -1;
   int lastRunLine = -1;
   bool moved = false;
+  bool ballPlaced = false;
   constexpr int kCycles = 1000;  // 20 s
   for (int c = 0; c < kCycles; ++c) {
     const auto in = inputFrom(sim.perceive(a), c * kCycle);
@@ -311,6 +330,14 @@ Attempt attempt(int type, int fall, std::uint64_t seed) {
       sim.setBall({0, 0, 0.042});
       moved = true;
       continue;
+    }
+    if (fc.ballAtFeet && r.fell && !ballPlaced && motion.fallDetector().fallen()) {
+      // Between the feet: 0.38 m from the torso along its -z axis on the ground, at rest on the ground.
+      const Eigen::Vector3d axis = truth.torsoOrientation * Eigen::Vector3d(0, 0, -1);
+      const Eigen::Vector2d dir = Eigen::Vector2d(axis.x(), axis.y()).normalized();
+      const Eigen::Vector2d at = truth.torsoPosition.head<2>() + 0.38 * dir;
+      sim.setBall({at.x(), at.y(), sim::physics::kBallRadius});
+      ballPlaced = true;
     }
     if (neighbour && lyingNeighbour && !neighbourPlaced && t >= 0.5) {
       // Fall 11: the neighbour is thrown onto its side where it waits (its hips and ankles rolled, then
@@ -349,6 +376,9 @@ Attempt attempt(int type, int fall, std::uint64_t seed) {
       sim.place(*neighbour, {at.x(), at.y(), 0.4}, robot::radToDeg(std::atan2(-dir.y(), -dir.x())));
       neighbourPlaced = true;
     }
+    // ROOST_TRIAL_FEET_BLOCKED=1: the request says so while a robot (falls 8, 10-12, 14) or the ball (13, 14)
+    // is at the feet, as the get_up leaf does from the world model: the shuffle comes first.
+    req.feetBlocked = feetBlockedHint() && ((neighbourPlaced && fc.neighbour != 2) || ballPlaced);
     const auto& out = motion.step(in, req);
     protocol::Action action;
     for (std::size_t i = 0; i < robot::kHingeCount; ++i)
@@ -431,6 +461,13 @@ Attempt attempt(int type, int fall, std::uint64_t seed) {
         const auto other = sim.truth(*neighbour);
         std::fprintf(stderr, " neighbour %.2f m tilt=%.0f",
                      (other.torsoPosition - after.torsoPosition).head<2>().norm(), tiltDeg(other));
+      }
+      if (ballPlaced) {  // the ball: along the legs (the torso's -z on the ground) and aside, from the torso
+        const Eigen::Vector3d axis = after.torsoOrientation * Eigen::Vector3d(0, 0, -1);
+        const Eigen::Vector2d dir = Eigen::Vector2d(axis.x(), axis.y()).normalized();
+        const Eigen::Vector2d d = sim.ballPosition().head<2>() - after.torsoPosition.head<2>();
+        std::fprintf(stderr, " ball along %.2f aside %.2f z %.2f", d.dot(dir),
+                     dir.x() * d.y() - dir.y() * d.x(), sim.ballPosition().z());
       }
       if (traceLevel() >= 4) {  // the left arm's and leg's pitch joints, deg
         for (auto j : {JointId::kLArm1, JointId::kLArm2, JointId::kLLeg1, JointId::kLLeg3, JointId::kLLeg4,
@@ -528,7 +565,7 @@ BENCHMARK(BM_GetUpAfterFall)
 // The falls with a neighbour (two robots: twice the cost) for the types the team fields.
 BENCHMARK(BM_GetUpAfterFall)
     ->ArgNames({"type", "fall", "trials"})
-    ->ArgsProduct({{0, 2, 4}, {8, 9, 10, 11, 12}, {1}})
+    ->ArgsProduct({{0, 2, 4}, {8, 9, 10, 11, 12, 13, 14}, {1}})
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
 

@@ -605,5 +605,81 @@ TEST(MotionSystem, TheBackGetUpAfterAShuffleStartsAtItsEntryLine) {
   }
 }
 
+// Session 11: a request's feetBlocked (a robot or the ball at the feet, from the world model) makes the
+// fall's first get-up from the back the shuffle, then the back get-up (from its entry line), then on
+// failures the usual back, shuffle, ...: from the start when the request says so at the fall, or by
+// switching a first back get-up still at rest (lines 0-1) to the shuffle; a back get-up past its rest, one
+// after a shuffle, or shuffleFirstIfFeetBlocked off, is not switched.
+TEST(MotionSystem, FeetBlockedMakesTheShuffleComeFirst) {
+  RollProbeSetup setup;
+  using S = std::vector<std::pair<std::string, std::size_t>>;
+  // blockedFrom: the cycle from which the request says feetBlocked (0: at the fall; -1: never).
+  const auto run = [&](int blockedFrom, bool on) {
+    MotionConfig config;
+    config.shuffleFirstIfFeetBlocked = on;
+    MotionSystem m(config, setup.scripts, setup.gaits);
+    Plant p;
+    p.in.acc = {0, 9.81, 0};  // lying on the back all the time
+    S starts;
+    for (int i = 0; i < 5000 && starts.size() < 5; ++i) {
+      const int before = m.getUpsStarted();
+      MotionRequest r;
+      r.feetBlocked = blockedFrom >= 0 && i >= blockedFrom;
+      p.cycle(m, r);
+      if (m.getUpsStarted() != before) starts.emplace_back(m.activeScript(), m.scriptPlayer().lineIndex());
+    }
+    return starts;
+  };
+  const S usual{
+      {"getup_back", 0}, {"shuffle_back", 0}, {"getup_back", 1}, {"shuffle_back", 0}, {"getup_back", 1}};
+  const S first{
+      {"shuffle_back", 0}, {"getup_back", 1}, {"shuffle_back", 0}, {"getup_back", 1}, {"shuffle_back", 0}};
+  EXPECT_EQ(run(-1, true), usual);
+  EXPECT_EQ(run(0, true), first);
+  EXPECT_EQ(run(0, false), usual);
+  // Told 0.5 s after the first back get-up started (15 cycles lying + 25: it rests in line 0 or 1): switched.
+  const S switched{
+      {"getup_back", 0}, {"shuffle_back", 0}, {"getup_back", 1}, {"shuffle_back", 0}, {"getup_back", 1}};
+  const S got = run(40, true);
+  EXPECT_EQ(got, switched);
+  // ... and the switch came at once, not after a failed rock-up: the shuffle starts within the rest.
+  MotionSystem m(MotionConfig{}, setup.scripts, setup.gaits);
+  Plant p;
+  p.in.acc = {0, 9.81, 0};
+  std::size_t backLineAtSwitch = 99;
+  int failedAtSwitch = -1;
+  for (int i = 0; i < 500; ++i) {
+    const std::size_t line = m.scriptRunning() ? m.scriptPlayer().lineIndex() : 0;
+    const std::string before = m.scriptRunning() ? m.activeScript() : "";
+    MotionRequest r;
+    r.feetBlocked = i >= 40;
+    p.cycle(m, r);
+    if (before == "getup_back" && m.activeScript() == "shuffle_back") {
+      backLineAtSwitch = line;
+      failedAtSwitch = m.failedBackGetUps();
+      break;
+    }
+  }
+  EXPECT_LE(backLineAtSwitch, 1u);
+  EXPECT_EQ(failedAtSwitch, 0);  // the switched back get-up is no failure
+  // Told only once the rock-up has begun (line 2 on): the back get-up plays on, the usual order.
+  MotionSystem late(MotionConfig{}, setup.scripts, setup.gaits);
+  Plant q;
+  q.in.acc = {0, 9.81, 0};
+  bool blocked = false;
+  S lateStarts;
+  for (int i = 0; i < 5000 && lateStarts.size() < 3; ++i) {
+    if (late.scriptRunning() && late.activeScript() == "getup_back" && late.scriptPlayer().lineIndex() >= 2)
+      blocked = true;
+    const int before = late.getUpsStarted();
+    MotionRequest r;
+    r.feetBlocked = blocked;
+    q.cycle(late, r);
+    if (late.getUpsStarted() != before)
+      lateStarts.emplace_back(late.activeScript(), late.scriptPlayer().lineIndex());
+  }
+  EXPECT_EQ(lateStarts, (S{{"getup_back", 0}, {"shuffle_back", 0}, {"getup_back", 1}}));
+}
+
 }  // namespace
 }  // namespace roost::motion

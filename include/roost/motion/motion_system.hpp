@@ -56,6 +56,11 @@ struct MotionRequest {
   WalkRequest walk;               // kWalk: step in place for a zero request
   std::string gait;               // kWalk: gait name; empty = the configured default
   std::optional<std::array<double, 2>> head;  // hj1 (yaw), hj2 (pitch) targets in rad
+  // The caller (the get_up leaf, from the world model) knows a robot or the ball at the lying robot's feet,
+  // where getup_back's leg swing lands: autoGetUp's first back get-up is then the shuffle (away from it),
+  // also when the back get-up has started and is still at rest before its rock-up
+  // (MotionConfig::shuffleFirstIfFeetBlocked; docs/motion.md "Session 11").
+  bool feetBlocked = false;
 };
 
 struct MotionInput {
@@ -112,6 +117,9 @@ struct MotionConfig {
   // failed back get-ups in a row the shuffle script, then the back get-up (< 0 or not loaded: never).
   std::string getUpShuffle = "shuffle_back";
   int shuffleAfterFailedBack = 1;
+  // A request's feetBlocked makes the shuffle come first, before any back get-up has failed (the get-up
+  // from the back then takes the shuffle's 1.95 s more, but its rock-up has room).
+  bool shuffleFirstIfFeetBlocked = true;
   // The back get-up that follows a shuffle starts at its script's line marked entry=after_shuffle (false:
   // at line 0). The shuffle ends lying flat with the arms spread, what the shipped back scripts' line 0
   // (arms spread, 0.5-0.6 s) is for, so they mark line 1, 1.05 s at rest in the stand posture: the rock-up
@@ -197,6 +205,8 @@ class MotionSystem {
   GetUpKind lastGetUp_ = GetUpKind::kNone;  // the last get-up autoGetUp started, until the robot stood
   bool rose_ = false;                       // the torso was upright during that get-up
   int failedBack_ = 0;
+  bool firstBackGetUp_ =
+      false;  // the running get-up is the fall's first, a back get-up (feetBlocked may switch it)
   int getUpsStarted_ = 0;
   double uprightFor_ = 0;
   StanceBalance stance_;
