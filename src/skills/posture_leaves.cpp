@@ -1,5 +1,6 @@
 #include "roost/skills/posture_leaves.hpp"
 
+#include <cmath>
 #include <vector>
 
 #include "roost/motion/posture.hpp"
@@ -82,7 +83,19 @@ Status GetUp::tick(Context& c, const Goal&) {
   // The first tick cuts whatever the gait or a kick was doing; later ones must not restart the script
   // (motion's own autoGetUp may have started the same script under another run number).
   r.interrupt = c.time <= start_;
+  r.feetBlocked = shuffleFirst && kind_ != motion::GetUpKind::kFront && feetBlocked(world);
   return Status::Running;
+}
+
+bool GetUp::feetBlocked(const world::WorldModel& world) {
+  const auto along = [](const Eigen::Vector2d& local, double from, double to, double aside) {
+    return local.x() >= from && local.x() <= to && std::abs(local.y()) <= aside;
+  };
+  if (world.ball().known() && along(world.ballRelative(), 0.1, 0.6, 0.2)) return true;
+  for (const auto& p : world.players().players()) {
+    if (!p.fallen && along(world.pose().toLocal(p.position), 0.45, 0.9, 0.35)) return true;
+  }
+  return false;
 }
 
 void registerPostureLeaves(behavior::Registry& registry) {
@@ -112,6 +125,9 @@ void registerPostureLeaves(behavior::Registry& registry) {
       .param("shuffle_after", &GetUp::shuffleAfter,
              behavior::Int().def(1).range(-1, 10).help(
                  "failed back runs in a row before the shuffle; -1: never"))
+      .param("shuffle_first", &GetUp::shuffleFirst,
+             behavior::Bool().def(false).help(
+                 "lying on the back with the ball or a standing robot at the feet: motion shuffles first"))
       .param("shuffle_time", &GetUp::shuffleTime,
              behavior::Num().def(2.2).range(0.5, 10).unit("s").help("the shuffle run's length"))
       .param("stood_time", &GetUp::stoodTime,

@@ -565,7 +565,13 @@ BENCHMARK(BM_GetUpAfterFall)
 // The falls with a neighbour (two robots: twice the cost) for the types the team fields.
 BENCHMARK(BM_GetUpAfterFall)
     ->ArgNames({"type", "fall", "trials"})
-    ->ArgsProduct({{0, 2, 4}, {8, 9, 10, 11, 12, 13, 14}, {1}})
+    ->ArgsProduct({{0, 2, 4}, {8, 9, 10, 11, 12}, {1}})
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
+// The ball between the feet (session 11), type 0 only, so that the smoke run stays short.
+BENCHMARK(BM_GetUpAfterFall)
+    ->ArgNames({"type", "fall", "trials"})
+    ->ArgsProduct({{0}, {13, 14}, {1}})
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
 

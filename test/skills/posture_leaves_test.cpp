@@ -88,5 +88,44 @@ TEST(GetUp, TheRollComesBeforeTheShuffleAndNoShuffleWithoutAScript) {
   EXPECT_EQ(q.runFromTheBack(), "getup_back");
 }
 
+// Session 11: with shuffle_first, the run from the back tells motion the feet are blocked
+// (MotionRequest::feetBlocked) while the world model has the ball 0.1-0.6 m along the legs (lying on the
+// back the egocentric x axis points to the feet; the ball seen before the fall stays known), not when the
+// ball is further or aside, not from the front, and never with the option off (the default); the same for a
+// robot seen standing 0.6 m along the legs (set) or 1.5 m away (not).
+TEST(GetUp, ShuffleFirstTellsMotionWhenTheBallIsAtTheFeet) {
+  const auto blockedWithBallAt = [](const Eigen::Vector2d& ball, bool on, int fallDirection) {
+    GetUpRuns r;
+    r.getUp.shuffleFirst = on;
+    r.w.setBall(ball);
+    r.w.stand(30);  // seen
+    r.w.fall(fallDirection);
+    r.w.resetRequest();
+    r.getUp.onEnter(r.w.context);
+    EXPECT_EQ(r.getUp.tick(r.w.context, {}), Status::Running);
+    return r.w.request.feetBlocked;
+  };
+  EXPECT_TRUE(blockedWithBallAt({0.35, 0.0}, true, 1));
+  EXPECT_FALSE(blockedWithBallAt({0.35, 0.0}, false, 1));  // the default: off
+  EXPECT_FALSE(blockedWithBallAt({1.5, 0.0}, true, 1));
+  EXPECT_FALSE(blockedWithBallAt({0.35, 0.5}, true, 1));   // aside
+  EXPECT_FALSE(blockedWithBallAt({0.35, 0.0}, true, -1));  // lying on the front: the front get-up
+  // A robot (seen standing before the fall) 0.6 m along the legs: set; 1.5 m away: not (no ball near).
+  const auto blockedWithRobotAt = [](const Eigen::Vector2d& at) {
+    GetUpRuns r;
+    r.getUp.shuffleFirst = true;
+    r.w.setBall(Eigen::Vector2d(3, 2));
+    r.w.others.push_back({"Other", 5, at});
+    r.w.stand(30);
+    r.w.fall(1);
+    r.w.resetRequest();
+    r.getUp.onEnter(r.w.context);
+    EXPECT_EQ(r.getUp.tick(r.w.context, {}), Status::Running);
+    return r.w.request.feetBlocked;
+  };
+  EXPECT_TRUE(blockedWithRobotAt({0.6, 0.0}));
+  EXPECT_FALSE(blockedWithRobotAt({1.5, 0.0}));
+}
+
 }  // namespace
 }  // namespace roost::skills

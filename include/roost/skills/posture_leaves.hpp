@@ -7,6 +7,7 @@
 #include "roost/behavior/leaf.hpp"
 #include "roost/behavior/registry.hpp"
 #include "roost/motion/motion_system.hpp"
+#include "roost/world/world_model.hpp"
 
 namespace roost::skills {
 
@@ -48,6 +49,14 @@ class GetUp : public behavior::Leaf {
   double shuffleTime = 2.2;   // s, the shuffle run's length (shuffle_back takes at most 2.0 s)
   double timeout = 6;         // s
   double stoodTime = 1.5;     // s
+  // Session 11: while lying on the back, tell motion (MotionRequest::feetBlocked) when the world model has
+  // the ball or a standing robot at the feet, so that autoGetUp shuffles first (docs/motion.md "Session 11").
+  // Off by default until measured in matches.
+  bool shuffleFirst = false;
+
+  // The ball within 0.1-0.6 m along the legs and 0.2 m aside, or a robot not fallen 0.45-0.9 m along them
+  // and 0.35 m aside (lying on the back the world model's egocentric x axis points to the feet).
+  static bool feetBlocked(const world::WorldModel& world);
 
   void onEnter(behavior::Context& c) override;
   behavior::Capability capability(const behavior::Context& c, const behavior::Goal& g) const override;
