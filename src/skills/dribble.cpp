@@ -43,6 +43,33 @@ std::vector<Eigen::Vector2d> standingOpponents(const world::WorldModel& world, d
   return out;
 }
 
+bool robotAhead(const world::Pose2& pose, const std::vector<Eigen::Vector2d>& robots, double distance,
+                double angleDeg) {
+  if (!(distance > 0)) return false;
+  const double maxAngle = world::degToRad(angleDeg);
+  for (const auto& r : robots) {
+    const Eigen::Vector2d local = pose.toLocal(r);
+    if (!local.allFinite() || local.norm() > distance) continue;
+    if (std::abs(std::atan2(local.y(), local.x())) <= maxAngle) return true;
+  }
+  return false;
+}
+
+std::vector<Eigen::Vector2d> lyingRobots(const world::WorldModel& world, double maxAge) {
+  std::vector<Eigen::Vector2d> out;
+  for (const auto& p : world.players().players()) {
+    if (p.teammate && p.id == world.unum()) continue;
+    if (p.fallen && world.time() - p.lastSeen <= maxAge) out.push_back(p.position);
+  }
+  return out;
+}
+
+motion::WalkRequest holdForward(const motion::WalkRequest& walk, bool blocked) {
+  motion::WalkRequest out = walk;
+  if (blocked) out.vx = std::min(out.vx, 0.0);
+  return out;
+}
+
 Eigen::Vector2d dribbleTarget(const Eigen::Vector2d& ballField, const Eigen::Vector2d& target,
                               const std::vector<Eigen::Vector2d>& opponents, const DribbleEvade& e,
                               double fieldHalfWidth) {
@@ -160,6 +187,11 @@ Status Dribble::tick(Context& c, const Goal& g) {
   motion::MotionRequest& r = requestOf(c);
   r.kind = motion::MotionRequest::Kind::kWalk;
   r.walk = d->walk;
+  if (hold > 0) {
+    const bool blocked = robotAhead(world.pose(), standingOpponents(world, 0.5), hold, holdAngleDeg) ||
+                         robotAhead(world.pose(), lyingRobots(world, 1.0), holdLying, holdAngleDeg);
+    r.walk = holdForward(d->walk, blocked);
+  }
   return Status::Running;
 }
 
@@ -192,6 +224,14 @@ void registerDribble(behavior::Registry& registry) {
              Num().def(0.35).range(0.05, 2).unit("m").help("the lane's half width for evade"))
       .param("evade_angle", &Dribble::evadeAngleDeg,
              Num().def(20).range(5, 45).unit("deg").help("how far the line turns away from the opponent"))
+      .param("hold", &Dribble::hold,
+             Num().def(0).range(0, 2).unit("m").help(
+                 "an opponent standing this near ahead of the torso stops the forward walk; 0: never"))
+      .param("hold_angle", &Dribble::holdAngleDeg,
+             Num().def(50).range(5, 180).unit("deg").help("how far off the heading `hold` looks"))
+      .param("hold_lying", &Dribble::holdLying,
+             Num().def(0).range(0, 2).unit("m").help(
+                 "with hold > 0: a robot lying this near ahead stops the forward walk too; 0: never"))
       .param("max_age", &Dribble::maxAge, Num().def(2).range(0, 60).unit("s").help("ball seen this recently"))
       .param("half_time", &Dribble::halfTime,
              Num().def(10).range(0.1, 600).unit("s").help("time to the ball at which the capability is 0.5"))

@@ -355,5 +355,64 @@ TEST(DribbleLeaf, WithEvadeItTurnsPastAnOpponentAheadAndKeepsTheBall) {
   EXPECT_NEAR(w.request.walk.vx, w.player.maxWalk.vx, 1e-9) << "still in control: pushes on";
 }
 
+TEST(DribbleHold, RobotAheadOnlyNearAndWithinTheAngleOfTheHeading) {
+  const world::Pose2 pose{{1, 2}, degToRad(90)};  // facing +y
+  const auto ahead = [&](const Eigen::Vector2d& local, double distance = 0.5, double angle = 50) {
+    // `local` in the robot frame (x forward, y left), turned into the field.
+    const Eigen::Vector2d field = pose.position + Eigen::Vector2d(-local.y(), local.x());
+    return robotAhead(pose, {field}, distance, angle);
+  };
+  EXPECT_TRUE(ahead({0.3, 0}));
+  EXPECT_TRUE(ahead({0.4, 0.2}));   // 27 deg off
+  EXPECT_TRUE(ahead({0.3, -0.3}));  // 45 deg off, 0.42 m
+  EXPECT_FALSE(ahead({0.2, 0.4}));  // 63 deg off
+  EXPECT_FALSE(ahead({0.6, 0}));    // too far
+  EXPECT_FALSE(ahead({-0.3, 0}));   // behind
+  EXPECT_TRUE(ahead({0.2, 0.4}, 0.5, 90));
+  EXPECT_FALSE(ahead({0.3, 0}, 0));  // off
+  EXPECT_FALSE(robotAhead(pose, {}, 0.5, 50));
+}
+
+TEST(DribbleHold, HoldForwardStopsOnlyTheForwardStep) {
+  const motion::WalkRequest w{0.2, -0.05, 0.3};
+  const auto held = holdForward(w, true);
+  EXPECT_EQ(held.vx, 0.0);
+  EXPECT_EQ(held.vy, w.vy);
+  EXPECT_EQ(held.omega, w.omega);
+  EXPECT_EQ(holdForward(w, false).vx, w.vx);
+  EXPECT_EQ(holdForward({-0.1, 0, 0}, true).vx, -0.1);  // a step back stays one
+}
+
+TEST(DribbleLeaf, WithHoldItStopsWalkingIntoAnOpponentStandingAhead) {
+  // The ball at the feet, an opponent 0.4 m ahead of the torso beyond it (the matches' commonest fall).
+  const auto run = [](std::vector<world::test::TruePlayer> others, double hold, double holdLying) {
+    test::SkillWorld w;
+    w.others = std::move(others);
+    settle(w, {-2, 0}, 0, Eigen::Vector2d(-1.8, 0.02));
+    Dribble dribble;
+    dribble.hold = hold;
+    dribble.holdLying = holdLying;
+    w.resetRequest();
+    EXPECT_EQ(dribble.tick(w.context, {}), Status::Running);
+    EXPECT_EQ(w.request.kind, Kind::kWalk);
+    return std::pair(w.request.walk.vx, w.player.maxWalk.vx);
+  };
+  const world::test::TruePlayer close{"Other", 5, {-1.6, 0.05}};
+  auto [vx, max] = run({close}, 0, 0);
+  EXPECT_NEAR(vx, max, 1e-9) << "hold off: pushes on into it";
+  EXPECT_EQ(run({close}, 0.5, 0).first, 0.0) << "steps in place";
+  auto [far, max2] = run({{"Other", 5, {-1.3, 0.05}}}, 0.5, 0);
+  EXPECT_NEAR(far, max2, 1e-9) << "0.7 m ahead: still pushes";
+  auto [mate, max3] = run({{test::SkillWorld::kTeam, 8, {-1.6, 0.05}}}, 0.5, 0);
+  EXPECT_NEAR(mate, max3, 1e-9) << "a teammate standing is no opponent";
+  // A robot lying 0.5 m ahead (its head seen low): only with hold_lying.
+  const world::test::TruePlayer lying{"Other", 5, {-1.5, 0.05}, 0.1};
+  auto [lyingOff, max4] = run({lying}, 0.5, 0);
+  EXPECT_NEAR(lyingOff, max4, 1e-9) << "lying: not a standing opponent";
+  EXPECT_EQ(run({lying}, 0.5, 0.6).first, 0.0);
+  EXPECT_EQ(run({{test::SkillWorld::kTeam, 8, {-1.5, 0.05}, 0.1}}, 0.5, 0.6).first, 0.0)
+      << "a teammate lying too";
+}
+
 }  // namespace
 }  // namespace roost::skills

@@ -9,6 +9,11 @@
 //  - with `evade` > 0: an opponent standing in the lane ahead of the ball (session 6's 120 s matches: in one,
 //    an opponent stood there in 67% of the cycles our player was at the ball) turns the dribble's line by
 //    `evade_angle` to the side away from it (dribbleTarget), so the ball is walked past it, not into it.
+//  - with `hold` > 0: an opponent standing within `hold` m of the torso and `hold_angle` deg of its heading
+//    (or, with `hold_lying` > 0, any robot lying within `hold_lying` m there) stops the forward walk: the
+//    robot steps in place, still turning and stepping sideways, instead of walking its chest into it
+//    (session 11: 18 of 35 falls in a full match were the ball player walking at ~0.17 m/s into an
+//    opponent standing 0.25-0.45 m ahead, the ball between them; every one onto the back).
 
 #include <optional>
 #include <vector>
@@ -65,6 +70,17 @@ Eigen::Vector2d dribbleTarget(const Eigen::Vector2d& ballField, const Eigen::Vec
                               const std::vector<Eigen::Vector2d>& opponents, const DribbleEvade& e,
                               double fieldHalfWidth);
 
+// Whether any of `robots` (own frame) lies within `distance` m of the torso at `pose` and within
+// `angleDeg` deg of its heading (ahead of it). False for `distance` <= 0.
+bool robotAhead(const world::Pose2& pose, const std::vector<Eigen::Vector2d>& robots, double distance,
+                double angleDeg);
+
+// The robots the world model holds lying (teammates and opponents, news within `maxAge` s), own frame.
+std::vector<Eigen::Vector2d> lyingRobots(const world::WorldModel& world, double maxAge);
+
+// The walk with no forward step (vx at most 0) when `blocked`; unchanged otherwise.
+motion::WalkRequest holdForward(const motion::WalkRequest& walk, bool blocked);
+
 // The decision from the pose, the ball (field and egocentric) and the target, all in the own frame.
 DribbleDecision decideDribble(const world::Pose2& pose, const Eigen::Vector2d& ballField,
                               const Eigen::Vector2d& ballLocal, const Eigen::Vector2d& target,
@@ -81,6 +97,7 @@ class Dribble : public behavior::Leaf {
   bool atFoot = false;  // DribbleParams::footOffset = this robot type's foot offset
   double maxAge = 2;
   double evade = 0, evadeWidth = 0.35, evadeAngleDeg = 20;  // DribbleEvade
+  double hold = 0, holdAngleDeg = 50, holdLying = 0;        // robotAhead / holdForward
   double halfTime = 10;
   double until = 0;
 
