@@ -79,6 +79,30 @@ TEST_F(TeamTrees, TheNearestFieldPlayerDribblesInPlayOn) {
   }
 }
 
+TEST_F(TeamTrees, AnOpponentChestToChestAtTheBallStopsTheForwardStep) {
+  // The ball at the feet and an opponent standing 0.4 m ahead of the torso beyond it (session 11: the
+  // commonest fall of our ball player, walking into it): every field player steps in place (dribble's
+  // hold); with the opponent 0.8 m ahead it pushes on.
+  for (const char* name : {"defender", "midfielder", "attacker"}) {
+    SCOPED_TRACE(name);
+    for (const double ahead : {0.4, 0.8}) {
+      auto tree = load(name);
+      ASSERT_TRUE(tree);
+      test::SkillWorld w;
+      w.others = {{"Other", 5, {-2 + ahead, 0.05}}};
+      settle(w, {-2, 0}, 0, {-1.8, 0.02});
+      ASSERT_EQ(w.world.players().opponents().size(), 1u);
+      run(*tree, w);
+      EXPECT_TRUE(tree->ranLastTick("dribble_ball")) << trace.compact();
+      EXPECT_EQ(w.request.kind, Kind::kWalk);
+      if (ahead < 0.5)
+        EXPECT_EQ(w.request.walk.vx, 0.0) << trace.compact();
+      else
+        EXPECT_GT(w.request.walk.vx, 0) << trace.compact();
+    }
+  }
+}
+
 TEST_F(TeamTrees, NearTheirGoalTheAttackerShoots) {
   auto tree = load("attacker");
   ASSERT_TRUE(tree);
