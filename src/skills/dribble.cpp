@@ -188,8 +188,9 @@ Status Dribble::tick(Context& c, const Goal& g) {
   r.kind = motion::MotionRequest::Kind::kWalk;
   r.walk = d->walk;
   if (hold > 0) {
-    const bool blocked = robotAhead(world.pose(), standingOpponents(world, 0.5), hold, holdAngleDeg) ||
-                         robotAhead(world.pose(), lyingRobots(world, 1.0), holdLying, holdAngleDeg);
+    const bool blocked =
+        robotAhead(world.pose(), standingOpponents(world, 0.5), hold, holdAngleDeg) ||
+        (holdLying > 0 && robotAhead(world.pose(), lyingRobots(world, 1.0), holdLying, holdAngleDeg));
     r.walk = holdForward(d->walk, blocked);
   }
   return Status::Running;

@@ -205,8 +205,8 @@ class MotionSystem {
   GetUpKind lastGetUp_ = GetUpKind::kNone;  // the last get-up autoGetUp started, until the robot stood
   bool rose_ = false;                       // the torso was upright during that get-up
   int failedBack_ = 0;
-  bool firstBackGetUp_ =
-      false;  // the running get-up is the fall's first, a back get-up (feetBlocked may switch it)
+  // The running get-up is the fall's first, a back get-up (feetBlocked may switch it).
+  bool firstBackGetUp_ = false;
   int getUpsStarted_ = 0;
   double uprightFor_ = 0;
   StanceBalance stance_;
