@@ -24,6 +24,20 @@
 // the kick's first 1.2 s (script line, the kicking foot's speed and height, the ball's speed, height and
 // vertical speed, torso pitch, the kicking leg's angles), =3 the same for 3 s (the ball's flight and bounces:
 // a lofted ball goes further than a rolling one, docs/motion.md session 8).
+// ROOST_KICK_STOP=1 with ROOST_KICK_WALK_VX=V (session 12): the shot out of the dribble as a stop, a fine
+// step and the standing kick. The robot walks at V; at 2 s the ball is put AHEAD m ahead of the torso's
+// centre (ROOST_KICK_STOP_AHEAD_MM=LO,HI, default 140,240: where the dribble leaves it) and DY beside the
+// kicking foot's line (ROOST_KICK_WINDOW_MM's dy range, default -40..10 mm), rolling at
+// ROOST_KICK_STOP_BALL_VX (default V: pushed along), and the stand posture is asked for (the gait's stop).
+// Once the gait is idle the robot fine-steps (motion::fineStepRequest, from the true ball in the torso
+// frame, stop 0.02 m, resume 0.035 m) until the ball is at (X, footY - IN) on the side it is on
+// (ROOST_KICK_STOP_GOAL_MM=X,IN, default 165,20: the fine steps stop ~1.5 cm short, inside the standing
+// kick's window), waits until the gait has been idle ROOST_KICK_STOP_SETTLE s (default 2.0; 0.5-1.6 s
+// give falls after the kick, docs/soccer.md "Session 12: shot") with the ball still, and kicks with that
+// foot; at most 6 s from the stop to the kick. ROOST_TRIAL_TRACE=1 prints each trial, =2 also every 0.1 s
+// (phase, script line, torso height and tilt, the feet in the torso frame). Extra counters: stop_to_kick_s
+// (mean), reached (kicks started), good (started, >= 3 m, within 15 deg, no fall), ball_stop_m (mean
+// distance the ball moved from the stop request to the gait's idle).
 
 #include <benchmark/benchmark.h>
 
@@ -35,6 +49,7 @@
 #include <vector>
 
 #include "motion_trial.hpp"
+#include "roost/motion/fine_step.hpp"
 #include "roost/motion/motion_system.hpp"
 #include "roost/motion/posture.hpp"
 #include "roost/robot/robot_type.hpp"
@@ -90,10 +105,194 @@ struct Kick {
   double ballSpeed = 0;  // highest ball speed seen (m/s)
   bool fell = false;
   bool upAfter = false;
-  int fouls = 0;  // self-collision fouls
+  int fouls = 0;          // self-collision fouls
+  bool reached = true;    // ROOST_KICK_STOP: the kick started
+  double stopToKick = 0;  // s from the stop request to the kick's start
+  double ballStop = 0;    // m the ball moved during the gait's stop
 };
 
+bool stopMode() {
+  return std::getenv("ROOST_KICK_STOP") != nullptr && std::getenv("ROOST_KICK_WALK_VX") != nullptr;
+}
+
+bool range2(const char* name, double& lo, double& hi) {
+  const char* w = std::getenv(name);
+  return w != nullptr && std::sscanf(w, "%lf,%lf", &lo, &hi) == 2;
+}
+
+// The ball in the torso frame (x forward, y left) from the true poses.
+Eigen::Vector2d ballInTorso(const sim::Simulation& sim, sim::AgentId a) {
+  const auto t = sim.truth(a);
+  const double h = yawOf(t);
+  const Eigen::Vector3d d = sim.ballPosition() - t.torsoPosition;
+  return {std::cos(h) * d.x() + std::sin(h) * d.y(), -std::sin(h) * d.x() + std::cos(h) * d.y()};
+}
+
+// ROOST_KICK_STOP (the header): walk, stop, fine step, kick.
+Kick stopKick(bool left, int type, std::uint64_t seed) {
+  Lcg rng{seed * 104729 + (left ? 1 : 2) + static_cast<std::uint64_t>(type) * 17};
+  sim::Simulation sim(sim::SimConfig{.seed = seed});
+  const auto a = sim.addAgent(type);
+  sim.setTeam(a, 1, protocol::Side::kLeft, "Roost");
+  sim.setPosture(a, motion::standPosture());
+  sim.beam(a, -3, 0, rng.uniform(-3, 3));
+  trial::SelfCollisionReferee referee(sim);
+  motion::MotionConfig config;
+  config.jointCount = robot::jointCountForType(type);
+  config.robotType = type;
+  config.autoGetUp = true;
+  config.gain = trial::trialGain();
+  auto motion = trial::loadMotionSystem(config);
+  const double walkVx = std::atof(std::getenv("ROOST_KICK_WALK_VX"));
+  double aLo = 140, aHi = 240, yLo = -40, yHi = 10;
+  range2("ROOST_KICK_STOP_AHEAD_MM", aLo, aHi);
+  if (const char* w = std::getenv("ROOST_KICK_WINDOW_MM")) {
+    double lo = 0, hi = 0;
+    std::sscanf(w, "%lf,%lf,%lf,%lf", &lo, &hi, &yLo, &yHi);
+  }
+  const double ahead = rng.uniform(aLo, aHi) / 1000.0, dy = rng.uniform(yLo, yHi) / 1000.0;
+  const char* bv = std::getenv("ROOST_KICK_STOP_BALL_VX");
+  const double ballVx = bv != nullptr ? std::atof(bv) : walkVx;
+  const double footY = robot::robotType(type).hip1RelTorsoX;
+  const char* settleEnv = std::getenv("ROOST_KICK_STOP_SETTLE");
+  const char* goalEnv = std::getenv("ROOST_KICK_STOP_GOAL_MM");  // "X,IN": the fine step's goal
+  double goalX = 0.165, goalIn = 0.02;
+  if (goalEnv != nullptr && std::sscanf(goalEnv, "%lf,%lf", &goalX, &goalIn) == 2) {
+    goalX /= 1000.0;
+    goalIn /= 1000.0;
+  }
+  const double settle = settleEnv != nullptr ? std::atof(settleEnv) : 2.0;
+  constexpr int kStopCycle = 100, kCycles = 100 + 300 + 350;
+  enum class Phase { kWalk, kStop, kFine, kKick, kDone } phase = Phase::kWalk;
+  MotionRequest request;
+  Eigen::Vector3d ballStart = Eigen::Vector3d::Zero(), ballAtStop = Eigen::Vector3d::Zero();
+  double heading = 0, standingSince = -1, idleSince = -1, kickStart = -1;
+  bool kickLeft = left;
+  Kick k;
+  k.reached = false;
+  for (int c = 0; c < kCycles; ++c) {
+    const double now = c * kCycle;
+    const auto in = inputFrom(sim.perceive(a), now);
+    if (c == 20) {
+      request.kind = MotionRequest::Kind::kWalk;
+      request.walk.vx = walkVx;
+    }
+    if (c == kStopCycle) {
+      const auto t = sim.truth(a);
+      const double h = yawOf(t);
+      const Eigen::Vector3d fwd(std::cos(h), std::sin(h), 0), leftOf(-std::sin(h), std::cos(h), 0);
+      ballAtStop = t.torsoPosition + ahead * fwd + (left ? 1 : -1) * (footY + dy) * leftOf;
+      ballAtStop.z() = 0.042;
+      sim.setBall(ballAtStop, ballVx * fwd);
+      request = MotionRequest{};  // stand: the gait stops
+      phase = Phase::kStop;
+    }
+    if (phase == Phase::kStop && motion.gait().idle()) {
+      k.ballStop = (sim.ballPosition() - ballAtStop).head<2>().norm();
+      phase = Phase::kFine;
+    }
+    if (phase == Phase::kFine) {
+      const Eigen::Vector2d b = ballInTorso(sim, a);
+      kickLeft = b.y() >= 0;
+      const Eigen::Vector2d goal(goalX, (kickLeft ? 1 : -1) * (footY - goalIn));
+      const Eigen::Vector2d offset = b - goal;  // the robot's step to put the ball there
+      const bool standing = standingSince >= 0;
+      const double dist = offset.norm();
+      const bool stand = standing ? dist <= 0.035 : dist <= 0.02;
+      if (!stand) {
+        standingSince = idleSince = -1;
+        request = MotionRequest{};
+        request.kind = MotionRequest::Kind::kWalk;
+        request.walk = motion::fineStepRequest(offset, 0.0);
+      } else {
+        if (standingSince < 0) standingSince = now;
+        request = MotionRequest{};
+        if (!motion.gait().idle()) idleSince = -1;
+        if (motion.gait().idle() && idleSince < 0) idleSince = now;
+        if (idleSince >= 0 && now - idleSince >= settle && sim.ballVelocity().norm() < 0.05) {
+          const auto t = sim.truth(a);
+          heading = yawOf(t);
+          ballStart = sim.ballPosition();
+          if (traceLevel() >= 1) {
+            const auto foot =
+                sim.partPose(a, kickLeft ? robot::BodyPartId::kLFoot : robot::BodyPartId::kRFoot);
+            const Eigen::Vector3d d = ballStart - foot.translation();
+            const auto angles = sim.jointAngles(a);
+            const auto& stand = motion::standPosture();
+            for (std::size_t j = 0; j < robot::kHingeCount; ++j) {
+              const double off = robot::radToDeg(angles[j] - stand[j]);
+              if (std::abs(off) > 1.0) std::fprintf(stderr, "  joint %zu %+.1f deg off the stand\n", j, off);
+            }
+            std::fprintf(stderr, "  kick start: ball %.3f %+.3f of the torso, %.3f %+.3f of the foot\n",
+                         b.x(), b.y(), std::cos(heading) * d.x() + std::sin(heading) * d.y(),
+                         -std::sin(heading) * d.x() + std::cos(heading) * d.y());
+          }
+          request.kind = MotionRequest::Kind::kScript;
+          request.script = kickScript();
+          request.mirrored = !kickLeft;
+          kickStart = now;
+          k.reached = true;
+          k.stopToKick = now - kStopCycle * kCycle;
+          phase = Phase::kKick;
+        }
+      }
+      if (phase == Phase::kFine && now - kStopCycle * kCycle > 6.0) phase = Phase::kDone;
+    }
+    if (phase == Phase::kKick && now - kickStart > 0.1 && !motion.scriptRunning() &&
+        !motion.fallDetector().fallen()) {
+      request = MotionRequest{};
+      phase = Phase::kDone;
+      if (traceLevel() >= 1) std::fprintf(stderr, "  kick over %.2f s after its start\n", now - kickStart);
+    }
+    send(sim, a, motion.step(in, request));
+    sim.step();
+    referee.update();
+    if (traceLevel() >= 2 && c >= kStopCycle && c % 5 == 0) {
+      const auto t = sim.truth(a);
+      const double h = yawOf(t);
+      const auto rel = [&](robot::BodyPartId id) {
+        const Eigen::Vector3d d = sim.partPose(a, id).translation() - t.torsoPosition;
+        return Eigen::Vector2d(std::cos(h) * d.x() + std::sin(h) * d.y(),
+                               -std::sin(h) * d.x() + std::cos(h) * d.y());
+      };
+      const Eigen::Vector2d lf = rel(robot::BodyPartId::kLFoot), rf = rel(robot::BodyPartId::kRFoot);
+      std::fprintf(stderr, "  t=%.2f phase %d line %zu z %.3f tilt %.1f L %.3f %+.3f R %.3f %+.3f gait %s\n",
+                   now - kStopCycle * kCycle, static_cast<int>(phase), motion.scriptPlayer().lineIndex(),
+                   t.torsoPosition.z(), tiltDeg(t), lf.x(), lf.y(), rf.x(), rf.y(),
+                   motion.gait().idle() ? "idle" : "on");
+    }
+    if (c >= kStopCycle && sim.truth(a).torsoPosition.z() < 0.22 && !k.fell) {
+      k.fell = true;
+      if (traceLevel() >= 1)
+        std::fprintf(stderr, "  fell %.2f s after the stop, phase %d\n", now - kStopCycle * kCycle,
+                     static_cast<int>(phase));
+    }
+    k.ballSpeed = std::max(k.ballSpeed, c >= kStopCycle && kickStart >= 0 ? sim.ballVelocity().norm() : 0.0);
+    if (kickStart >= 0 && now - kickStart > 7.0) break;
+  }
+  const auto truth = sim.truth(a);
+  k.upAfter = tiltDeg(truth) < 25 && truth.torsoPosition.z() > 0.3;
+  k.fouls = referee.fouls();
+  if (k.reached) {
+    const Eigen::Vector3d moved = sim.ballPosition() - ballStart;
+    k.distance = std::hypot(moved.x(), moved.y());
+    k.direction = robot::radToDeg(std::remainder(std::atan2(moved.y(), moved.x()) - heading, 2 * M_PI));
+    k.along = moved.x() * std::cos(heading) + moved.y() * std::sin(heading);
+  }
+  if (traceLevel() >= 1) {
+    std::fprintf(
+        stderr,
+        "stop %s type %d seed %llu ahead %.3f dy %+.3f: ball moved %.2f m in the stop, %s after %.2f s: "
+        "%.2f m, %+.1f deg%s%s, %d fouls\n",
+        left ? "left" : "right", type, static_cast<unsigned long long>(seed), ahead, dy, k.ballStop,
+        k.reached ? (kickLeft ? "kick_left" : "kick_right") : "NO KICK", k.stopToKick, k.distance,
+        k.direction, k.fell ? ", FELL" : "", k.upAfter ? "" : ", NOT UP", k.fouls);
+  }
+  return k;
+}
+
 Kick kick(bool left, int type, std::uint64_t seed) {
+  if (stopMode()) return stopKick(left, type, seed);
   Lcg rng{seed * 104729 + (left ? 1 : 2) + static_cast<std::uint64_t>(type) * 17};
   sim::Simulation sim(sim::SimConfig{.seed = seed});
   const auto a = sim.addAgent(type);
@@ -221,12 +420,12 @@ void BM_KickSeries(benchmark::State& state) {
   const char* seed0 = std::getenv("ROOST_TRIAL_SEED0");
   const int firstSeed = 1 + (seed0 != nullptr ? std::atoi(seed0) : 0);
   std::vector<double> distances;
-  int within = 0, falls = 0, up = 0, fouls = 0;
-  double dirSum = 0, dirWorst = 0, speedSum = 0, score = 0;
+  int within = 0, falls = 0, up = 0, fouls = 0, reached = 0, good = 0;
+  double dirSum = 0, dirWorst = 0, speedSum = 0, score = 0, stopToKick = 0, ballStop = 0;
   for (auto _ : state) {
     distances.clear();
-    within = falls = up = fouls = 0;
-    dirSum = dirWorst = speedSum = score = 0;
+    within = falls = up = fouls = reached = good = 0;
+    dirSum = dirWorst = speedSum = score = stopToKick = ballStop = 0;
     for (int i = 0; i < trials; ++i) {
       const Kick k = kick(left, type, static_cast<std::uint64_t>(i + firstSeed));
       distances.push_back(k.distance);
@@ -234,6 +433,10 @@ void BM_KickSeries(benchmark::State& state) {
       if (k.fell) ++falls;
       if (k.upAfter) ++up;
       fouls += k.fouls;
+      if (k.reached) ++reached;
+      if (k.reached && !k.fell && k.distance >= 3 && std::abs(k.direction) <= 15) ++good;
+      stopToKick += k.reached ? k.stopToKick : 0.0;
+      ballStop += k.ballStop / trials;
       dirSum += std::abs(k.direction);
       dirWorst = std::max(dirWorst, std::abs(k.direction));
       speedSum += k.ballSpeed;
@@ -253,6 +456,12 @@ void BM_KickSeries(benchmark::State& state) {
   state.counters["score"] = score;
   state.counters["fouls"] = fouls;
   state.counters["trials"] = trials;
+  if (stopMode()) {
+    state.counters["reached"] = reached;
+    state.counters["good"] = good;  // started, >= 3 m, within 15 deg, no fall
+    state.counters["stop_to_kick_s"] = reached > 0 ? stopToKick / reached : 0.0;
+    state.counters["ball_stop_m"] = ballStop;
+  }
 }
 BENCHMARK(BM_KickSeries)
     ->ArgNames({"leg", "type", "trials"})
