@@ -2,6 +2,7 @@
 
 #include "roost/skills/back_up.hpp"
 #include "roost/skills/dribble.hpp"
+#include "roost/skills/dribble_shot.hpp"
 #include "roost/skills/head_leaves.hpp"
 #include "roost/skills/kick.hpp"
 #include "roost/skills/positioning.hpp"
@@ -19,6 +20,7 @@ void registerSkills(behavior::Registry& registry) {
   registerHeadLeaves(registry);
   registerPredicates(registry);
   registerDribble(registry);
+  registerDribbleShot(registry);
   registerPositioningLeaves(registry);
   registerTeamPredicates(registry);
   registerBackUp(registry);
