@@ -35,7 +35,9 @@
 // kick's window), waits until the gait has been idle ROOST_KICK_STOP_SETTLE s (default 2.0; 0.5-1.6 s
 // give falls after the kick, docs/soccer.md "Session 12: shot") with the ball still, and kicks with that
 // foot; at most 6 s from the stop to the kick. ROOST_TRIAL_TRACE=1 prints each trial, =2 also every 0.1 s
-// (phase, script line, torso height and tilt, the feet in the torso frame). Extra counters: stop_to_kick_s
+// (phase, script line, torso height and tilt, the feet in the torso frame). ROOST_KICK_STOP_GHOST=1: the
+// ball is kept off the field until the kick (the fine steps walk to where it was put, not rolling), so
+// the robot's steps cannot touch it. Extra counters: stop_to_kick_s
 // (mean), reached (kicks started), good (started, >= 3 m, within 15 deg, no fall), ball_stop_m (mean
 // distance the ball moved from the stop request to the gait's idle).
 
@@ -154,6 +156,7 @@ Kick stopKick(bool left, int type, std::uint64_t seed) {
   const char* bv = std::getenv("ROOST_KICK_STOP_BALL_VX");
   const double ballVx = bv != nullptr ? std::atof(bv) : walkVx;
   const double footY = robot::robotType(type).hip1RelTorsoX;
+  const bool ghost = std::getenv("ROOST_KICK_STOP_GHOST") != nullptr;
   const char* settleEnv = std::getenv("ROOST_KICK_STOP_SETTLE");
   const char* goalEnv = std::getenv("ROOST_KICK_STOP_GOAL_MM");  // "X,IN": the fine step's goal
   double goalX = 0.165, goalIn = 0.02;
@@ -184,6 +187,7 @@ Kick stopKick(bool left, int type, std::uint64_t seed) {
       ballAtStop = t.torsoPosition + ahead * fwd + (left ? 1 : -1) * (footY + dy) * leftOf;
       ballAtStop.z() = 0.042;
       sim.setBall(ballAtStop, ballVx * fwd);
+      if (ghost) sim.setBall(Eigen::Vector3d(10, 10, 0.042));
       request = MotionRequest{};  // stand: the gait stops
       phase = Phase::kStop;
     }
@@ -192,7 +196,14 @@ Kick stopKick(bool left, int type, std::uint64_t seed) {
       phase = Phase::kFine;
     }
     if (phase == Phase::kFine) {
-      const Eigen::Vector2d b = ballInTorso(sim, a);
+      Eigen::Vector2d b = ballInTorso(sim, a);
+      if (ghost) {
+        const auto t = sim.truth(a);
+        const double h = yawOf(t);
+        const Eigen::Vector3d d = ballAtStop - t.torsoPosition;
+        b = Eigen::Vector2d(std::cos(h) * d.x() + std::sin(h) * d.y(),
+                            -std::sin(h) * d.x() + std::cos(h) * d.y());
+      }
       kickLeft = b.y() >= 0;
       const Eigen::Vector2d goal(goalX, (kickLeft ? 1 : -1) * (footY - goalIn));
       const Eigen::Vector2d offset = b - goal;  // the robot's step to put the ball there
@@ -209,9 +220,10 @@ Kick stopKick(bool left, int type, std::uint64_t seed) {
         request = MotionRequest{};
         if (!motion.gait().idle()) idleSince = -1;
         if (motion.gait().idle() && idleSince < 0) idleSince = now;
-        if (idleSince >= 0 && now - idleSince >= settle && sim.ballVelocity().norm() < 0.05) {
+        if (idleSince >= 0 && now - idleSince >= settle && (ghost || sim.ballVelocity().norm() < 0.05)) {
           const auto t = sim.truth(a);
           heading = yawOf(t);
+          if (ghost) sim.setBall(ballAtStop);
           ballStart = sim.ballPosition();
           if (traceLevel() >= 1) {
             const auto foot =
