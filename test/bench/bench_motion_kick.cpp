@@ -37,9 +37,9 @@
 // foot; at most 6 s from the stop to the kick. ROOST_TRIAL_TRACE=1 prints each trial, =2 also every 0.1 s
 // (phase, script line, torso height and tilt, the feet in the torso frame). ROOST_KICK_STOP_GHOST=1: the
 // ball is kept off the field until the kick (the fine steps walk to where it was put, not rolling), so
-// the robot's steps cannot touch it. Extra counters: stop_to_kick_s
-// (mean), reached (kicks started), good (started, >= 3 m, within 15 deg, no fall), ball_stop_m (mean
-// distance the ball moved from the stop request to the gait's idle).
+// the robot's steps cannot touch it. ROOST_KICK_STOP_AT=S: the stop at S s instead of 2 s. Extra counters:
+// stop_to_kick_s (mean), reached (kicks started), good (started, >= 3 m, within 15 deg, no fall), ball_stop_m
+// (mean distance the ball moved from the stop request to the gait's idle).
 
 #include <benchmark/benchmark.h>
 
@@ -165,7 +165,10 @@ Kick stopKick(bool left, int type, std::uint64_t seed) {
     goalIn /= 1000.0;
   }
   const double settle = settleEnv != nullptr ? std::atof(settleEnv) : 2.0;
-  constexpr int kStopCycle = 100, kCycles = 100 + 300 + 350;
+  // ROOST_KICK_STOP_AT=S: the stop (and the ball) at S s instead of 2 s (a longer walk before it).
+  const char* stopAt = std::getenv("ROOST_KICK_STOP_AT");
+  const int kStopCycle = stopAt != nullptr ? std::max(30, static_cast<int>(std::atof(stopAt) / kCycle)) : 100;
+  const int kCycles = kStopCycle + 300 + 350;
   enum class Phase { kWalk, kStop, kFine, kKick, kDone } phase = Phase::kWalk;
   MotionRequest request;
   Eigen::Vector3d ballStart = Eigen::Vector3d::Zero(), ballAtStop = Eigen::Vector3d::Zero();
