@@ -103,7 +103,8 @@ void MotionSystem::startScript(const std::string& name, bool mirrored, double no
 
 bool MotionSystem::isGetUp(const std::string& name) const {
   return name == config_.getUpFront || name == config_.getUpBack || name == config_.getUpRoll ||
-         name == config_.getUpShuffle;
+         name == config_.getUpShuffle ||
+         (!config_.getUpBackAfterShuffle.empty() && name == config_.getUpBackAfterShuffle);
 }
 
 void MotionSystem::updateGetUpEscalation(double dt) {
@@ -171,8 +172,16 @@ const MotionOutput& MotionSystem::step(const MotionInput& in, const MotionReques
   // has one that lies once it is past its script's fail=lying line (after the rock-up): the torso did not
   // come up, and the rest of the script would be played on the ground.
   const auto failFrom = player_.script().failIfLyingFrom();
-  const bool pastRockUp = config_.failIfLyingMark && failFrom && player_.lineIndex() >= *failFrom;
-  if (config_.cutFailedGetUp && gettingUp && fall_.fallen() && (rose_ || pastRockUp)) gettingUp = false;
+  const bool pastRockUp =
+      config_.failIfLyingMark && failFrom &&
+      static_cast<long>(player_.lineIndex()) + config_.failIfLyingEarlyLines >= static_cast<long>(*failFrom);
+  const bool lyingPastRockUp =
+      pastRockUp && (fall_.fallen() || (fall_.lyingFor() > 0 && fall_.lyingFor() >= config_.failIfLyingTime));
+  bool cutNow = false;
+  if (config_.cutFailedGetUp && gettingUp && ((fall_.fallen() && rose_) || lyingPastRockUp)) {
+    gettingUp = false;
+    cutNow = !fall_.fallen();  // lying, though the fall detector does not say so yet
+  }
   const bool shuffleFirst = config_.shuffleFirstIfFeetBlocked && r.feetBlocked && failedBack_ == 0 &&
                             findScript(config_.getUpShuffle) != nullptr;
   if (shuffleFirst && gettingUp && lastGetUp_ == GetUpKind::kBack && firstBackGetUp_ &&
@@ -185,7 +194,7 @@ const MotionOutput& MotionSystem::step(const MotionInput& in, const MotionReques
     rose_ = false;
     ++getUpsStarted_;
   }
-  if (config_.autoGetUp && fall_.fallen() && !gettingUp) {
+  if (config_.autoGetUp && (fall_.fallen() || cutNow) && !gettingUp) {
     if (lastGetUp_ == GetUpKind::kBack) {
       ++failedBack_;
     } else if (lastGetUp_ == GetUpKind::kRoll) {
@@ -196,15 +205,18 @@ const MotionOutput& MotionSystem::step(const MotionInput& in, const MotionReques
     const int shuffleAfter = shuffleFirst                       ? 0
                              : findScript(config_.getUpShuffle) ? config_.shuffleAfterFailedBack
                                                                 : -1;
-    const GetUpKind kind = chooseGetUp(fall_.state() == BodyState::kLyingFront, failedBack_, rollAfter,
-                                       shuffleAfter, lastGetUp_);
+    const bool lyingFront = cutNow ? fall_.up().y() < 0 : fall_.state() == BodyState::kLyingFront;
+    const GetUpKind kind = chooseGetUp(lyingFront, failedBack_, rollAfter, shuffleAfter, lastGetUp_);
+    const bool afterShuffle = kind == GetUpKind::kBack && lastGetUp_ == GetUpKind::kShuffle;
+    const bool otherBack = afterShuffle && !config_.getUpBackAfterShuffle.empty() &&
+                           findScript(config_.getUpBackAfterShuffle) != nullptr;
     const auto& name = kind == GetUpKind::kFront     ? config_.getUpFront
                        : kind == GetUpKind::kRoll    ? config_.getUpRoll
                        : kind == GetUpKind::kShuffle ? config_.getUpShuffle
+                       : otherBack                   ? config_.getUpBackAfterShuffle
                                                      : config_.getUpBack;
     if (const MotionScript* script = findScript(name)) {
       gait_.reset();
-      const bool afterShuffle = kind == GetUpKind::kBack && lastGetUp_ == GetUpKind::kShuffle;
       const std::size_t entry =
           afterShuffle && config_.entryAfterShuffle ? script->entryAfterShuffleLine() : 0;
       startScript(name, false, in.time, in, entry);

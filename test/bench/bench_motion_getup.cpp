@@ -47,6 +47,9 @@
 // and ROOST_TRIAL_ENTRY_MARK=0 switch off MotionConfig::failIfLyingMark / entryAfterShuffle (the scripts'
 // fail=lying and entry=after_shuffle lines: the figures before session 10). ROOST_TRIAL_FEET_BLOCKED=1 sets
 // the request's feetBlocked while a robot or the ball is at the feet (falls 8, 10-14; session 11).
+// ROOST_TRIAL_BACK_AFTER_SHUFFLE=NAME sets MotionConfig::getUpBackAfterShuffle (the rock-up after a
+// shuffle; empty: getUpBack; session 12). ROOST_TRIAL_FAIL_LYING_TIME=S and ROOST_TRIAL_FAIL_EARLY_LINES=K
+// set MotionConfig::failIfLyingTime / failIfLyingEarlyLines (how soon a rock-up falling back is cut).
 
 #include <benchmark/benchmark.h>
 
@@ -134,6 +137,10 @@ MotionSystem makeSystem(int robotType) {
   if (const char* s = std::getenv("ROOST_TRIAL_ROLL_SCRIPT")) config.getUpRoll = s;
   if (const char* k = std::getenv("ROOST_TRIAL_SHUFFLE_AFTER")) config.shuffleAfterFailedBack = std::atoi(k);
   if (const char* s = std::getenv("ROOST_TRIAL_SHUFFLE_SCRIPT")) config.getUpShuffle = s;
+  if (const char* s = std::getenv("ROOST_TRIAL_BACK_AFTER_SHUFFLE")) config.getUpBackAfterShuffle = s;
+  if (const char* t = std::getenv("ROOST_TRIAL_FAIL_LYING_TIME")) config.failIfLyingTime = std::atof(t);
+  if (const char* k = std::getenv("ROOST_TRIAL_FAIL_EARLY_LINES"))
+    config.failIfLyingEarlyLines = std::atoi(k);
   if (const char* m = std::getenv("ROOST_TRIAL_FAIL_MARK")) config.failIfLyingMark = std::atoi(m) != 0;
   if (const char* m = std::getenv("ROOST_TRIAL_ENTRY_MARK")) config.entryAfterShuffle = std::atoi(m) != 0;
   return trial::loadMotionSystem(config);

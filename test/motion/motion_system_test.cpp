@@ -605,6 +605,112 @@ TEST(MotionSystem, TheBackGetUpAfterAShuffleStartsAtItsEntryLine) {
   }
 }
 
+// Session 12: MotionConfig::getUpBackAfterShuffle names the back get-up played right after a shuffle
+// (from its own entry line); the first back get-up is still getUpBack. Empty, or a name not loaded:
+// getUpBack.
+TEST(MotionSystem, TheBackGetUpAfterAShuffleCanBeAnotherScript) {
+  using S = std::vector<std::pair<std::string, std::size_t>>;
+  const auto run = [](const std::string& afterShuffle) {
+    RollProbeSetup setup;
+    MotionScript other = *setup.scripts.find("getup_back");
+    other.name = "getup_back_other";
+    setup.scripts.add(other);
+    MotionConfig config;
+    config.getUpBackAfterShuffle = afterShuffle;
+    MotionSystem m(config, setup.scripts, setup.gaits);
+    Plant p;
+    p.in.acc = {0, 9.81, 0};  // lying on the back all the time
+    S starts;
+    for (int i = 0; i < 5000 && starts.size() < 5; ++i) {
+      const int before = m.getUpsStarted();
+      p.cycle(m, MotionRequest{});
+      if (m.getUpsStarted() != before) starts.emplace_back(m.activeScript(), m.scriptPlayer().lineIndex());
+    }
+    return starts;
+  };
+  EXPECT_EQ(run("getup_back_other"), (S{{"getup_back", 0},
+                                        {"shuffle_back", 0},
+                                        {"getup_back_other", 1},
+                                        {"shuffle_back", 0},
+                                        {"getup_back_other", 1}}));
+  const S usual{
+      {"getup_back", 0}, {"shuffle_back", 0}, {"getup_back", 1}, {"shuffle_back", 0}, {"getup_back", 1}};
+  EXPECT_EQ(run(""), usual);
+  EXPECT_EQ(run("not_loaded"), usual);
+}
+
+// Session 12: a rock-up that falls back past its fail=lying line is cut once the torso has been more than
+// ~70 deg from vertical for failIfLyingTime (default 0.3 s, the fall detector's lying time), and the shuffle
+// starts in the same cycle; failIfLyingEarlyLines starts the check that many lines before the mark.
+TEST(MotionSystem, ARockUpFallingBackIsCutAfterFailIfLyingTime) {
+  struct Cut {
+    std::size_t line = 0;  // the back get-up's line when it was cut
+    double delay = -1;     // s from the torso falling back to the shuffle's start
+  };
+  const auto run = [](double lyingTime, int earlyLines, std::size_t fallBackAt) {
+    RollProbeSetup setup;
+    MotionConfig config;
+    config.failIfLyingTime = lyingTime;
+    config.failIfLyingEarlyLines = earlyLines;
+    MotionSystem m(config, setup.scripts, setup.gaits);
+    Plant p;
+    p.in.acc = {0, 9.81, 0};  // lying on the back
+    Cut cut;
+    double fellBack = -1;
+    for (int i = 0; i < 1000 && cut.delay < 0; ++i) {
+      const std::size_t line = m.scriptRunning() ? m.scriptPlayer().lineIndex() : 0;
+      if (m.getUpsStarted() == 1 && line >= 3 && fellBack < 0) {
+        // Half up (45 deg) from the swing on, then back on the ground from line fallBackAt.
+        p.in.acc = {0, 9.81 * M_SQRT1_2, 9.81 * M_SQRT1_2};
+        if (line >= fallBackAt) {
+          p.in.acc = {0, 9.81, 0};
+          fellBack = p.in.time;
+        }
+      }
+      const int before = m.getUpsStarted();
+      p.cycle(m, MotionRequest{});
+      if (m.getUpsStarted() != before && before == 1) {
+        EXPECT_EQ(m.activeScript(), "shuffle_back");
+        EXPECT_EQ(m.failedBackGetUps(), 1);
+        cut = {line, p.in.time - fellBack};
+      }
+    }
+    return cut;
+  };
+  const Cut usual = run(0.3, 0, 6);
+  EXPECT_GE(usual.line, 6u);  // (the probe's plant reaches line 6's targets at once: line 7 may start)
+  EXPECT_NEAR(usual.delay, 0.3 + 0.12, 0.1);  // the detector's filter, then its 0.3 s
+  const Cut sooner = run(0.1, 0, 6);
+  EXPECT_GE(sooner.line, 6u);
+  EXPECT_LT(sooner.delay, usual.delay - 0.15);
+  const Cut early = run(0.1, 1, 5);  // falling back in line 5: cut there
+  EXPECT_EQ(early.line, 5u);
+  EXPECT_NEAR(early.delay, sooner.delay, 0.03);
+  const Cut notEarly = run(0.1, 0, 5);  // without the early line: cut only at line 6
+  EXPECT_GE(notEarly.line, 6u);
+  const Cut atOnce = run(0, 0, 6);  // 0: as soon as the filtered up is beyond ~70 deg
+  EXPECT_GE(atOnce.line, 6u);
+  EXPECT_LT(atOnce.delay, sooner.delay);
+  EXPECT_GT(atOnce.delay, 0);
+  // A torso half up (45 deg) is not cut, even with 0 s: the script plays to its end.
+  MotionConfig config;
+  config.failIfLyingTime = 0;
+  RollProbeSetup setup;
+  MotionSystem m(config, setup.scripts, setup.gaits);
+  Plant p;
+  p.in.acc = {0, 9.81, 0};
+  std::size_t maxLine = 0;
+  for (int i = 0; i < 1000 && m.getUpsStarted() < 2; ++i) {
+    if (m.scriptRunning() && m.scriptPlayer().lineIndex() >= 3)
+      p.in.acc = {0, 9.81 * M_SQRT1_2, 9.81 * M_SQRT1_2};
+    if (m.scriptRunning()) maxLine = std::max(maxLine, m.scriptPlayer().lineIndex());
+    if (m.getUpsStarted() == 1 && !m.scriptRunning() && maxLine == 8) break;
+    p.cycle(m, MotionRequest{});
+  }
+  EXPECT_EQ(maxLine, 8u);
+  EXPECT_EQ(m.getUpsStarted(), 1);
+}
+
 // Session 11: a request's feetBlocked (a robot or the ball at the feet, from the world model) makes the
 // fall's first get-up from the back the shuffle, then the back get-up (from its entry line), then on
 // failures the usual back, shuffle, ...: from the start when the request says so at the fall, or by

@@ -23,6 +23,8 @@ class FallDetector {
   bool fallen() const { return state_ == BodyState::kLyingFront || state_ == BodyState::kLyingBack; }
   // The filtered up direction in the torso frame (unit length).
   Eigen::Vector3d up() const { return up_; }
+  // How long the up direction has been more than ~70 deg from vertical (lying or not yet counted so), s.
+  double lyingFor() const { return lyingFor_; }
 
  private:
   double filter_;

@@ -18,7 +18,8 @@
 //   posture with the ankles' lean feedback until it is quiet (MotionConfig::settle*); only then does a
 //   walk or another script start (the walk with its normal start ramp).
 // - A get-up has failed when the torso rose (upright) during it and the robot lies again, when a get-up
-//   lies once it is past its script's line marked fail=lying (the back get-ups' push after the rock-up), or
+//   lies once it is past its script's line marked fail=lying (the back get-ups' push after the rock-up;
+//   lying there means more than ~70 deg from vertical for failIfLyingTime, shorter than the detector's), or
 //   when it ended with the robot still lying: the next get-up starts at once (a failed script is cut). After
 //   rollAfterFailedBack failed back get-ups in a row the next one from the back is the roll script, which
 //   turns the robot onto its front, where the front get-up takes over (chooseGetUp). Otherwise, after
@@ -125,6 +126,10 @@ struct MotionConfig {
   // (arms spread, 0.5-0.6 s) is for, so they mark line 1, 1.05 s at rest in the stand posture: the rock-up
   // needs the rest (a shorter one, 0.3-0.8 s, cost get-ups on bench_motion_getup falls 11 and 12).
   bool entryAfterShuffle = true;
+  // The back get-up played right after a shuffle (the rock-up after a failed one), when it is loaded
+  // (its NAME_typeT variant for this body, or NAME); empty or not loaded: getUpBack. It starts at its own
+  // entry=after_shuffle line. docs/motion.md "Session 12".
+  std::string getUpBackAfterShuffle;
   double getUpStoodTime = 1.5;  // s upright (the fall detector) that count as up: the failures reset
   // Cut a get-up whose torso rose and that lies again (the next starts at once) instead of playing its
   // remaining lines on the ground (~1.5 s for getup_back).
@@ -133,6 +138,13 @@ struct MotionConfig {
   // after its script's line marked fail=lying has failed and is cut as well (with cutFailedGetUp): the
   // shipped back scripts rock up to sitting in lines 2-5 and mark line 6 (the push), where the torso is up.
   bool failIfLyingMark = true;
+  // Session 12: how long a get-up at or after that line must be more than ~70 deg from vertical to have
+  // failed (0.3 s, the fall detector's lying time, was the behaviour before; 0: at once): the torso falling
+  // back after a rock-up is cut 0.2 s sooner and the next get-up (the shuffle) starts in the same cycle
+  // (docs/motion.md "Session 12": bench falls 1, 8, 11-14 the same within 10 s, held-out seeds included).
+  double failIfLyingTime = 0.1;
+  // ... and the check starts this many lines before the fail=lying line (0: at it).
+  int failIfLyingEarlyLines = 0;
   // The ankles' lean feedback on script lines with `lean=` and while settling (balance.hpp).
   StanceGains stance;
   // After a get-up script ends, the robot holds the stand posture (lean feedback on) until the gyro and
