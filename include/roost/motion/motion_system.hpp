@@ -19,7 +19,7 @@
 //   walk or another script start (the walk with its normal start ramp).
 // - A get-up has failed when the torso rose (upright) during it and the robot lies again, when a get-up
 //   lies once it is past its script's line marked fail=lying (the back get-ups' push after the rock-up;
-//   lying there means more than ~70 deg from vertical for failIfLyingTime, shorter than the detector's), or
+//   lying there means more than ~70 deg from vertical for failIfLyingTime, or the fall detector's lying), or
 //   when it ended with the robot still lying: the next get-up starts at once (a failed script is cut). After
 //   rollAfterFailedBack failed back get-ups in a row the next one from the back is the roll script, which
 //   turns the robot onto its front, where the front get-up takes over (chooseGetUp). Otherwise, after
@@ -139,10 +139,11 @@ struct MotionConfig {
   // shipped back scripts rock up to sitting in lines 2-5 and mark line 6 (the push), where the torso is up.
   bool failIfLyingMark = true;
   // Session 12: how long a get-up at or after that line must be more than ~70 deg from vertical to have
-  // failed (0.3 s, the fall detector's lying time, was the behaviour before; 0: at once): the torso falling
-  // back after a rock-up is cut 0.2 s sooner and the next get-up (the shuffle) starts in the same cycle
-  // (docs/motion.md "Session 12": bench falls 1, 8, 11-14 the same within 10 s, held-out seeds included).
-  double failIfLyingTime = 0.1;
+  // failed (0: at once). 0.3 s, the fall detector's lying time, is the behaviour before; with 0.1 the torso
+  // falling back after a rock-up is cut 0.2 s sooner and the shuffle starts in the same cycle: bench falls
+  // 1, 8, 11-14 the same within 10 s (held-out seeds included), but two short matches were worse, so the
+  // default stays 0.3 until a series says otherwise (docs/motion.md "Session 12").
+  double failIfLyingTime = 0.3;
   // ... and the check starts this many lines before the fail=lying line (0: at it).
   int failIfLyingEarlyLines = 0;
   // The ankles' lean feedback on script lines with `lean=` and while settling (balance.hpp).
