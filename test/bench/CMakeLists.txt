@@ -32,3 +32,8 @@ foreach(source IN LISTS bench_sources)
   add_test(NAME ${name}_smoke COMMAND ${name} --benchmark_min_time=0.01)
   set_tests_properties(${name}_smoke PROPERTIES LABELS bench TIMEOUT 300)
 endforeach()
+# The 22-agent match benchmark's smoke run measures 2 simulated s a case instead of 20 (138 s on the quiet
+# machine, 250-300 s beside other matches).
+if(TARGET bench_server)
+  set_tests_properties(bench_server_smoke PROPERTIES ENVIRONMENT ROOST_BENCH_MATCH_SECONDS=2)
+endif()

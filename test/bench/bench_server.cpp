@@ -16,6 +16,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <optional>
@@ -32,7 +33,13 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using namespace std::chrono_literals;
 
-constexpr double kSimulatedSeconds = 20;  // after all 22 have joined
+// Simulated seconds measured after all 22 have joined: 20, or ROOST_BENCH_MATCH_SECONDS (the ctest smoke
+// run sets 2: it checks that the match runs, the measurement is the full run's).
+double simulatedSeconds() {
+  const char* env = std::getenv("ROOST_BENCH_MATCH_SECONDS");
+  const double s = env != nullptr ? std::atof(env) : 20.0;
+  return std::isfinite(s) && s > 0 ? s : 20.0;
+}
 
 // A child process in its own process group, killed with the group when destroyed.
 class Child {
@@ -137,7 +144,7 @@ void BM_Match22(benchmark::State& state) {
                                    "--sync", "--conf", std::string(ROOST_SOURCE_DIR) + "/conf/agent.xml"},
           false));
     }
-    // From the first frame with all 22 robots to kSimulatedSeconds later.
+    // From the first frame with all 22 robots to simulatedSeconds() later.
     std::optional<double> startSim;
     Clock::time_point startWall;
     bool full = false;
@@ -153,7 +160,7 @@ void BM_Match22(benchmark::State& state) {
       if (!startSim) {
         startSim = *t;
         startWall = Clock::now();
-      } else if (*t - *startSim >= kSimulatedSeconds - 1e-6) {
+      } else if (*t - *startSim >= simulatedSeconds() - 1e-6) {
         simulated += *t - *startSim;
         wall += std::chrono::duration<double>(Clock::now() - startWall).count();
         break;
