@@ -183,6 +183,7 @@ std::string Player::onMessage(std::string_view message) {
   if (shouldBeam()) {
     action.beam = protocol::BeamRequest{player_.beamX, player_.beamY, player_.beamRotDeg};
     world_.notifyBeam(player_.beamX, player_.beamY, player_.beamRotDeg);
+    motion_.placedUpright();
     beamedInMode_ = world_.playMode();
     log(LogLevel::kInfo,
         "beam to (" + std::to_string(player_.beamX) + ", " + std::to_string(player_.beamY) + ")");

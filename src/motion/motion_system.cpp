@@ -128,6 +128,21 @@ void MotionSystem::updateSettling(const MotionInput& in, double dt) {
   }
 }
 
+void MotionSystem::placedUpright() {
+  player_.stop();
+  scriptActive_ = false;
+  autoGetUpActive_ = false;
+  wasGetUpRunning_ = false;
+  settling_ = false;
+  rose_ = false;
+  firstBackGetUp_ = false;
+  failedBack_ = 0;
+  lastGetUp_ = GetUpKind::kNone;
+  uprightFor_ = 0;
+  fall_.reset();
+  gait_.reset();
+}
+
 void MotionSystem::handleScriptRequest(const MotionRequest& r, const MotionInput& in) {
   if (r.kind != MotionRequest::Kind::kScript) {
     // A running script finishes unless interrupted; a finished one lets go.

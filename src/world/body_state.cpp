@@ -16,6 +16,11 @@ void BodyState::reset() {
   updateCamera();
 }
 
+void BodyState::placedUpright() {
+  orientation_.reset();
+  fall_.reset();
+}
+
 void BodyState::setFootContact(const protocol::ForceResistance& f) {
   FootContact* foot = f.name == "lf" ? &left_ : f.name == "rf" ? &right_ : nullptr;
   if (!foot) return;  // the toes of type 4 (lf1, rf1) are not tracked separately

@@ -37,6 +37,7 @@ void WorldModel::notifyBeam(double x, double y, double rotDeg) {
   Pose2 pose{{std::clamp(x, -15.0, 0.0), std::clamp(y, -10.0, 10.0)}, degToRad(rotDeg)};
   localizer_.reset(pose, Eigen::Vector3d(sx * sx * 4, sx * sx * 4, sr * sr * 4).asDiagonal());
   poseConfirmedAt_ = time_;
+  body_.placedUpright();
 }
 
 const UpdateReport& WorldModel::update(const protocol::Perception& p) {

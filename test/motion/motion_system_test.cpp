@@ -237,6 +237,40 @@ TEST(MotionSystem, FallStartsTheMatchingGetUp) {
   EXPECT_FALSE(m.scriptRunning());
 }
 
+// Session 12: a robot lying in its get-up when the agent beams is put upright by the server with the get-up's
+// joint angles; going on with the script threw it over again (4 of 20 stretches down > 10 s in session 12's
+// series were beams after a goal or at half time). placedUpright() stops the script, forgets the failures,
+// and the stand posture holds the robot, with no get-up starting while it stands.
+TEST(MotionSystem, ABeamStopsTheGetUpAndTheStandPostureHolds) {
+  auto m = makeSystem();
+  Plant p;
+  const MotionRequest stand;
+  for (int i = 0; i < 20; ++i)
+    p.cycle(m, stand);
+  p.in.acc = {0, 9.81, 0};  // on the back
+  for (int i = 0; i < 100 && !(m.scriptRunning() && m.scriptPlayer().lineIndex() >= 2); ++i)
+    p.cycle(m, stand);
+  ASSERT_TRUE(m.scriptRunning());
+  ASSERT_EQ(m.activeScript(), "getup_back");
+  const int started = m.getUpsStarted();
+  m.placedUpright();
+  EXPECT_FALSE(m.scriptRunning());
+  EXPECT_FALSE(m.scriptActive());
+  EXPECT_FALSE(m.fallDetector().fallen());
+  EXPECT_EQ(m.failedBackGetUps(), 0);
+  // The beam cycle's perception still reads lying; from the next one on the robot is upright.
+  p.cycle(m, stand);
+  p.in.acc = {0, 0, 9.81};
+  for (int i = 0; i < 100; ++i) {
+    const auto& out = p.cycle(m, stand);
+    for (std::size_t j = 2; j < robot::kHingeCount; ++j)
+      EXPECT_EQ(out.owner[j], JointOwner::kPosture) << j;
+  }
+  EXPECT_FALSE(m.scriptRunning());
+  EXPECT_EQ(m.getUpsStarted(), started);
+  EXPECT_LT(maxJump(p.in.angles, standPosture()), 0.05);
+}
+
 // A robot still swaying after its get-up keeps settling (stand posture, no walk, a kick request waits)
 // until it is quiet, or at most settleMaxTime.
 TEST(MotionSystem, SettlingAfterAGetUpWaitsForQuietThenHandsOver) {

@@ -214,6 +214,29 @@ TEST(WorldModel, BeamResetsThePose) {
   EXPECT_NEAR(world.pose().position.y(), -10, 1e-12);
 }
 
+// The server puts a beamed robot upright: a robot beamed while lying is not believed fallen afterwards (the
+// tree's get-up would otherwise start a get-up script on the standing robot).
+TEST(WorldModel, ABeamPutsTheRobotUpright) {
+  WorldModel world;
+  Perception p = firstPerception(1, protocol::Side::kLeft);
+  p.gyroDegPerSec = Eigen::Vector3d::Zero();
+  p.acceleration = Eigen::Vector3d(0, 9.81, 0);  // on the back
+  for (int i = 0; i < 100; ++i) {
+    p.time = 0.02 * i;
+    world.update(p);
+  }
+  ASSERT_TRUE(world.fallen());
+  world.notifyBeam(-3, 0, 0);
+  EXPECT_FALSE(world.fallen());
+  p.acceleration = Eigen::Vector3d(0, 0, 9.81);
+  for (int i = 100; i < 150; ++i) {
+    p.time = 0.02 * i;
+    world.update(p);
+    EXPECT_FALSE(world.fallen()) << i;
+  }
+  EXPECT_LT(world.body().fall().tiltDeg(), 5);
+}
+
 TEST(WorldModel, OdometryMovesTheEstimateBetweenSees) {
   WorldModel world;
   world.update(firstPerception(1, protocol::Side::kLeft));

@@ -167,6 +167,10 @@ class MotionSystem {
                                std::vector<std::string>& errors);
 
   const MotionOutput& step(const MotionInput& input, const MotionRequest& request);
+  // The agent beamed: the server puts the robot upright with its joint angles kept. A get-up (or any
+  // script) still running would go on from its lying pose and throw the standing robot over, so it stops;
+  // the fall detector and the get-up escalation start again from upright, the gait from rest.
+  void placedUpright();
 
   void setBalance(bool on) { config_.balance = on; }
   bool balance() const { return config_.balance; }

@@ -38,6 +38,9 @@ class BodyState {
   void update(const std::optional<Eigen::Vector3d>& gyro, const std::optional<Eigen::Vector3d>& acceleration,
               double dt);
   void reset();
+  // A beam puts the robot upright (joint angles kept): the orientation and the fall state start again from
+  // upright, so a robot beamed while lying is not believed lying for the time the filters take.
+  void placedUpright();
 
   const robot::JointArray& joints() const { return joints_; }
   double joint(robot::JointId id) const { return joints_[robot::index(id)]; }

@@ -73,7 +73,8 @@ class WorldModel {
   const UpdateReport& update(const protocol::Perception& perception);
   // The motion layer's odometry since the previous update(); several reports in one cycle add up.
   void addOdometry(const Odometry& odometry);
-  // The agent sent (beam X Y ROT): own-frame metres and degrees. The server adds +-0.05 m, +-10 deg.
+  // The agent sent (beam X Y ROT): own-frame metres and degrees. The server adds +-0.05 m, +-10 deg, and
+  // places the robot upright: the body's orientation and fall state start again from upright.
   void notifyBeam(double x, double y, double rotDeg);
   // Our position and ball for (say ...).
   std::string sayMessage() const;
