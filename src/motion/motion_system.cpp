@@ -129,6 +129,8 @@ void MotionSystem::updateSettling(const MotionInput& in, double dt) {
 }
 
 void MotionSystem::placedUpright() {
+  // A robot beamed standing (the usual case) keeps everything as it was.
+  if (fall_.state() == BodyState::kUpright && !autoGetUpActive_ && !settling_) return;
   player_.stop();
   scriptActive_ = false;
   autoGetUpActive_ = false;

@@ -17,6 +17,7 @@ void BodyState::reset() {
 }
 
 void BodyState::placedUpright() {
+  if (fall_.state() == FallState::kUpright) return;  // a standing robot: nothing to forget
   orientation_.reset();
   fall_.reset();
 }

@@ -244,8 +244,16 @@ TEST(MotionSystem, FallStartsTheMatchingGetUp) {
 TEST(MotionSystem, ABeamStopsTheGetUpAndTheStandPostureHolds) {
   auto m = makeSystem();
   Plant p;
+  MotionRequest walk;
+  walk.kind = Kind::kWalk;
+  walk.walk.vx = 0.2;
+  for (int i = 0; i < 50; ++i)
+    p.cycle(m, walk);
+  ASSERT_FALSE(m.gait().idle());
+  m.placedUpright();  // beamed while walking upright: nothing changes
+  EXPECT_FALSE(m.gait().idle());
   const MotionRequest stand;
-  for (int i = 0; i < 20; ++i)
+  for (int i = 0; i < 100; ++i)
     p.cycle(m, stand);
   p.in.acc = {0, 9.81, 0};  // on the back
   for (int i = 0; i < 100 && !(m.scriptRunning() && m.scriptPlayer().lineIndex() >= 2); ++i)

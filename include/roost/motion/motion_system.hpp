@@ -169,7 +169,8 @@ class MotionSystem {
   const MotionOutput& step(const MotionInput& input, const MotionRequest& request);
   // The agent beamed: the server puts the robot upright with its joint angles kept. A get-up (or any
   // script) still running would go on from its lying pose and throw the standing robot over, so it stops;
-  // the fall detector and the get-up escalation start again from upright, the gait from rest.
+  // the fall detector and the get-up escalation start again from upright, the gait from rest. Nothing
+  // changes for a robot upright and not getting up.
   void placedUpright();
 
   void setBalance(bool on) { config_.balance = on; }

@@ -39,7 +39,8 @@ class BodyState {
               double dt);
   void reset();
   // A beam puts the robot upright (joint angles kept): the orientation and the fall state start again from
-  // upright, so a robot beamed while lying is not believed lying for the time the filters take.
+  // upright, so a robot beamed while lying is not believed lying for the time the filters take (a robot
+  // held upright keeps its state).
   void placedUpright();
 
   const robot::JointArray& joints() const { return joints_; }
