@@ -130,21 +130,45 @@ Eigen::Vector2d ballInTorso(const sim::Simulation& sim, sim::AgentId a) {
   return {std::cos(h) * d.x() + std::sin(h) * d.y(), -std::sin(h) * d.x() + std::cos(h) * d.y()};
 }
 
+// A kicker of type `type` standing at (-3, 0), its yaw drawn from `rng`, judged by the self-collision rule,
+// with the agent's MotionSystem (autoGetUp on: a kicker that falls gets up again).
+struct KickRig {
+  KickRig(int type, std::uint64_t seed, Lcg& rng)
+      : sim(sim::SimConfig{.seed = seed}),
+        agent(standing(sim, type, rng)),
+        referee(sim),
+        motion(motionFor(type)) {}
+
+  static sim::AgentId standing(sim::Simulation& sim, int type, Lcg& rng) {
+    const auto a = sim.addAgent(type);
+    sim.setTeam(a, 1, protocol::Side::kLeft, "Roost");
+    sim.setPosture(a, motion::standPosture());
+    sim.beam(a, -3, 0, rng.uniform(-3, 3));
+    return a;
+  }
+  static motion::MotionSystem motionFor(int type) {
+    motion::MotionConfig config;
+    config.jointCount = robot::jointCountForType(type);
+    config.robotType = type;
+    config.autoGetUp = true;
+    config.gain = trial::trialGain();
+    return trial::loadMotionSystem(config);
+  }
+
+  sim::Simulation sim;
+  sim::AgentId agent;
+  trial::SelfCollisionReferee referee;
+  motion::MotionSystem motion;
+};
+
 // ROOST_KICK_STOP (the header): walk, stop, fine step, kick.
 Kick stopKick(bool left, int type, std::uint64_t seed) {
   Lcg rng{seed * 104729 + (left ? 1 : 2) + static_cast<std::uint64_t>(type) * 17};
-  sim::Simulation sim(sim::SimConfig{.seed = seed});
-  const auto a = sim.addAgent(type);
-  sim.setTeam(a, 1, protocol::Side::kLeft, "Roost");
-  sim.setPosture(a, motion::standPosture());
-  sim.beam(a, -3, 0, rng.uniform(-3, 3));
-  trial::SelfCollisionReferee referee(sim);
-  motion::MotionConfig config;
-  config.jointCount = robot::jointCountForType(type);
-  config.robotType = type;
-  config.autoGetUp = true;
-  config.gain = trial::trialGain();
-  auto motion = trial::loadMotionSystem(config);
+  KickRig rig(type, seed, rng);
+  sim::Simulation& sim = rig.sim;
+  const sim::AgentId a = rig.agent;
+  trial::SelfCollisionReferee& referee = rig.referee;
+  motion::MotionSystem& motion = rig.motion;
   const double walkVx = std::atof(std::getenv("ROOST_KICK_WALK_VX"));
   double aLo = 140, aHi = 240, yLo = -40, yHi = 10;
   range2("ROOST_KICK_STOP_AHEAD_MM", aLo, aHi);
@@ -309,18 +333,11 @@ Kick stopKick(bool left, int type, std::uint64_t seed) {
 Kick kick(bool left, int type, std::uint64_t seed) {
   if (stopMode()) return stopKick(left, type, seed);
   Lcg rng{seed * 104729 + (left ? 1 : 2) + static_cast<std::uint64_t>(type) * 17};
-  sim::Simulation sim(sim::SimConfig{.seed = seed});
-  const auto a = sim.addAgent(type);
-  sim.setTeam(a, 1, protocol::Side::kLeft, "Roost");
-  sim.setPosture(a, motion::standPosture());
-  sim.beam(a, -3, 0, rng.uniform(-3, 3));
-  trial::SelfCollisionReferee referee(sim);
-  motion::MotionConfig config;
-  config.jointCount = robot::jointCountForType(type);
-  config.robotType = type;
-  config.autoGetUp = true;  // as the agent: a kicker that falls gets up again
-  config.gain = trial::trialGain();
-  auto motion = trial::loadMotionSystem(config);
+  KickRig rig(type, seed, rng);
+  sim::Simulation& sim = rig.sim;
+  const sim::AgentId a = rig.agent;
+  trial::SelfCollisionReferee& referee = rig.referee;
+  motion::MotionSystem& motion = rig.motion;
   MotionRequest request;  // the stand posture
   double dx = rng.uniform(0.125, 0.15), dy = rng.uniform(-0.015, 0.015);
   if (const char* w = std::getenv("ROOST_KICK_WINDOW_MM")) {  // "dx_lo,dx_hi,dy_lo,dy_hi"

@@ -469,6 +469,24 @@ struct RollProbeSetup {
   MotionConfig config;
 };
 
+// A back get-up whose torso is half up (45 deg) from the leg swing on (lines 3-) is not a failed one: it
+// plays to its last line (8) and no other get-up starts.
+void expectHalfUpPlaysToTheEnd(const MotionConfig& config, const RollProbeSetup& setup) {
+  MotionSystem m(config, setup.scripts, setup.gaits);
+  Plant p;
+  p.in.acc = {0, 9.81, 0};
+  std::size_t maxLine = 0;
+  for (int i = 0; i < 1000 && m.getUpsStarted() < 2; ++i) {
+    if (m.scriptRunning() && m.scriptPlayer().lineIndex() >= 3)
+      p.in.acc = {0, 9.81 * M_SQRT1_2, 9.81 * M_SQRT1_2};
+    if (m.scriptRunning()) maxLine = std::max(maxLine, m.scriptPlayer().lineIndex());
+    if (m.getUpsStarted() == 1 && !m.scriptRunning() && maxLine == 8) break;
+    p.cycle(m, MotionRequest{});
+  }
+  EXPECT_EQ(maxLine, 8u);
+  EXPECT_EQ(m.getUpsStarted(), 1);
+}
+
 // A back get-up whose torso rose and fell back is cut as soon as the robot lies again, and the next get-up
 // from the back is the roll; after the roll the front get-up follows, and standing resets the count.
 TEST(MotionSystem, AFailedBackGetUpIsCutAndTheNextOneRollsOntoTheFront) {
@@ -603,19 +621,7 @@ TEST(MotionSystem, ABackGetUpStillLyingPastItsRockUpIsCut) {
     }
   }
   // Half up from the swing on (lines 3-): the script goes on past line 6.
-  MotionSystem m(MotionConfig{}, setup.scripts, setup.gaits);
-  Plant p;
-  p.in.acc = {0, 9.81, 0};
-  std::size_t maxLine = 0;
-  for (int i = 0; i < 1000 && m.getUpsStarted() < 2; ++i) {
-    if (m.scriptRunning() && m.scriptPlayer().lineIndex() >= 3)
-      p.in.acc = {0, 9.81 * M_SQRT1_2, 9.81 * M_SQRT1_2};
-    if (m.scriptRunning()) maxLine = std::max(maxLine, m.scriptPlayer().lineIndex());
-    if (m.getUpsStarted() == 1 && !m.scriptRunning() && maxLine == 8) break;
-    p.cycle(m, MotionRequest{});
-  }
-  EXPECT_EQ(maxLine, 8u);
-  EXPECT_EQ(m.getUpsStarted(), 1);
+  expectHalfUpPlaysToTheEnd(MotionConfig{}, setup);
 }
 
 // The back get-up that follows a shuffle starts at its entry=after_shuffle line (1 in the shipped script:
@@ -738,19 +744,7 @@ TEST(MotionSystem, ARockUpFallingBackIsCutAfterFailIfLyingTime) {
   MotionConfig config;
   config.failIfLyingTime = 0;
   RollProbeSetup setup;
-  MotionSystem m(config, setup.scripts, setup.gaits);
-  Plant p;
-  p.in.acc = {0, 9.81, 0};
-  std::size_t maxLine = 0;
-  for (int i = 0; i < 1000 && m.getUpsStarted() < 2; ++i) {
-    if (m.scriptRunning() && m.scriptPlayer().lineIndex() >= 3)
-      p.in.acc = {0, 9.81 * M_SQRT1_2, 9.81 * M_SQRT1_2};
-    if (m.scriptRunning()) maxLine = std::max(maxLine, m.scriptPlayer().lineIndex());
-    if (m.getUpsStarted() == 1 && !m.scriptRunning() && maxLine == 8) break;
-    p.cycle(m, MotionRequest{});
-  }
-  EXPECT_EQ(maxLine, 8u);
-  EXPECT_EQ(m.getUpsStarted(), 1);
+  expectHalfUpPlaysToTheEnd(config, setup);
 }
 
 // Session 11: a request's feetBlocked (a robot or the ball at the feet, from the world model) makes the
