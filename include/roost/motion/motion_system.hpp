@@ -128,8 +128,10 @@ struct MotionConfig {
   bool entryAfterShuffle = true;
   // The back get-up played right after a shuffle (the rock-up after a failed one), when it is loaded
   // (its NAME_typeT variant for this body, or NAME); empty or not loaded: getUpBack. It starts at its own
-  // entry=after_shuffle line. docs/motion.md "Session 12".
-  std::string getUpBackAfterShuffle;
+  // entry=after_shuffle line. docs/motion.md "Session 12". Session 13: the shipped getup_back_after_shuffle
+  // (every body's getup_back with 0.6 s at rest there instead of 1.05 s: each failed cycle 0.45 s shorter,
+  // the rock-up as sure on the bench; docs/motion.md "Session 13").
+  std::string getUpBackAfterShuffle = "getup_back_after_shuffle";
   double getUpStoodTime = 1.5;  // s upright (the fall detector) that count as up: the failures reset
   // Cut a get-up whose torso rose and that lies again (the next starts at once) instead of playing its
   // remaining lines on the ground (~1.5 s for getup_back).
