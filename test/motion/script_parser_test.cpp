@@ -205,6 +205,44 @@ TEST(ScriptLibrary, ShippedScriptsLoadAndMirror) {
   }
 }
 
+// Session 13: the rock-up after a shuffle is each body's getup_back with a shorter rest (0.6 s, not
+// 1.05 s) on its entry=after_shuffle line and nothing else, so that a tuning of getup_back is not left
+// behind in its after-shuffle copy.
+TEST(ScriptLibrary, TheAfterShuffleGetUpsAreTheirBackGetUpWithAShorterRest) {
+  ScriptLibrary lib;
+  lib.loadDirectory(std::filesystem::path(ROOST_SOURCE_DIR) / "conf" / "motions");
+  for (const std::string suffix : {"", "_type1", "_type3", "_type4"}) {
+    const auto* back = lib.find("getup_back" + suffix);
+    const auto* after = lib.find("getup_back_after_shuffle" + suffix);
+    ASSERT_TRUE(back && after) << suffix;
+    ASSERT_EQ(back->lines.size(), after->lines.size()) << suffix;
+    const std::size_t entry = back->entryAfterShuffleLine();
+    EXPECT_GT(entry, 0u) << suffix;
+    EXPECT_EQ(after->entryAfterShuffleLine(), entry) << suffix;
+    for (std::size_t l = 0; l < back->lines.size(); ++l) {
+      const auto& a = back->lines[l];
+      const auto& b = after->lines[l];
+      ASSERT_EQ(a.targets.size(), b.targets.size()) << suffix << " line " << l;
+      for (std::size_t i = 0; i < a.targets.size(); ++i) {
+        EXPECT_EQ(a.targets[i].joint, b.targets[i].joint) << suffix << " line " << l;
+        EXPECT_EQ(a.targets[i].angle, b.targets[i].angle) << suffix << " line " << l;
+        EXPECT_EQ(a.targets[i].maxSpeed, b.targets[i].maxSpeed) << suffix << " line " << l;
+      }
+      EXPECT_EQ(a.tolerance, b.tolerance) << suffix << " line " << l;
+      EXPECT_EQ(a.lean, b.lean) << suffix << " line " << l;
+      EXPECT_EQ(a.failIfLying, b.failIfLying) << suffix << " line " << l;
+      if (l == entry) {
+        EXPECT_LT(b.wait, a.wait) << suffix;
+        EXPECT_NEAR(b.wait, 0.6, 1e-9) << suffix;
+        EXPECT_NEAR(b.minTime, 0.6, 1e-9) << suffix;
+      } else {
+        EXPECT_EQ(a.wait, b.wait) << suffix << " line " << l;
+        EXPECT_EQ(a.minTime, b.minTime) << suffix << " line " << l;
+      }
+    }
+  }
+}
+
 TEST(ScriptLibrary, BadFileReportedOthersKept) {
   const auto dir =
       std::filesystem::temp_directory_path() / ("roost_motion_lib_" + std::to_string(::getpid()));
