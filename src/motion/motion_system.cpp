@@ -94,6 +94,7 @@ void MotionSystem::startScript(const std::string& name, bool mirrored, double no
     return;
   }
   player_.start(*script, now, out_.targets, mirrored, firstLine);
+  watchingFallBack_ = false;
   scriptActive_ = true;
   settling_ = false;
   activeScript_ = name;
@@ -109,12 +110,30 @@ bool MotionSystem::isGetUp(const std::string& name) const {
 
 void MotionSystem::updateGetUpEscalation(double dt) {
   const bool upright = fall_.state() == BodyState::kUpright;
-  if (upright && autoGetUpActive_ && player_.running()) rose_ = true;
+  if (fall_.fallen()) landing_ = false;
+  if (upright && autoGetUpActive_ && player_.running() && !landing_) rose_ = true;
   uprightFor_ = upright ? uprightFor_ + dt : 0;
   if (uprightFor_ >= config_.getUpStoodTime - 1e-9) {  // up: the get-ups so far did their job
     failedBack_ = 0;
     lastGetUp_ = GetUpKind::kNone;
   }
+}
+
+bool MotionSystem::fallingBackPastRockUp(bool gettingUp) {
+  const auto failFrom = player_.script().failIfLyingFrom();
+  const bool watching =
+      config_.failIfFallingBack && config_.failIfLyingMark && gettingUp && failFrom &&
+      static_cast<long>(player_.lineIndex()) + config_.fallingBackEarlyLines >= static_cast<long>(*failFrom);
+  if (!watching) {
+    watchingFallBack_ = false;
+    return false;
+  }
+  const double tilt = -robot::radToDeg(stance_.pitch());  // deg from vertical, backwards positive
+  lowestTilt_ = watchingFallBack_ ? std::min(lowestTilt_, tilt) : tilt;
+  watchingFallBack_ = true;
+  const double backwardsRate = -robot::radToDeg(stance_.pitchRate());  // deg/s
+  return tilt > config_.fallingBackTilt && tilt >= lowestTilt_ + config_.fallingBackRise &&
+         backwardsRate > config_.fallingBackRate;
 }
 
 void MotionSystem::updateSettling(const MotionInput& in, double dt) {
@@ -137,6 +156,7 @@ void MotionSystem::placedUpright() {
   wasGetUpRunning_ = false;
   settling_ = false;
   rose_ = false;
+  landing_ = false;
   firstBackGetUp_ = false;
   failedBack_ = 0;
   lastGetUp_ = GetUpKind::kNone;
@@ -192,12 +212,16 @@ const MotionOutput& MotionSystem::step(const MotionInput& in, const MotionReques
   const bool pastRockUp =
       config_.failIfLyingMark && failFrom &&
       static_cast<long>(player_.lineIndex()) + config_.failIfLyingEarlyLines >= static_cast<long>(*failFrom);
+  const bool fallingBack = fallingBackPastRockUp(gettingUp);
   const bool lyingPastRockUp =
-      pastRockUp && (fall_.fallen() || (fall_.lyingFor() > 0 && fall_.lyingFor() >= config_.failIfLyingTime));
+      (pastRockUp &&
+       (fall_.fallen() || (fall_.lyingFor() > 0 && fall_.lyingFor() >= config_.failIfLyingTime))) ||
+      fallingBack;
   bool cutNow = false;
   if (config_.cutFailedGetUp && gettingUp && ((fall_.fallen() && rose_) || lyingPastRockUp)) {
     gettingUp = false;
     cutNow = !fall_.fallen();  // lying, though the fall detector does not say so yet
+    landing_ = fallingBack && cutNow;
   }
   const bool shuffleFirst = config_.shuffleFirstIfFeetBlocked && r.feetBlocked && failedBack_ == 0 &&
                             findScript(config_.getUpShuffle) != nullptr;

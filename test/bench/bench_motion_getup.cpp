@@ -33,7 +33,8 @@
 // included, fouled: attempts with a self-collision foul from the fall on, and fouls: those fouls summed.
 //
 // Environment: ROOST_TRIAL_TRACE=1 prints every attempt (the accelerometer when the get-up starts, each
-// script started, the outcome); ROOST_TRIAL_TRACE=2 also a line every 0.2 s. ROOST_TRIAL_CONF=DIR reads
+// script started, the outcome); ROOST_TRIAL_TRACE=2 also a line every 0.2 s (4: every 0.1 s with
+// joint angles; 5: every cycle, with the gyro). ROOST_TRIAL_CONF=DIR reads
 // DIR/motions and DIR/gaits. ROOST_TRIAL_N overrides N; ROOST_TRIAL_GAIN the controller gain;
 // ROOST_TRIAL_HOLD=S asks for an upright hold of S s instead of 0.5; ROOST_TRIAL_WINDOW=S counts a success
 // within S s instead of 4 (retries included); ROOST_TRIAL_OTHERS=N puts N more robots 3-8 m away;
@@ -50,6 +51,8 @@
 // ROOST_TRIAL_BACK_AFTER_SHUFFLE=NAME sets MotionConfig::getUpBackAfterShuffle (the rock-up after a
 // shuffle; empty: getUpBack; session 12). ROOST_TRIAL_FAIL_LYING_TIME=S and ROOST_TRIAL_FAIL_EARLY_LINES=K
 // set MotionConfig::failIfLyingTime / failIfLyingEarlyLines (how soon a rock-up falling back is cut).
+// ROOST_TRIAL_FALLING_BACK=0|1 sets MotionConfig::failIfFallingBack, ROOST_TRIAL_FALLING_BACK_TILT / _RISE /
+// _RATE / _EARLY its fallingBackTilt / Rise / Rate / EarlyLines (session 13).
 
 #include <benchmark/benchmark.h>
 
@@ -141,6 +144,12 @@ MotionSystem makeSystem(int robotType) {
   if (const char* t = std::getenv("ROOST_TRIAL_FAIL_LYING_TIME")) config.failIfLyingTime = std::atof(t);
   if (const char* k = std::getenv("ROOST_TRIAL_FAIL_EARLY_LINES"))
     config.failIfLyingEarlyLines = std::atoi(k);
+  if (const char* v = std::getenv("ROOST_TRIAL_FALLING_BACK")) config.failIfFallingBack = std::atoi(v) != 0;
+  if (const char* v = std::getenv("ROOST_TRIAL_FALLING_BACK_TILT")) config.fallingBackTilt = std::atof(v);
+  if (const char* v = std::getenv("ROOST_TRIAL_FALLING_BACK_RISE")) config.fallingBackRise = std::atof(v);
+  if (const char* v = std::getenv("ROOST_TRIAL_FALLING_BACK_RATE")) config.fallingBackRate = std::atof(v);
+  if (const char* v = std::getenv("ROOST_TRIAL_FALLING_BACK_EARLY"))
+    config.fallingBackEarlyLines = std::atoi(v);
   if (const char* m = std::getenv("ROOST_TRIAL_FAIL_MARK")) config.failIfLyingMark = std::atoi(m) != 0;
   if (const char* m = std::getenv("ROOST_TRIAL_ENTRY_MARK")) config.entryAfterShuffle = std::atoi(m) != 0;
   return trial::loadMotionSystem(config);
@@ -458,7 +467,7 @@ Attempt attempt(int type, int fall, std::uint64_t seed) {
     if (getUpStart < 0) continue;
     const auto after = sim.truth(a);
     const double tt = (c + 1) * kCycle - getUpStart;
-    if (traceLevel() >= 2 && c % (traceLevel() >= 4 ? 5 : 10) == 0) {
+    if (traceLevel() >= 2 && c % (traceLevel() >= 5 ? 1 : traceLevel() >= 4 ? 5 : 10) == 0) {
       const Eigen::Vector3d u = motion.fallDetector().up();
       std::fprintf(stderr, "    t=%.2f z=%.3f tilt=%.1f up-in-torso %.2f %.2f %.2f %s line=%zu fouls=%d", tt,
                    after.torsoPosition.z(), tiltDeg(after), u.x(), u.y(), u.z(),
@@ -475,6 +484,10 @@ Attempt attempt(int type, int fall, std::uint64_t seed) {
         const Eigen::Vector2d d = sim.ballPosition().head<2>() - after.torsoPosition.head<2>();
         std::fprintf(stderr, " ball along %.2f aside %.2f z %.2f", d.dot(dir),
                      dir.x() * d.y() - dir.y() * d.x(), sim.ballPosition().z());
+      }
+      if (traceLevel() >= 5) {  // the gyro (deg/s, torso frame), as MotionSystem reads it
+        std::fprintf(stderr, " gyro %.0f %.0f %.0f pitch %.1f", in.gyroDegPerSec.x(), in.gyroDegPerSec.y(),
+                     in.gyroDegPerSec.z(), robot::radToDeg(motion.stanceBalance().pitch()));
       }
       if (traceLevel() >= 4) {  // the left arm's and leg's pitch joints, deg
         for (auto j : {JointId::kLArm1, JointId::kLArm2, JointId::kLLeg1, JointId::kLLeg3, JointId::kLLeg4,

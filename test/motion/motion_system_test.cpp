@@ -748,6 +748,107 @@ TEST(MotionSystem, ARockUpFallingBackIsCutAfterFailIfLyingTime) {
   expectHalfUpPlaysToTheEnd(config, setup);
 }
 
+// Session 13: with failIfFallingBack a rock-up whose torso falls back from its lowest tilt is cut as soon as
+// it tips back past fallingBackTilt (60 deg), before it lies for failIfLyingTime; from line 5 on (one line
+// before the fail=lying line 6), so the swing's own rock back in line 4 does not count. A rock-up that
+// rises, or stays half up, plays to its end. The plant turns the torso about its x axis (the gyro x and the
+// accelerometer agree): 90 deg is lying on the back.
+TEST(MotionSystem, ARockUpFallingBackIsCutAsSoonAsItTipsBack) {
+  struct Run {
+    int getUps = 0;
+    std::size_t cutLine = 0;      // the first get-up's line when the next started
+    std::size_t maxLine = 0;      // the first get-up's last line reached
+    double delay = -1;            // s from the torso starting to fall back to the next get-up's start
+    std::size_t nextMaxLine = 0;  // with followNext: the last line the next get-up (the shuffle) reached
+  };
+  // The torso goes to `lowest` deg from the swing (line 3) on, back to `swingBack` deg in line 4 if > 0, and
+  // falls back to the ground (92 deg) from line `fallBackAt` on (0: never).
+  // followNext: after the cut, the accelerometer reads upright for 0.2 s (the landing's own accelerations),
+  // then lying; the run goes on until the get-up after the next starts.
+  const auto run = [](bool on, double lowest, std::size_t fallBackAt, double swingBack = 0,
+                      bool followNext = false) {
+    RollProbeSetup setup;
+    MotionConfig config;
+    config.failIfFallingBack = on;
+    MotionSystem m(config, setup.scripts, setup.gaits);
+    Plant p;
+    double tilt = 90;
+    const auto turn = [&](double target, double degPerSec) {
+      const double step = std::clamp(target - tilt, -degPerSec * kDt, degPerSec * kDt);
+      tilt += step;
+      p.in.gyroDegPerSec = {step / kDt, 0, 0};  // positive x: tipping backwards
+      p.in.acc = 9.81 * Eigen::Vector3d(0, std::sin(degToRad(tilt)), std::cos(degToRad(tilt)));
+    };
+    Run r;
+    double fellBack = -1;
+    for (int i = 0; i < 1500; ++i) {
+      const bool first = m.getUpsStarted() == 1 && m.scriptRunning();
+      const std::size_t line = first ? m.scriptPlayer().lineIndex() : 0;
+      r.maxLine = std::max(r.maxLine, line);
+      if (first && fallBackAt > 0 && line >= fallBackAt) {
+        if (fellBack < 0) fellBack = p.in.time;
+        turn(92, 250);
+      } else if (first && line == 4 && swingBack > 0) {
+        turn(swingBack, 150);
+      } else if (first && line >= 3) {
+        turn(lowest, 150);
+      } else {
+        turn(tilt, 0);
+      }
+      if (m.getUpsStarted() == 2) {
+        r.nextMaxLine = std::max(r.nextMaxLine, m.scriptPlayer().lineIndex());
+        const bool landing = p.in.time - fellBack - r.delay < 0.2;
+        p.in.acc = landing ? Eigen::Vector3d(0, 0, 9.81) : Eigen::Vector3d(0, 9.81, 0);
+        p.in.gyroDegPerSec.setZero();
+      }
+      const int before = m.getUpsStarted();
+      p.cycle(m, MotionRequest{});
+      if (before == 1 && m.getUpsStarted() == 2) {
+        r.cutLine = line;
+        r.delay = p.in.time - fellBack;
+        if (!followNext) break;
+      }
+      if (m.getUpsStarted() == 3) break;
+      if (m.getUpsStarted() == 1 && !m.scriptRunning() && r.maxLine == 8) break;  // played to its end
+    }
+    r.getUps = m.getUpsStarted();
+    return r;
+  };
+  // Up to 45 deg, then back to the ground in line 6: cut within a few cycles, not after lying 0.3 s.
+  const Run off = run(false, 45, 6);
+  const Run on = run(true, 45, 6);
+  ASSERT_EQ(off.getUps, 2);
+  ASSERT_EQ(on.getUps, 2);
+  EXPECT_GE(off.delay, 0.35);
+  EXPECT_EQ(on.cutLine, 6u);
+  EXPECT_LT(on.delay, 0.15);
+  EXPECT_LT(on.delay, off.delay - 0.2);
+  // Falling back already in line 5 (the check's first line): cut there; with the option off only at line 6.
+  const Run inLine5 = run(true, 45, 5);
+  EXPECT_EQ(inLine5.cutLine, 5u);
+  EXPECT_LT(inLine5.delay, 0.15);
+  EXPECT_GE(run(false, 45, 5).cutLine, 6u);
+  // Rose to sitting (5 deg) and fell back in the rise (line 8): cut before it lies as well.
+  const Run fromUp = run(true, 5, 8);
+  EXPECT_EQ(fromUp.cutLine, 8u);
+  EXPECT_LT(fromUp.delay, 0.3);
+  // Rises (5 deg) and stays up, also with the swing's rock back to 70 deg in line 4: plays to its end.
+  for (const double swingBack : {0.0, 70.0}) {
+    const Run rises = run(true, 5, 0, swingBack);
+    EXPECT_EQ(rises.getUps, 1) << swingBack;
+    EXPECT_EQ(rises.maxLine, 8u) << swingBack;
+  }
+  // The shuffle that follows the cut is not cut as "rose and fell" when the accelerometer reads upright
+  // while the torso lands: it plays to its last line (5) before the back get-up starts again.
+  const Run landing = run(true, 45, 6, 0, true);
+  EXPECT_EQ(landing.getUps, 3);
+  EXPECT_EQ(landing.nextMaxLine, 5u);
+  // Half up (45 deg) and still: not cut, the script plays to its end.
+  const Run halfUp = run(true, 45, 0);
+  EXPECT_EQ(halfUp.getUps, 1);
+  EXPECT_EQ(halfUp.maxLine, 8u);
+}
+
 // Session 11: a request's feetBlocked (a robot or the ball at the feet, from the world model) makes the
 // fall's first get-up from the back the shuffle, then the back get-up (from its entry line), then on
 // failures the usual back, shuffle, ...: from the start when the request says so at the fall, or by

@@ -19,8 +19,9 @@
 //   walk or another script start (the walk with its normal start ramp).
 // - A get-up has failed when the torso rose (upright) during it and the robot lies again, when a get-up
 //   lies once it is past its script's line marked fail=lying (the back get-ups' push after the rock-up;
-//   lying there means more than ~70 deg from vertical for failIfLyingTime, or the fall detector's lying), or
-//   when it ended with the robot still lying: the next get-up starts at once (a failed script is cut). After
+//   lying there means more than ~70 deg from vertical for failIfLyingTime, or the fall detector's lying; with
+//   failIfFallingBack also a torso falling back from its lowest tilt, from a line before that), or when it
+//   ended with the robot still lying: the next get-up starts at once (a failed script is cut). After
 //   rollAfterFailedBack failed back get-ups in a row the next one from the back is the roll script, which
 //   turns the robot onto its front, where the front get-up takes over (chooseGetUp). Otherwise, after
 //   shuffleAfterFailedBack failed back get-ups in a row, the shuffle script first pushes the robot along
@@ -148,6 +149,18 @@ struct MotionConfig {
   double failIfLyingTime = 0.3;
   // ... and the check starts this many lines before the fail=lying line (0: at it).
   int failIfLyingEarlyLines = 0;
+  // Session 13: a get-up (autoGetUp) whose torso falls back after its rock-up has failed as soon as that is
+  // clear, without waiting to lie (with cutFailedGetUp and failIfLyingMark): from fallingBackEarlyLines
+  // lines before its fail=lying line on, the torso's tilt (StanceBalance's pitch: the gyro integrated, pulled
+  // by the accelerometer) beyond fallingBackTilt deg from vertical and at least fallingBackRise deg beyond
+  // the lowest tilt since the check began, while the gyro says it tips backwards faster than
+  // fallingBackRate deg/s. A rock-up that works passes below ~30 deg in line 5 and stays below ~40 deg
+  // after; a torso half up (no rate) is not cut. false: the behaviour before (docs/motion.md "Session 13").
+  bool failIfFallingBack = false;
+  double fallingBackTilt = 60;  // deg
+  double fallingBackRise = 15;  // deg
+  double fallingBackRate = 60;  // deg/s
+  int fallingBackEarlyLines = 1;
   // The ankles' lean feedback on script lines with `lean=` and while settling (balance.hpp).
   StanceGains stance;
   // After a get-up script ends, the robot holds the stand posture (lean feedback on) until the gyro and
@@ -222,6 +235,14 @@ class MotionSystem {
   std::uint32_t requestedRun_ = 0;  // the request's scriptRun of the running script
   bool autoGetUpActive_ = false;
   void updateGetUpEscalation(double dt);
+  // The failIfFallingBack check for the running get-up (updates the lowest tilt since it began).
+  bool fallingBackPastRockUp(bool gettingUp);
+  double lowestTilt_ = 0;  // deg, since the falling-back check began (valid while watchingFallBack_)
+  bool watchingFallBack_ = false;
+  // Set when failIfFallingBack cut a get-up whose torso was still on its way down: until the fall detector
+  // reports lying, the next get-up does not count the fall detector's upright as having risen (its filtered
+  // up direction lags the fall and passes upright; the shuffle would be cut as "rose and fell").
+  bool landing_ = false;
   GetUpKind lastGetUp_ = GetUpKind::kNone;  // the last get-up autoGetUp started, until the robot stood
   bool rose_ = false;                       // the torso was upright during that get-up
   int failedBack_ = 0;
