@@ -155,8 +155,10 @@ struct MotionConfig {
   // by the accelerometer) beyond fallingBackTilt deg from vertical and at least fallingBackRise deg beyond
   // the lowest tilt since the check began, while the gyro says it tips backwards faster than
   // fallingBackRate deg/s. A rock-up that works passes below ~30 deg in line 5 and stays below ~40 deg
-  // after; a torso half up (no rate) is not cut. false: the behaviour before (docs/motion.md "Session 13").
-  bool failIfFallingBack = false;
+  // after; a torso half up (no rate) is not cut. Bench falls 1, 8, 11-14 (held-out seeds included): no
+  // rock-up that worked was cut, the failed cycle 0.35 s shorter. false: the behaviour before
+  // (docs/motion.md "Session 13").
+  bool failIfFallingBack = true;
   double fallingBackTilt = 60;  // deg
   double fallingBackRise = 15;  // deg
   double fallingBackRate = 60;  // deg/s
