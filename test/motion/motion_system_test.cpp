@@ -581,8 +581,8 @@ TEST(MotionSystem, FailedBackGetUpsAlternateWithTheShuffle) {
       if (m.getUpsStarted() != before) order.push_back(m.activeScript());
     }
     if (shuffleAfter == 1) {
-      EXPECT_EQ(order, (std::vector<std::string>{"getup_back", "shuffle_back", "getup_back_after_shuffle",
-                                                 "shuffle_back", "getup_back_after_shuffle"}));
+      EXPECT_EQ(order, (std::vector<std::string>{"getup_back", "shuffle_back", "getup_back", "shuffle_back",
+                                                 "getup_back"}));
       EXPECT_EQ(m.failedBackGetUps(), 2);
     } else {
       EXPECT_EQ(order, std::vector<std::string>(5, "getup_back"));
@@ -637,7 +637,6 @@ TEST(MotionSystem, TheBackGetUpAfterAShuffleStartsAtItsEntryLine) {
       setup.scripts.add(moved);
     }
     MotionConfig config;
-    config.getUpBackAfterShuffle.clear();  // getup_back after the shuffle too (its moved mark)
     config.entryAfterShuffle = fromLine != 0;
     MotionSystem m(config, setup.scripts, setup.gaits);
     Plant p;
@@ -874,25 +873,16 @@ TEST(MotionSystem, FeetBlockedMakesTheShuffleComeFirst) {
     }
     return starts;
   };
-  const S usual{{"getup_back", 0},
-                {"shuffle_back", 0},
-                {"getup_back_after_shuffle", 1},
-                {"shuffle_back", 0},
-                {"getup_back_after_shuffle", 1}};
-  const S first{{"shuffle_back", 0},
-                {"getup_back_after_shuffle", 1},
-                {"shuffle_back", 0},
-                {"getup_back_after_shuffle", 1},
-                {"shuffle_back", 0}};
+  const S usual{
+      {"getup_back", 0}, {"shuffle_back", 0}, {"getup_back", 1}, {"shuffle_back", 0}, {"getup_back", 1}};
+  const S first{
+      {"shuffle_back", 0}, {"getup_back", 1}, {"shuffle_back", 0}, {"getup_back", 1}, {"shuffle_back", 0}};
   EXPECT_EQ(run(-1, true), usual);
   EXPECT_EQ(run(0, true), first);
   EXPECT_EQ(run(0, false), usual);
   // Told 0.5 s after the first back get-up started (15 cycles lying + 25: it rests in line 0 or 1): switched.
-  const S switched{{"getup_back", 0},
-                   {"shuffle_back", 0},
-                   {"getup_back_after_shuffle", 1},
-                   {"shuffle_back", 0},
-                   {"getup_back_after_shuffle", 1}};
+  const S switched{
+      {"getup_back", 0}, {"shuffle_back", 0}, {"getup_back", 1}, {"shuffle_back", 0}, {"getup_back", 1}};
   const S got = run(40, true);
   EXPECT_EQ(got, switched);
   // ... and the switch came at once, not after a failed rock-up: the shuffle starts within the rest.
@@ -931,7 +921,7 @@ TEST(MotionSystem, FeetBlockedMakesTheShuffleComeFirst) {
     if (late.getUpsStarted() != before)
       lateStarts.emplace_back(late.activeScript(), late.scriptPlayer().lineIndex());
   }
-  EXPECT_EQ(lateStarts, (S{{"getup_back", 0}, {"shuffle_back", 0}, {"getup_back_after_shuffle", 1}}));
+  EXPECT_EQ(lateStarts, (S{{"getup_back", 0}, {"shuffle_back", 0}, {"getup_back", 1}}));
 }
 
 }  // namespace

@@ -130,9 +130,11 @@ struct MotionConfig {
   // The back get-up played right after a shuffle (the rock-up after a failed one), when it is loaded
   // (its NAME_typeT variant for this body, or NAME); empty or not loaded: getUpBack. It starts at its own
   // entry=after_shuffle line. docs/motion.md "Session 12". Session 13: the shipped getup_back_after_shuffle
-  // (every body's getup_back with 0.6 s at rest there instead of 1.05 s: each failed cycle 0.45 s shorter,
-  // the rock-up as sure on the bench; docs/motion.md "Session 13").
-  std::string getUpBackAfterShuffle = "getup_back_after_shuffle";
+  // (every body's getup_back with 0.6 s at rest there instead of 1.05 s) makes each failed cycle 0.45 s
+  // shorter with the rock-up as sure on the bench, but with failIfFallingBack six short and six full
+  // matches had more stretches down over 10 s for both teams, so it is not the default until a series
+  // says otherwise (docs/soccer.md "Session 13: the shorter failed cycle in matches").
+  std::string getUpBackAfterShuffle;
   double getUpStoodTime = 1.5;  // s upright (the fall detector) that count as up: the failures reset
   // Cut a get-up whose torso rose and that lies again (the next starts at once) instead of playing its
   // remaining lines on the ground (~1.5 s for getup_back).
@@ -156,9 +158,10 @@ struct MotionConfig {
   // the lowest tilt since the check began, while the gyro says it tips backwards faster than
   // fallingBackRate deg/s. A rock-up that works passes below ~30 deg in line 5 and stays below ~40 deg
   // after; a torso half up (no rate) is not cut. Bench falls 1, 8, 11-14 (held-out seeds included): no
-  // rock-up that worked was cut, the failed cycle 0.35 s shorter. false: the behaviour before
-  // (docs/motion.md "Session 13").
-  bool failIfFallingBack = true;
+  // rock-up that worked was cut, the failed cycle 0.35 s shorter; but in matches (with the shorter rest
+  // after a shuffle, getUpBackAfterShuffle) the stretches down over 10 s rose for both teams, so it is off
+  // (the behaviour before) until a series says otherwise (docs/motion.md and docs/soccer.md "Session 13").
+  bool failIfFallingBack = false;
   double fallingBackTilt = 60;  // deg
   double fallingBackRise = 15;  // deg
   double fallingBackRate = 60;  // deg/s
