@@ -119,8 +119,7 @@ void MotionSystem::updateGetUpEscalation(double dt) {
   }
 }
 
-bool MotionSystem::fallingBackPastRockUp(bool gettingUp) {
-  const auto failFrom = player_.script().failIfLyingFrom();
+bool MotionSystem::fallingBackPastRockUp(bool gettingUp, std::optional<std::size_t> failFrom) {
   const bool watching =
       config_.failIfFallingBack && config_.failIfLyingMark && gettingUp && failFrom &&
       static_cast<long>(player_.lineIndex()) + config_.fallingBackEarlyLines >= static_cast<long>(*failFrom);
@@ -212,7 +211,7 @@ const MotionOutput& MotionSystem::step(const MotionInput& in, const MotionReques
   const bool pastRockUp =
       config_.failIfLyingMark && failFrom &&
       static_cast<long>(player_.lineIndex()) + config_.failIfLyingEarlyLines >= static_cast<long>(*failFrom);
-  const bool fallingBack = fallingBackPastRockUp(gettingUp);
+  const bool fallingBack = fallingBackPastRockUp(gettingUp, failFrom);
   const bool lyingPastRockUp =
       (pastRockUp &&
        (fall_.fallen() || (fall_.lyingFor() > 0 && fall_.lyingFor() >= config_.failIfLyingTime))) ||

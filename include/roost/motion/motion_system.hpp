@@ -240,8 +240,9 @@ class MotionSystem {
   std::uint32_t requestedRun_ = 0;  // the request's scriptRun of the running script
   bool autoGetUpActive_ = false;
   void updateGetUpEscalation(double dt);
-  // The failIfFallingBack check for the running get-up (updates the lowest tilt since it began).
-  bool fallingBackPastRockUp(bool gettingUp);
+  // The failIfFallingBack check for the running get-up, whose script marks fail=lying at `failFrom`
+  // (updates the lowest tilt since it began).
+  bool fallingBackPastRockUp(bool gettingUp, std::optional<std::size_t> failFrom);
   double lowestTilt_ = 0;  // deg, since the falling-back check began (valid while watchingFallBack_)
   bool watchingFallBack_ = false;
   // Set when failIfFallingBack cut a get-up whose torso was still on its way down: until the fall detector
