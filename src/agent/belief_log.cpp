@@ -87,6 +87,22 @@ std::string beliefLine(const world::WorldModel& world, const std::vector<std::st
   else
     out += "null";
   out += world.fallen() ? ",\"fallen\":true" : ",\"fallen\":false";
+  // Every tracked player: which team, the number (0: not seen), where, lying or not, seconds since news.
+  out += ",\"players\":[";
+  bool first = true;
+  for (const world::TrackedPlayer& tp : world.players().players()) {
+    const Eigen::Vector2d g = field.toGlobal(tp.position);
+    fmt::format_to(std::back_inserter(out), "{}{{\"mate\":{},\"id\":{},\"pos\":[", first ? "" : ",",
+                   tp.teammate, tp.id);
+    number(out, g.x(), 3);
+    out += ',';
+    number(out, g.y(), 3);
+    out += tp.fallen ? "],\"fallen\":true,\"age\":" : "],\"fallen\":false,\"age\":";
+    number(out, world.time() - tp.lastSeen, 2);
+    out += '}';
+    first = false;
+  }
+  out += ']';
   if (!behaviorPath.empty()) out += ",\"behavior\":" + nlohmann::json(behaviorPath).dump();
   out += '}';
   return out;

@@ -75,6 +75,43 @@ TEST(BeliefLog, RightSideIsMirroredBackToFieldCoordinates) {
   EXPECT_NEAR(std::remainder(right["pose"][2].get<double>() - left["pose"][2].get<double>(), 360), 0, 0.02);
 }
 
+// The players the world model tracks are logged in field coordinates too, whichever side the agent plays.
+TEST(BeliefLog, TrackedPlayersAreLoggedInFieldCoordinatesOnEitherSide) {
+  const auto messages = recordedMessages();
+  std::size_t withPlayer = 0;
+  while (withPlayer < messages.size() && messages[withPlayer].find("(P (team") == std::string::npos)
+    ++withPlayer;
+  ASSERT_LT(withPlayer, messages.size()) << "no recorded message shows a player";
+  nlohmann::json lines[2];
+  for (int s = 0; s < 2; ++s) {
+    world::WorldModelConfig config;
+    config.teamName = "Roost";
+    config.unum = 3;
+    config.side = s == 0 ? protocol::Side::kLeft : protocol::Side::kRight;
+    world::WorldModel world(config);
+    for (std::size_t i = 0; i <= withPlayer; ++i) {
+      protocol::Perception p;
+      ASSERT_TRUE(protocol::parsePerception(messages[i], p).ok());
+      world.update(p);
+    }
+    lines[s] = nlohmann::json::parse(beliefLine(world));
+  }
+  ASSERT_TRUE(lines[0]["players"].is_array());
+  ASSERT_FALSE(lines[0]["players"].empty());
+  ASSERT_EQ(lines[0]["players"].size(), lines[1]["players"].size());
+  for (std::size_t i = 0; i < lines[0]["players"].size(); ++i) {
+    const auto& l = lines[0]["players"][i];
+    const auto& r = lines[1]["players"][i];
+    EXPECT_EQ(l["id"], r["id"]);
+    EXPECT_EQ(l["fallen"], r["fallen"]);
+    EXPECT_GE(l["age"].get<double>(), 0);
+    for (int k = 0; k < 2; ++k) {
+      EXPECT_LT(std::abs(l["pos"][k].get<double>()), 16);
+      EXPECT_NEAR(l["pos"][k].get<double>(), r["pos"][k].get<double>(), 2e-3) << i << " " << k;
+    }
+  }
+}
+
 TEST(BeliefLog, RightSideOwnFrameIsTheMirrorOfTheLoggedPose) {
   protocol::Perception p;
   ASSERT_TRUE(protocol::parsePerception(recordedMessages().at(0), p).ok());
