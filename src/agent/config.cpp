@@ -66,6 +66,7 @@ AgentConfig loadAgentConfig(const std::string& path) {
                    fmt::format("<get-up {}>: no motion script '{}' ({})", attribute, *script, file.string()));
         *name = *script;
       }
+      config.holdRestWhileRobotAtFeet = xml.doubleAttribute(node, "hold_for_robot_at_feet", 0.0, 10.0);
     } else if (isElement(node, "player-classes")) {
       // Read by the behavior module (docs/behavior.md): which tree each player class plays.
     } else {

@@ -69,6 +69,7 @@ motion::MotionSystem Player::makeMotionSystem() {
   mc.gain = config_.controllerGain;
   if (!config_.getUpFront.empty()) mc.getUpFront = config_.getUpFront;
   if (!config_.getUpBack.empty()) mc.getUpBack = config_.getUpBack;
+  if (config_.holdRestWhileRobotAtFeet) mc.holdRestWhileRobotAtFeet = *config_.holdRestWhileRobotAtFeet;
   std::vector<std::string> errors;
   auto system = motion::MotionSystem::fromConf(config_.confDir, mc, errors);
   for (const auto& e : errors)

@@ -116,7 +116,18 @@ void MotionSystem::updateGetUpEscalation(double dt) {
   if (uprightFor_ >= config_.getUpStoodTime - 1e-9) {  // up: the get-ups so far did their job
     failedBack_ = 0;
     lastGetUp_ = GetUpKind::kNone;
+    restHeld_ = 0;
   }
+}
+
+void MotionSystem::holdRestForRobotAtFeet(const MotionRequest& r, double now, double dt) {
+  const bool atRest = autoGetUpActive_ && player_.running() && lastGetUp_ == GetUpKind::kBack &&
+                      player_.script().entryAfterShuffleLine() > 0 &&
+                      player_.lineIndex() == player_.script().entryAfterShuffleLine();
+  const bool hold = atRest && r.robotAtFeet && restHeld_ + dt <= config_.holdRestWhileRobotAtFeet + 1e-9;
+  player_.hold(hold);
+  // Only the time beyond the rest's own wait counts against the budget.
+  if (hold && player_.lineElapsed(now) >= player_.script().lines[player_.lineIndex()].wait) restHeld_ += dt;
 }
 
 bool MotionSystem::fallingBackPastRockUp(bool gettingUp, std::optional<std::size_t> failFrom) {
@@ -158,6 +169,7 @@ void MotionSystem::placedUpright() {
   landing_ = false;
   firstBackGetUp_ = false;
   failedBack_ = 0;
+  restHeld_ = 0;
   lastGetUp_ = GetUpKind::kNone;
   uprightFor_ = 0;
   fall_.reset();
@@ -308,6 +320,7 @@ const MotionOutput& MotionSystem::step(const MotionInput& in, const MotionReques
   const std::string& postureName = settling_ ? kStand : r.posture;
   if (!posture(postureName)) out_.error = "unknown posture '" + postureName + "'";
 
+  holdRestForRobotAtFeet(r, in.time, dt);
   const ScriptFrame* sf = scriptActive_ ? &player_.step(in.time, in.angles) : nullptr;
   const bool getUpRunning = player_.running() && isGetUp(activeScript_);
   if (wasGetUpRunning_ && !player_.running() && player_.finished()) {

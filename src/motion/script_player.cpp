@@ -16,12 +16,14 @@ void ScriptPlayer::start(const MotionScript& script, double now, const robot::Jo
   }
   running_ = !script_.lines.empty();
   finished_ = !running_;
+  held_ = false;
   if (running_) enterLine(std::min(firstLine, script_.lines.size() - 1), now);
 }
 
 void ScriptPlayer::stop() {
   running_ = false;
   finished_ = false;
+  held_ = false;
 }
 
 void ScriptPlayer::enterLine(std::size_t index, double now) {
@@ -47,7 +49,7 @@ bool ScriptPlayer::lineReached(const robot::JointArray& angles) const {
 
 const ScriptFrame& ScriptPlayer::step(double now, const robot::JointArray& angles) {
   // Several lines may end in one cycle (e.g. pure wait=0 lines), but never loop forever.
-  while (running_) {
+  while (running_ && !held_) {
     const auto& line = script_.lines[line_];
     // The epsilon absorbs the rounding of cycle times (10.1 - 10.0 < 0.1).
     const double elapsed = now - lineStart_ + 1e-9;

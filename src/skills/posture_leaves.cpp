@@ -84,18 +84,26 @@ Status GetUp::tick(Context& c, const Goal&) {
   // (motion's own autoGetUp may have started the same script under another run number).
   r.interrupt = c.time <= start_;
   r.feetBlocked = shuffleFirst && kind_ != motion::GetUpKind::kFront && feetBlocked(world);
+  r.robotAtFeet = kind_ != motion::GetUpKind::kFront && robotAtFeet(world);
   return Status::Running;
 }
 
-bool GetUp::feetBlocked(const world::WorldModel& world) {
-  const auto along = [](const Eigen::Vector2d& local, double from, double to, double aside) {
-    return local.x() >= from && local.x() <= to && std::abs(local.y()) <= aside;
-  };
-  if (world.ball().known() && along(world.ballRelative(), 0.1, 0.6, 0.2)) return true;
+namespace {
+bool alongTheLegs(const Eigen::Vector2d& local, double from, double to, double aside) {
+  return local.x() >= from && local.x() <= to && std::abs(local.y()) <= aside;
+}
+}  // namespace
+
+bool GetUp::robotAtFeet(const world::WorldModel& world) {
   for (const auto& p : world.players().players()) {
-    if (!p.fallen && along(world.pose().toLocal(p.position), 0.45, 0.9, 0.35)) return true;
+    if (!p.fallen && alongTheLegs(world.pose().toLocal(p.position), 0.45, 0.9, 0.35)) return true;
   }
   return false;
+}
+
+bool GetUp::feetBlocked(const world::WorldModel& world) {
+  if (world.ball().known() && alongTheLegs(world.ballRelative(), 0.1, 0.6, 0.2)) return true;
+  return robotAtFeet(world);
 }
 
 void registerPostureLeaves(behavior::Registry& registry) {

@@ -125,6 +125,29 @@ TEST(AgentConfig, ReadsTheGetUpScriptsAndRejectsOnesThatDoNotExist) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(AgentConfig, ReadsTheRestHoldForARobotAtTheFeetAndRejectsBadValues) {
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("roost_config_hold_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "none.xml") << "<agent>\n<get-up/>\n</agent>\n";
+  EXPECT_FALSE(loadAgentConfig((dir / "none.xml").string()).holdRestWhileRobotAtFeet) << "motion's default";
+  std::ofstream(dir / "agent.xml") << "<agent>\n<get-up hold_for_robot_at_feet=\"2.5\"/>\n</agent>\n";
+  EXPECT_EQ(loadAgentConfig((dir / "agent.xml").string()).holdRestWhileRobotAtFeet, 2.5);
+  for (const char* bad : {"-1", "nan", "11", "soon"}) {
+    std::ofstream(dir / "agent.xml") << "<agent>\n\n<get-up hold_for_robot_at_feet=\"" << bad
+                                     << "\"/>\n</agent>\n";
+    try {
+      loadAgentConfig((dir / "agent.xml").string());
+      ADD_FAILURE() << "expected an error for " << bad;
+    } catch (const ConfigError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("agent.xml:3:"), std::string::npos) << what;
+      EXPECT_NE(what.find("hold_for_robot_at_feet"), std::string::npos) << what;
+    }
+  }
+  std::filesystem::remove_all(dir);
+}
+
 TEST(AgentConfig, ErrorsNameFileAndLine) {
   const std::string text = "<agent>\n<players>\n<player unum=\"12\" x=\"-1\"/>\n</players>\n</agent>\n";
   TempFile file(text);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <limits>
 #include <map>
 
@@ -922,6 +923,67 @@ TEST(MotionSystem, FeetBlockedMakesTheShuffleComeFirst) {
       lateStarts.emplace_back(late.activeScript(), late.scriptPlayer().lineIndex());
   }
   EXPECT_EQ(lateStarts, (S{{"getup_back", 0}, {"shuffle_back", 0}, {"getup_back", 1}}));
+}
+
+// robotAtFeet holds a back get-up's rest (line 1, entry=after_shuffle) until the robot has left, up to
+// holdRestWhileRobotAtFeet seconds in a fall; a rest is never shorter than the script's own, and the flag
+// changes nothing outside the rest.
+TEST(MotionSystem, ARobotAtTheFeetHoldsTheBackGetUpsRestUntilItLeaves) {
+  RollProbeSetup setup;
+  // The durations of the back get-ups' line 1 (the rest) in the first `backs` back get-ups, the request's
+  // robotAtFeet given by `atFeet(cycle, line)`.
+  const auto rests = [&](double budget, const std::function<bool(int, std::size_t)>& atFeet, int backs) {
+    MotionConfig config;
+    config.holdRestWhileRobotAtFeet = budget;
+    MotionSystem m(config, setup.scripts, setup.gaits);
+    Plant p;
+    p.in.acc = {0, 9.81, 0};  // lying on the back all the time: every rock-up fails
+    std::vector<double> out;
+    double restStart = -1;
+    for (int i = 0; i < 10000 && static_cast<int>(out.size()) < backs; ++i) {
+      const bool back = m.scriptRunning() && m.activeScript() == "getup_back";
+      const std::size_t line = back ? m.scriptPlayer().lineIndex() : 99;
+      MotionRequest r;
+      r.robotAtFeet = atFeet(i, line);
+      p.cycle(m, r);
+      const bool nowRest =
+          m.scriptRunning() && m.activeScript() == "getup_back" && m.scriptPlayer().lineIndex() == 1;
+      if (nowRest && restStart < 0) restStart = p.in.time;
+      if (!nowRest && restStart >= 0) {
+        out.push_back(p.in.time - restStart);
+        restStart = -1;
+      }
+    }
+    return out;
+  };
+  const auto always = [](int, std::size_t) { return true; };
+  const auto never = [](int, std::size_t) { return false; };
+  const std::vector<double> usual = rests(0, never, 2);
+  ASSERT_EQ(usual.size(), 2u);
+  EXPECT_NEAR(usual[0], 1.05, 0.03);
+  EXPECT_NEAR(usual[1], 1.05, 0.03);
+  EXPECT_EQ(rests(0, always, 2), usual);  // no budget: no hold
+  EXPECT_EQ(rests(3, never, 2), usual);   // nobody at the feet: no hold
+  // Always there: the first rest is longer by the whole budget, the next (after the shuffle) not at all.
+  const std::vector<double> held = rests(2.5, always, 2);
+  ASSERT_EQ(held.size(), 2u);
+  EXPECT_NEAR(held[0], 1.05 + 2.5, 0.03);
+  EXPECT_NEAR(held[1], 1.05, 0.03);
+  // Leaves 1.6 s into the first rest: the rock-up follows at once (0.55 s of the budget used), and the
+  // rest of the budget holds the second rest, the robot being back at the feet by then.
+  int restBegan = -1;
+  const auto leaves = [&](int i, std::size_t line) {
+    if (line == 1 && restBegan < 0) restBegan = i;
+    return restBegan < 0 || i < restBegan + 80 || i > restBegan + 200;
+  };
+  const std::vector<double> left = rests(2.5, leaves, 2);
+  ASSERT_EQ(left.size(), 2u);
+  EXPECT_NEAR(left[0], 1.6, 0.05);
+  EXPECT_NEAR(left[1], 1.05 + 2.5 - 0.55, 0.05);
+  // Told only during the rock-up (lines 2-): nothing changes.
+  EXPECT_EQ(rests(
+                3, [](int, std::size_t line) { return line >= 2 && line != 99; }, 2),
+            usual);
 }
 
 }  // namespace

@@ -127,5 +127,28 @@ TEST(GetUp, ShuffleFirstTellsMotionWhenTheBallIsAtTheFeet) {
   EXPECT_FALSE(blockedWithRobotAt({1.5, 0.0}));
 }
 
+// robotAtFeet is told on every run from the back (motion's holdRestWhileRobotAtFeet decides), for a robot
+// seen standing at the feet only: not for the ball there, a robot further or aside, or lying on the front.
+TEST(GetUp, TellsMotionOfARobotStandingAtTheFeet) {
+  const auto told = [](const Eigen::Vector2d& robot, const Eigen::Vector2d& ball, int fallDirection) {
+    GetUpRuns r;
+    r.w.setBall(ball);
+    r.w.others.push_back({"Other", 5, robot});
+    r.w.stand(30);
+    r.w.fall(fallDirection);
+    r.w.resetRequest();
+    r.getUp.onEnter(r.w.context);
+    EXPECT_EQ(r.getUp.tick(r.w.context, {}), Status::Running);
+    EXPECT_FALSE(r.w.request.feetBlocked);  // shuffle_first is off
+    return r.w.request.robotAtFeet;
+  };
+  EXPECT_TRUE(told({0.6, 0.0}, {3, 2}, 1));
+  EXPECT_TRUE(told({0.85, -0.3}, {3, 2}, 1));
+  EXPECT_FALSE(told({1.5, 0.0}, {3, 2}, 1));
+  EXPECT_FALSE(told({0.6, 0.6}, {3, 2}, 1));      // aside
+  EXPECT_FALSE(told({3.0, -2.0}, {0.35, 0}, 1));  // only the ball at the feet
+  EXPECT_FALSE(told({0.6, 0.0}, {3, 2}, -1));     // lying on the front: the front get-up
+}
+
 }  // namespace
 }  // namespace roost::skills

@@ -3,6 +3,7 @@
 // agent-wide settings. Schema: docs/config.md. Every error names the file and the line.
 
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -29,6 +30,8 @@ struct AgentConfig {
   // <get-up front="..." back="...">: the scripts motion's automatic get-up plays (motion::MotionConfig's
   // getUpFront / getUpBack; a NAME_typeT variant still wins for its body type); empty: motion's defaults.
   std::string getUpFront, getUpBack;
+  // <get-up hold_for_robot_at_feet="S">: motion::MotionConfig::holdRestWhileRobotAtFeet; unset: motion's.
+  std::optional<double> holdRestWhileRobotAtFeet;
 
   // The player entry for a uniform number; a default player (type 0, beamed apart on the own half) when the
   // file has none for it.

@@ -63,6 +63,10 @@ struct MotionRequest {
   // also when the back get-up has started and is still at rest before its rock-up
   // (MotionConfig::shuffleFirstIfFeetBlocked; docs/motion.md "Session 11").
   bool feetBlocked = false;
+  // The caller's world model has a robot that is not lying at the lying robot's feet, where getup_back's
+  // leg swing lands: a back get-up at rest holds its rest while it stays, up to
+  // MotionConfig::holdRestWhileRobotAtFeet (docs/motion.md "Session 14").
+  bool robotAtFeet = false;
 };
 
 struct MotionInput {
@@ -122,6 +126,10 @@ struct MotionConfig {
   // A request's feetBlocked makes the shuffle come first, before any back get-up has failed (the get-up
   // from the back then takes the shuffle's 1.95 s more, but its rock-up has room).
   bool shuffleFirstIfFeetBlocked = true;
+  // Seconds a fall's back get-ups may hold their rest (the script's entry=after_shuffle line, before the
+  // rock-up) beyond its wait while the request says robotAtFeet: in matches a robot standing at the feet
+  // leaves within ~1.3 s (median), and a rock-up into it fails about half the time. 0: never hold.
+  double holdRestWhileRobotAtFeet = 0;
   // The back get-up that follows a shuffle starts at its script's line marked entry=after_shuffle (false:
   // at line 0). The shuffle ends lying flat with the arms spread, what the shipped back scripts' line 0
   // (arms spread, 0.5-0.6 s) is for, so they mark line 1, 1.05 s at rest in the stand posture: the rock-up
@@ -240,6 +248,8 @@ class MotionSystem {
   std::uint32_t requestedRun_ = 0;  // the request's scriptRun of the running script
   bool autoGetUpActive_ = false;
   void updateGetUpEscalation(double dt);
+  // Holds a back get-up's rest while the request says robotAtFeet (MotionConfig::holdRestWhileRobotAtFeet).
+  void holdRestForRobotAtFeet(const MotionRequest& r, double now, double dt);
   // The failIfFallingBack check for the running get-up, whose script marks fail=lying at `failFrom`
   // (updates the lowest tilt since it began).
   bool fallingBackPastRockUp(bool gettingUp, std::optional<std::size_t> failFrom);
@@ -252,6 +262,7 @@ class MotionSystem {
   GetUpKind lastGetUp_ = GetUpKind::kNone;  // the last get-up autoGetUp started, until the robot stood
   bool rose_ = false;                       // the torso was upright during that get-up
   int failedBack_ = 0;
+  double restHeld_ = 0;  // s this fall's back get-up rests have been held beyond their wait
   // The running get-up is the fall's first, a back get-up (feetBlocked may switch it).
   bool firstBackGetUp_ = false;
   int getUpsStarted_ = 0;

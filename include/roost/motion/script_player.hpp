@@ -25,6 +25,10 @@ class ScriptPlayer {
   void start(const MotionScript& script, double now, const robot::JointArray& angles, bool mirrored = false,
              std::size_t firstLine = 0);
   void stop();
+  // While held, the current line does not end (its targets stay); released, it ends as it would have
+  // (a line held past its wait ends at the next step). start() and stop() release it.
+  void hold(bool on) { held_ = on; }
+  bool held() const { return held_; }
 
   // Advances by the measured angles at time `now` and returns this cycle's targets.
   const ScriptFrame& step(double now, const robot::JointArray& angles);
@@ -33,6 +37,7 @@ class ScriptPlayer {
   bool finished() const { return finished_; }
   const std::string& scriptName() const { return script_.name; }
   std::size_t lineIndex() const { return line_; }
+  double lineElapsed(double now) const { return now - lineStart_; }
   const MotionScript& script() const { return script_; }  // the one playing (or played last)
   const ScriptFrame& frame() const { return frame_; }
 
@@ -46,6 +51,7 @@ class ScriptPlayer {
   double lineStart_ = 0;
   bool running_ = false;
   bool finished_ = false;
+  bool held_ = false;
 };
 
 }  // namespace roost::motion

@@ -57,6 +57,9 @@ class GetUp : public behavior::Leaf {
   // The ball within 0.1-0.6 m along the legs and 0.2 m aside, or a robot not fallen 0.45-0.9 m along them
   // and 0.35 m aside (lying on the back the world model's egocentric x axis points to the feet).
   static bool feetBlocked(const world::WorldModel& world);
+  // Only the robot part of it: every run not from the front tells motion (MotionRequest::robotAtFeet), whose
+  // MotionConfig::holdRestWhileRobotAtFeet decides what to do with it (docs/motion.md "Session 14").
+  static bool robotAtFeet(const world::WorldModel& world);
 
   void onEnter(behavior::Context& c) override;
   behavior::Capability capability(const behavior::Context& c, const behavior::Goal& g) const override;
