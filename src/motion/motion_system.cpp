@@ -236,6 +236,19 @@ const MotionOutput& MotionSystem::step(const MotionInput& in, const MotionReques
   }
   const bool shuffleFirst = config_.shuffleFirstIfFeetBlocked && r.feetBlocked && failedBack_ == 0 &&
                             findScript(config_.getUpShuffle) != nullptr;
+  const bool rollWanted = config_.rollFirstIfRobotAtFeet && r.robotAtFeet && failedBack_ == 0 &&
+                          findScript(config_.getUpRoll) != nullptr;
+  if (rollWanted && gettingUp && lastGetUp_ == GetUpKind::kBack && firstBackGetUp_ &&
+      player_.lineIndex() <= player_.script().entryAfterShuffleLine()) {
+    // The first back get-up is still at rest before its rock-up and a robot stands at the feet: the roll
+    // now (no failure counted; the front get-up follows it once the robot lies face down).
+    gait_.reset();
+    startScript(config_.getUpRoll, false, in.time, in);
+    lastGetUp_ = GetUpKind::kRoll;
+    firstBackGetUp_ = false;
+    rose_ = false;
+    ++getUpsStarted_;
+  }
   if (shuffleFirst && gettingUp && lastGetUp_ == GetUpKind::kBack && firstBackGetUp_ &&
       player_.lineIndex() <= player_.script().entryAfterShuffleLine()) {
     // The first back get-up is still at rest before its rock-up and the feet are blocked: the shuffle now
@@ -253,7 +266,8 @@ const MotionOutput& MotionSystem::step(const MotionInput& in, const MotionReques
       failedBack_ = 0;  // rolled (onto the front, or not): the back get-up has its turn again
     }
     // (After a shuffle the robot lies as planned: neither a success nor a failure.)
-    const int rollAfter = findScript(config_.getUpRoll) ? config_.rollAfterFailedBack : -1;
+    const bool rollFirst = rollWanted && lastGetUp_ == GetUpKind::kNone;  // the fall's first get-up
+    const int rollAfter = rollFirst ? 0 : findScript(config_.getUpRoll) ? config_.rollAfterFailedBack : -1;
     const int shuffleAfter = shuffleFirst                       ? 0
                              : findScript(config_.getUpShuffle) ? config_.shuffleAfterFailedBack
                                                                 : -1;

@@ -133,6 +133,11 @@ TEST(AgentConfig, ReadsTheRestHoldForARobotAtTheFeetAndRejectsBadValues) {
   EXPECT_FALSE(loadAgentConfig((dir / "none.xml").string()).holdRestWhileRobotAtFeet) << "motion's default";
   std::ofstream(dir / "agent.xml") << "<agent>\n<get-up hold_for_robot_at_feet=\"2.5\"/>\n</agent>\n";
   EXPECT_EQ(loadAgentConfig((dir / "agent.xml").string()).holdRestWhileRobotAtFeet, 2.5);
+  EXPECT_FALSE(loadAgentConfig((dir / "none.xml").string()).rollFirstIfRobotAtFeet) << "motion's default";
+  std::ofstream(dir / "agent.xml") << "<agent>\n<get-up roll_if_robot_at_feet=\"true\"/>\n</agent>\n";
+  EXPECT_EQ(loadAgentConfig((dir / "agent.xml").string()).rollFirstIfRobotAtFeet, true);
+  std::ofstream(dir / "agent.xml") << "<agent>\n\n<get-up roll_if_robot_at_feet=\"often\"/>\n</agent>\n";
+  EXPECT_THROW(loadAgentConfig((dir / "agent.xml").string()), ConfigError);
   for (const char* bad : {"-1", "nan", "11", "soon"}) {
     std::ofstream(dir / "agent.xml") << "<agent>\n\n<get-up hold_for_robot_at_feet=\"" << bad
                                      << "\"/>\n</agent>\n";

@@ -52,7 +52,10 @@
 // shuffle; empty: getUpBack; session 12). ROOST_TRIAL_FAIL_LYING_TIME=S and ROOST_TRIAL_FAIL_EARLY_LINES=K
 // set MotionConfig::failIfLyingTime / failIfLyingEarlyLines (how soon a rock-up falling back is cut).
 // ROOST_TRIAL_FALLING_BACK=0|1 sets MotionConfig::failIfFallingBack, ROOST_TRIAL_FALLING_BACK_TILT / _RISE /
-// _RATE / _EARLY its fallingBackTilt / Rise / Rate / EarlyLines (session 13).
+// _RATE / _EARLY its fallingBackTilt / Rise / Rate / EarlyLines (session 13). The request's robotAtFeet is
+// set while a robot stands at the feet (falls 8, 10, 14); ROOST_TRIAL_ROLL_FIRST=1 sets
+// MotionConfig::rollFirstIfRobotAtFeet and ROOST_TRIAL_REST_HOLD=S its holdRestWhileRobotAtFeet (session 14;
+// rollAfterFailedBack is -1 by default since then: ROOST_TRIAL_ROLL_AFTER=1 for the old escalation).
 
 #include <benchmark/benchmark.h>
 
@@ -138,6 +141,9 @@ MotionSystem makeSystem(int robotType) {
   if (const char* r = std::getenv("ROOST_TRIAL_ROLL_AFTER")) config.rollAfterFailedBack = std::atoi(r);
   if (const char* c = std::getenv("ROOST_TRIAL_CUT_FAILED")) config.cutFailedGetUp = std::atoi(c) != 0;
   if (const char* s = std::getenv("ROOST_TRIAL_ROLL_SCRIPT")) config.getUpRoll = s;
+  if (const char* v = std::getenv("ROOST_TRIAL_ROLL_FIRST"))
+    config.rollFirstIfRobotAtFeet = std::atoi(v) != 0;
+  if (const char* v = std::getenv("ROOST_TRIAL_REST_HOLD")) config.holdRestWhileRobotAtFeet = std::atof(v);
   if (const char* k = std::getenv("ROOST_TRIAL_SHUFFLE_AFTER")) config.shuffleAfterFailedBack = std::atoi(k);
   if (const char* s = std::getenv("ROOST_TRIAL_SHUFFLE_SCRIPT")) config.getUpShuffle = s;
   if (const char* s = std::getenv("ROOST_TRIAL_BACK_AFTER_SHUFFLE")) config.getUpBackAfterShuffle = s;
@@ -395,6 +401,8 @@ Attempt attempt(int type, int fall, std::uint64_t seed) {
     // ROOST_TRIAL_FEET_BLOCKED=1: the request says so while a robot (falls 8, 10-12, 14) or the ball (13, 14)
     // is at the feet, as the get_up leaf does from the world model: the shuffle comes first.
     req.feetBlocked = feetBlockedHint() && ((neighbourPlaced && fc.neighbour != 2) || ballPlaced);
+    // The get_up leaf's robotAtFeet, from the truth: a robot standing at the feet (falls 8, 10, 14).
+    req.robotAtFeet = neighbourPlaced && fc.neighbour == 1;
     const auto& out = motion.step(in, req);
     protocol::Action action;
     for (std::size_t i = 0; i < robot::kHingeCount; ++i)

@@ -463,6 +463,8 @@ struct RollProbeSetup {
     scripts.loadDirectory(conf / "motions");
     scripts.add(parseScript("posture=zero llj2=20 wait=0.4 min=0.4\n", "roll.mot", "roll_probe"));
     config.getUpRoll = "roll_probe";
+    config.rollAfterFailedBack =
+        1;  // the escalation these tests are about (the default is -1 since session 14)
   }
   std::vector<std::string> errors;
   std::map<std::string, Gait> gaits;
@@ -923,6 +925,51 @@ TEST(MotionSystem, FeetBlockedMakesTheShuffleComeFirst) {
       lateStarts.emplace_back(late.activeScript(), late.scriptPlayer().lineIndex());
   }
   EXPECT_EQ(lateStarts, (S{{"getup_back", 0}, {"shuffle_back", 0}, {"getup_back", 1}}));
+}
+
+// rollFirstIfRobotAtFeet: with a robot at the feet the fall's first get-up from the back is the roll (also
+// switched to from the first back get-up's rest), once a fall; then the usual order.
+TEST(MotionSystem, ARobotAtTheFeetMakesTheRollComeFirst) {
+  RollProbeSetup setup;
+  using S = std::vector<std::pair<std::string, std::size_t>>;
+  // atFrom: the cycle from which the request says robotAtFeet (-1: never).
+  const auto run = [&](int atFrom, bool on, int rollAfter) {
+    MotionConfig config = setup.config;
+    config.rollFirstIfRobotAtFeet = on;
+    config.rollAfterFailedBack = rollAfter;
+    MotionSystem m(config, setup.scripts, setup.gaits);
+    Plant p;
+    p.in.acc = {0, 9.81, 0};  // lying on the back all the time: the roll never turns it
+    S starts;
+    int failedAtRoll = -1;
+    for (int i = 0; i < 5000 && starts.size() < 5; ++i) {
+      const int before = m.getUpsStarted();
+      MotionRequest r;
+      r.robotAtFeet = atFrom >= 0 && i >= atFrom;
+      p.cycle(m, r);
+      if (m.getUpsStarted() != before) {
+        starts.emplace_back(m.activeScript(), m.scriptPlayer().lineIndex());
+        if (m.activeScript() == "roll_probe" && failedAtRoll < 0) failedAtRoll = m.failedBackGetUps();
+      }
+    }
+    if (failedAtRoll > 0) ADD_FAILURE() << "the first roll came after a failed back get-up";
+    return starts;
+  };
+  const S usual{
+      {"getup_back", 0}, {"shuffle_back", 0}, {"getup_back", 1}, {"shuffle_back", 0}, {"getup_back", 1}};
+  const S first{
+      {"roll_probe", 0}, {"getup_back", 0}, {"shuffle_back", 0}, {"getup_back", 1}, {"shuffle_back", 0}};
+  EXPECT_EQ(run(-1, true, -1), usual);
+  EXPECT_EQ(run(0, true, -1), first);
+  EXPECT_EQ(run(0, false, -1), usual);
+  // Told 0.5 s into the first back get-up (at rest): switched to the roll, no failure counted.
+  const S switched{
+      {"getup_back", 0}, {"roll_probe", 0}, {"getup_back", 0}, {"shuffle_back", 0}, {"getup_back", 1}};
+  EXPECT_EQ(run(40, true, -1), switched);
+  // With the old escalation (rollAfterFailedBack 1) as well: the roll first, then after each failed back.
+  EXPECT_EQ(
+      run(0, true, 1),
+      (S{{"roll_probe", 0}, {"getup_back", 0}, {"roll_probe", 0}, {"getup_back", 0}, {"roll_probe", 0}}));
 }
 
 // robotAtFeet holds a back get-up's rest (line 1, entry=after_shuffle) until the robot has left, up to

@@ -32,6 +32,9 @@ struct AgentConfig {
   std::string getUpFront, getUpBack;
   // <get-up hold_for_robot_at_feet="S">: motion::MotionConfig::holdRestWhileRobotAtFeet; unset: motion's.
   std::optional<double> holdRestWhileRobotAtFeet;
+  // <get-up roll_if_robot_at_feet="true|false">: motion::MotionConfig::rollFirstIfRobotAtFeet; unset:
+  // motion's.
+  std::optional<bool> rollFirstIfRobotAtFeet;
 
   // The player entry for a uniform number; a default player (type 0, beamed apart on the own half) when the
   // file has none for it.

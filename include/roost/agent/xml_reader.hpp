@@ -30,6 +30,10 @@ class XmlReader {
   std::optional<double> doubleAttribute(const xmlNode* node, const char* name, double min, double max) const {
     return reader_.number(node, name, min, max);
   }
+  // "true" or "false"; anything else fails naming the attribute.
+  std::optional<bool> boolAttribute(const xmlNode* node, const char* name) const {
+    return reader_.boolean(node, name);
+  }
 
  private:
   xml::Reader reader_;

@@ -118,7 +118,12 @@ struct MotionConfig {
   // also when the script is not loaded). A back get-up counts as failed when the robot lies again without
   // having stood for getUpStoodTime.
   std::string getUpRoll = "roll_to_front";
-  int rollAfterFailedBack = 1;
+  // Session 14: -1 (was 1). The roll after a failed back get-up put the robot face down ~7.7 s after the
+  // fall and up at ~10.5 s in matches, later than the shuffle and rock-up (docs/motion.md "Session 14").
+  int rollAfterFailedBack = -1;
+  // Session 14: a fall's first get-up from the back is the roll when the request says robotAtFeet (at the
+  // fall, or while the first back get-up still rests before its rock-up), if the roll script is loaded.
+  bool rollFirstIfRobotAtFeet = false;
   // The other escalation (chooseGetUp; the roll, when loaded, comes first): after shuffleAfterFailedBack
   // failed back get-ups in a row the shuffle script, then the back get-up (< 0 or not loaded: never).
   std::string getUpShuffle = "shuffle_back";
