@@ -71,6 +71,7 @@ motion::MotionSystem Player::makeMotionSystem() {
   if (!config_.getUpBack.empty()) mc.getUpBack = config_.getUpBack;
   if (config_.holdRestWhileRobotAtFeet) mc.holdRestWhileRobotAtFeet = *config_.holdRestWhileRobotAtFeet;
   if (config_.rollFirstIfRobotAtFeet) mc.rollFirstIfRobotAtFeet = *config_.rollFirstIfRobotAtFeet;
+  if (config_.rollFirstIfBallAtFeet) mc.rollFirstIfBallAtFeet = *config_.rollFirstIfBallAtFeet;
   std::vector<std::string> errors;
   auto system = motion::MotionSystem::fromConf(config_.confDir, mc, errors);
   for (const auto& e : errors)

@@ -236,12 +236,13 @@ const MotionOutput& MotionSystem::step(const MotionInput& in, const MotionReques
   }
   const bool shuffleFirst = config_.shuffleFirstIfFeetBlocked && r.feetBlocked && failedBack_ == 0 &&
                             findScript(config_.getUpShuffle) != nullptr;
-  const bool rollWanted = config_.rollFirstIfRobotAtFeet && r.robotAtFeet && failedBack_ == 0 &&
-                          findScript(config_.getUpRoll) != nullptr;
+  const bool rollWanted = ((config_.rollFirstIfRobotAtFeet && r.robotAtFeet) ||
+                           (config_.rollFirstIfBallAtFeet && r.ballAtFeet)) &&
+                          failedBack_ == 0 && findScript(config_.getUpRoll) != nullptr;
   if (rollWanted && gettingUp && lastGetUp_ == GetUpKind::kBack && firstBackGetUp_ &&
       player_.lineIndex() <= player_.script().entryAfterShuffleLine()) {
-    // The first back get-up is still at rest before its rock-up and a robot stands at the feet: the roll
-    // now (no failure counted; the front get-up follows it once the robot lies face down).
+    // The first back get-up is still at rest before its rock-up and a robot or the ball is at the feet: the
+    // roll now (no failure counted; the front get-up follows it once the robot lies face down).
     gait_.reset();
     startScript(config_.getUpRoll, false, in.time, in);
     lastGetUp_ = GetUpKind::kRoll;

@@ -85,6 +85,7 @@ Status GetUp::tick(Context& c, const Goal&) {
   r.interrupt = c.time <= start_;
   r.feetBlocked = shuffleFirst && kind_ != motion::GetUpKind::kFront && feetBlocked(world);
   r.robotAtFeet = kind_ != motion::GetUpKind::kFront && robotAtFeet(world);
+  r.ballAtFeet = kind_ != motion::GetUpKind::kFront && ballAtFeet(world);
   return Status::Running;
 }
 
@@ -101,9 +102,12 @@ bool GetUp::robotAtFeet(const world::WorldModel& world) {
   return false;
 }
 
+bool GetUp::ballAtFeet(const world::WorldModel& world) {
+  return world.ball().known() && alongTheLegs(world.ballRelative(), 0.1, 0.6, 0.2);
+}
+
 bool GetUp::feetBlocked(const world::WorldModel& world) {
-  if (world.ball().known() && alongTheLegs(world.ballRelative(), 0.1, 0.6, 0.2)) return true;
-  return robotAtFeet(world);
+  return ballAtFeet(world) || robotAtFeet(world);
 }
 
 void registerPostureLeaves(behavior::Registry& registry) {

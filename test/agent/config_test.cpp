@@ -136,6 +136,9 @@ TEST(AgentConfig, ReadsTheRestHoldForARobotAtTheFeetAndRejectsBadValues) {
   EXPECT_FALSE(loadAgentConfig((dir / "none.xml").string()).rollFirstIfRobotAtFeet) << "motion's default";
   std::ofstream(dir / "agent.xml") << "<agent>\n<get-up roll_if_robot_at_feet=\"true\"/>\n</agent>\n";
   EXPECT_EQ(loadAgentConfig((dir / "agent.xml").string()).rollFirstIfRobotAtFeet, true);
+  EXPECT_FALSE(loadAgentConfig((dir / "agent.xml").string()).rollFirstIfBallAtFeet);
+  std::ofstream(dir / "agent.xml") << "<agent>\n<get-up roll_if_ball_at_feet=\"false\"/>\n</agent>\n";
+  EXPECT_EQ(loadAgentConfig((dir / "agent.xml").string()).rollFirstIfBallAtFeet, false);
   std::ofstream(dir / "agent.xml") << "<agent>\n\n<get-up roll_if_robot_at_feet=\"often\"/>\n</agent>\n";
   EXPECT_THROW(loadAgentConfig((dir / "agent.xml").string()), ConfigError);
   for (const char* bad : {"-1", "nan", "11", "soon"}) {

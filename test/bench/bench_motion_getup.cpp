@@ -53,8 +53,9 @@
 // set MotionConfig::failIfLyingTime / failIfLyingEarlyLines (how soon a rock-up falling back is cut).
 // ROOST_TRIAL_FALLING_BACK=0|1 sets MotionConfig::failIfFallingBack, ROOST_TRIAL_FALLING_BACK_TILT / _RISE /
 // _RATE / _EARLY its fallingBackTilt / Rise / Rate / EarlyLines (session 13). The request's robotAtFeet is
-// set while a robot stands at the feet (falls 8, 10, 14); ROOST_TRIAL_ROLL_FIRST=1 sets
-// MotionConfig::rollFirstIfRobotAtFeet and ROOST_TRIAL_REST_HOLD=S its holdRestWhileRobotAtFeet (session 14;
+// set while a robot stands at the feet (falls 8, 10, 14), ballAtFeet while the ball is there (13, 14);
+// ROOST_TRIAL_ROLL_FIRST=1 sets MotionConfig::rollFirstIfRobotAtFeet, ROOST_TRIAL_ROLL_FIRST_BALL=1
+// rollFirstIfBallAtFeet, and ROOST_TRIAL_REST_HOLD=S its holdRestWhileRobotAtFeet (session 14;
 // rollAfterFailedBack is -1 by default since then: ROOST_TRIAL_ROLL_AFTER=1 for the old escalation).
 
 #include <benchmark/benchmark.h>
@@ -143,6 +144,8 @@ MotionSystem makeSystem(int robotType) {
   if (const char* s = std::getenv("ROOST_TRIAL_ROLL_SCRIPT")) config.getUpRoll = s;
   if (const char* v = std::getenv("ROOST_TRIAL_ROLL_FIRST"))
     config.rollFirstIfRobotAtFeet = std::atoi(v) != 0;
+  if (const char* v = std::getenv("ROOST_TRIAL_ROLL_FIRST_BALL"))
+    config.rollFirstIfBallAtFeet = std::atoi(v) != 0;
   if (const char* v = std::getenv("ROOST_TRIAL_REST_HOLD")) config.holdRestWhileRobotAtFeet = std::atof(v);
   if (const char* k = std::getenv("ROOST_TRIAL_SHUFFLE_AFTER")) config.shuffleAfterFailedBack = std::atoi(k);
   if (const char* s = std::getenv("ROOST_TRIAL_SHUFFLE_SCRIPT")) config.getUpShuffle = s;
@@ -403,6 +406,7 @@ Attempt attempt(int type, int fall, std::uint64_t seed) {
     req.feetBlocked = feetBlockedHint() && ((neighbourPlaced && fc.neighbour != 2) || ballPlaced);
     // The get_up leaf's robotAtFeet, from the truth: a robot standing at the feet (falls 8, 10, 14).
     req.robotAtFeet = neighbourPlaced && fc.neighbour == 1;
+    req.ballAtFeet = ballPlaced;
     const auto& out = motion.step(in, req);
     protocol::Action action;
     for (std::size_t i = 0; i < robot::kHingeCount; ++i)

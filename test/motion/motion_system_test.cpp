@@ -966,6 +966,21 @@ TEST(MotionSystem, ARobotAtTheFeetMakesTheRollComeFirst) {
   const S switched{
       {"getup_back", 0}, {"roll_probe", 0}, {"getup_back", 0}, {"shuffle_back", 0}, {"getup_back", 1}};
   EXPECT_EQ(run(40, true, -1), switched);
+  // The ball at the feet does it with rollFirstIfBallAtFeet (and only then).
+  for (const bool on : {false, true}) {
+    MotionConfig config = setup.config;
+    config.rollFirstIfBallAtFeet = on;
+    config.rollAfterFailedBack = -1;
+    MotionSystem m(config, setup.scripts, setup.gaits);
+    Plant p;
+    p.in.acc = {0, 9.81, 0};
+    for (int i = 0; i < 500 && m.getUpsStarted() == 0; ++i) {
+      MotionRequest r;
+      r.ballAtFeet = true;
+      p.cycle(m, r);
+    }
+    EXPECT_EQ(m.activeScript(), on ? "roll_probe" : "getup_back");
+  }
   // With the old escalation (rollAfterFailedBack 1) as well: the roll first, then after each failed back.
   EXPECT_EQ(
       run(0, true, 1),

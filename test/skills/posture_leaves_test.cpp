@@ -140,6 +140,7 @@ TEST(GetUp, TellsMotionOfARobotStandingAtTheFeet) {
     r.getUp.onEnter(r.w.context);
     EXPECT_EQ(r.getUp.tick(r.w.context, {}), Status::Running);
     EXPECT_FALSE(r.w.request.feetBlocked);  // shuffle_first is off
+    EXPECT_EQ(r.w.request.ballAtFeet, fallDirection > 0 && ball.x() < 0.6 && std::abs(ball.y()) <= 0.2);
     return r.w.request.robotAtFeet;
   };
   EXPECT_TRUE(told({0.6, 0.0}, {3, 2}, 1));

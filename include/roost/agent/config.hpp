@@ -35,6 +35,8 @@ struct AgentConfig {
   // <get-up roll_if_robot_at_feet="true|false">: motion::MotionConfig::rollFirstIfRobotAtFeet; unset:
   // motion's.
   std::optional<bool> rollFirstIfRobotAtFeet;
+  // <get-up roll_if_ball_at_feet="true|false">: motion::MotionConfig::rollFirstIfBallAtFeet; unset: motion's.
+  std::optional<bool> rollFirstIfBallAtFeet;
 
   // The player entry for a uniform number; a default player (type 0, beamed apart on the own half) when the
   // file has none for it.

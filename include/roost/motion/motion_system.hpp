@@ -67,6 +67,9 @@ struct MotionRequest {
   // leg swing lands: a back get-up at rest holds its rest while it stays, up to
   // MotionConfig::holdRestWhileRobotAtFeet (docs/motion.md "Session 14").
   bool robotAtFeet = false;
+  // The caller's world model has the ball between the lying robot's feet
+  // (MotionConfig::rollFirstIfBallAtFeet).
+  bool ballAtFeet = false;
 };
 
 struct MotionInput {
@@ -124,6 +127,8 @@ struct MotionConfig {
   // Session 14: a fall's first get-up from the back is the roll when the request says robotAtFeet (at the
   // fall, or while the first back get-up still rests before its rock-up), if the roll script is loaded.
   bool rollFirstIfRobotAtFeet = false;
+  // The same for the request's ballAtFeet (bench falls 13-14: the rock-up's legs land on the ball).
+  bool rollFirstIfBallAtFeet = false;
   // The other escalation (chooseGetUp; the roll, when loaded, comes first): after shuffleAfterFailedBack
   // failed back get-ups in a row the shuffle script, then the back get-up (< 0 or not loaded: never).
   std::string getUpShuffle = "shuffle_back";

@@ -60,6 +60,8 @@ class GetUp : public behavior::Leaf {
   // Only the robot part of it: every run not from the front tells motion (MotionRequest::robotAtFeet), whose
   // MotionConfig::holdRestWhileRobotAtFeet decides what to do with it (docs/motion.md "Session 14").
   static bool robotAtFeet(const world::WorldModel& world);
+  // The ball part (MotionRequest::ballAtFeet), told on every run not from the front as well.
+  static bool ballAtFeet(const world::WorldModel& world);
 
   void onEnter(behavior::Context& c) override;
   behavior::Capability capability(const behavior::Context& c, const behavior::Goal& g) const override;
