@@ -244,7 +244,7 @@ const MotionOutput& MotionSystem::step(const MotionInput& in, const MotionReques
     // The first back get-up is still at rest before its rock-up and a robot or the ball is at the feet: the
     // roll now (no failure counted; the front get-up follows it once the robot lies face down).
     gait_.reset();
-    startScript(config_.getUpRoll, false, in.time, in);
+    startScript(config_.getUpRoll, r.rollRight, in.time, in);
     lastGetUp_ = GetUpKind::kRoll;
     firstBackGetUp_ = false;
     rose_ = false;
@@ -286,7 +286,7 @@ const MotionOutput& MotionSystem::step(const MotionInput& in, const MotionReques
       gait_.reset();
       const std::size_t entry =
           afterShuffle && config_.entryAfterShuffle ? script->entryAfterShuffleLine() : 0;
-      startScript(name, false, in.time, in, entry);
+      startScript(name, kind == GetUpKind::kRoll && r.rollRight, in.time, in, entry);
       firstBackGetUp_ = kind == GetUpKind::kBack && lastGetUp_ == GetUpKind::kNone;
       autoGetUpActive_ = true;
       lastGetUp_ = kind;

@@ -86,6 +86,7 @@ Status GetUp::tick(Context& c, const Goal&) {
   r.feetBlocked = shuffleFirst && kind_ != motion::GetUpKind::kFront && feetBlocked(world);
   r.robotAtFeet = kind_ != motion::GetUpKind::kFront && robotAtFeet(world);
   r.ballAtFeet = kind_ != motion::GetUpKind::kFront && ballAtFeet(world);
+  r.rollRight = kind_ != motion::GetUpKind::kFront && leftSideBusier(world);
   return Status::Running;
 }
 
@@ -104,6 +105,20 @@ bool GetUp::robotAtFeet(const world::WorldModel& world) {
 
 bool GetUp::ballAtFeet(const world::WorldModel& world) {
   return world.ball().known() && alongTheLegs(world.ballRelative(), 0.1, 0.6, 0.2);
+}
+
+bool GetUp::leftSideBusier(const world::WorldModel& world) {
+  // Lying on the back the egocentric y axis points to the robot's left. The ball within 1.2 m and robots
+  // within 1 m, each counted on its side when it is more than 0.1 m aside.
+  int left = 0;
+  const auto count = [&left](const Eigen::Vector2d& local, double within) {
+    if (local.norm() > within || std::abs(local.y()) < 0.1) return;
+    left += local.y() > 0 ? 1 : -1;
+  };
+  if (world.ball().known()) count(world.ballRelative(), 1.2);
+  for (const auto& p : world.players().players())
+    count(world.pose().toLocal(p.position), 1.0);
+  return left > 0;
 }
 
 bool GetUp::feetBlocked(const world::WorldModel& world) {

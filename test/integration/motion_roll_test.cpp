@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -26,7 +27,7 @@ struct RollOutcome {
   std::string firstGetUp;            // the first script motion started after the fall
 };
 
-RollOutcome tipOverAndRecover(int type, bool rollFirst) {
+RollOutcome tipOverAndRecover(int type, bool rollFirst, bool rollRight = false) {
   sim::Simulation sim(sim::SimConfig{.seed = 7});
   const auto a = sim.addAgent(type);
   sim.setTeam(a, 1, protocol::Side::kLeft, "Roost");
@@ -52,6 +53,7 @@ RollOutcome tipOverAndRecover(int type, bool rollFirst) {
     if (p.acceleration) in.acc = *p.acceleration;
     MotionRequest request;
     request.robotAtFeet = true;  // as the get_up leaf says it from the world model
+    request.rollRight = rollRight;
     const int startedBefore = motion.getUpsStarted();
     protocol::Action action;
     const auto& velocities = motion.step(in, request).velocity;
@@ -85,10 +87,11 @@ RollOutcome tipOverAndRecover(int type, bool rollFirst) {
   return out;
 }
 
-class MotionRoll : public ::testing::TestWithParam<int> {};
+// (type, to the right: the script mirrored)
+class MotionRoll : public ::testing::TestWithParam<std::tuple<int, bool>> {};
 
 TEST_P(MotionRoll, ARobotOnItsBackWithARobotAtItsFeetRollsFaceDownAndGetsUp) {
-  const auto out = tipOverAndRecover(GetParam(), true);
+  const auto out = tipOverAndRecover(std::get<0>(GetParam()), true, std::get<1>(GetParam()));
   ASSERT_TRUE(out.onBackAt) << "the tip did not put the robot on its back";
   EXPECT_EQ(out.firstGetUp, "roll_to_front");
   ASSERT_TRUE(out.faceDownAt) << "never face down after lying on the back at " << *out.onBackAt;
@@ -105,7 +108,8 @@ TEST(MotionRollDefault, WithoutTheOptionTheBackGetUpComesFirst) {
   EXPECT_TRUE(out.upAt);
 }
 
-INSTANTIATE_TEST_SUITE_P(FieldedTypes, MotionRoll, ::testing::Values(0, 2, 4));
+INSTANTIATE_TEST_SUITE_P(FieldedTypesBothWays, MotionRoll,
+                         ::testing::Combine(::testing::Values(0, 2, 4), ::testing::Bool()));
 
 }  // namespace
 }  // namespace roost::test

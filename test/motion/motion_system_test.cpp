@@ -966,6 +966,22 @@ TEST(MotionSystem, ARobotAtTheFeetMakesTheRollComeFirst) {
   const S switched{
       {"getup_back", 0}, {"roll_probe", 0}, {"getup_back", 0}, {"shuffle_back", 0}, {"getup_back", 1}};
   EXPECT_EQ(run(40, true, -1), switched);
+  // rollRight plays the roll mirrored.
+  for (const bool right : {false, true}) {
+    MotionConfig config = setup.config;
+    config.rollFirstIfRobotAtFeet = true;
+    MotionSystem m(config, setup.scripts, setup.gaits);
+    Plant p;
+    p.in.acc = {0, 9.81, 0};
+    for (int i = 0; i < 500 && m.getUpsStarted() == 0; ++i) {
+      MotionRequest r;
+      r.robotAtFeet = true;
+      r.rollRight = right;
+      p.cycle(m, r);
+    }
+    EXPECT_EQ(m.activeScript(), "roll_probe");
+    EXPECT_EQ(m.activeScriptMirrored(), right);
+  }
   // The ball at the feet does it with rollFirstIfBallAtFeet (and only then).
   for (const bool on : {false, true}) {
     MotionConfig config = setup.config;

@@ -151,5 +151,28 @@ TEST(GetUp, TellsMotionOfARobotStandingAtTheFeet) {
   EXPECT_FALSE(told({0.6, 0.0}, {3, 2}, -1));     // lying on the front: the front get-up
 }
 
+// rollRight: the ball or robots beside the lying robot's left (egocentric +y lying on the back), more than
+// on its right.
+TEST(GetUp, AskForTheRollToTheRightWhenTheLeftSideIsBusier) {
+  const auto right = [](const Eigen::Vector2d& ball, const std::vector<Eigen::Vector2d>& robots) {
+    GetUpRuns r;
+    r.w.setBall(ball);
+    int id = 5;
+    for (const auto& at : robots)
+      r.w.others.push_back({"Other", id++, at});
+    r.w.stand(30);
+    r.w.fall(1);
+    r.w.resetRequest();
+    r.getUp.onEnter(r.w.context);
+    EXPECT_EQ(r.getUp.tick(r.w.context, {}), Status::Running);
+    return r.w.request.rollRight;
+  };
+  EXPECT_TRUE(right({0.3, 0.5}, {}));                           // the ball beside the left
+  EXPECT_FALSE(right({0.3, -0.5}, {}));                         // beside the right
+  EXPECT_FALSE(right({3, 2}, {}));                              // nothing near
+  EXPECT_TRUE(right({3, 2}, {{0.6, 0.5}}));                     // a robot on the left
+  EXPECT_FALSE(right({0.3, 0.5}, {{0.6, -0.5}, {0.7, -0.3}}));  // the ball left, two robots right
+}
+
 }  // namespace
 }  // namespace roost::skills

@@ -70,6 +70,10 @@ struct MotionRequest {
   // The caller's world model has the ball between the lying robot's feet
   // (MotionConfig::rollFirstIfBallAtFeet).
   bool ballAtFeet = false;
+  // Roll to the right (the roll script mirrored) instead of to the left: the caller has the ball or robots
+  // beside the lying robot's left (in session 14's matches every roll that failed rolled into the ball on
+  // the left and the robot going for it).
+  bool rollRight = false;
 };
 
 struct MotionInput {
@@ -227,6 +231,7 @@ class MotionSystem {
   int getUpsStarted() const { return getUpsStarted_; }  // get-ups autoGetUp started (cuts included)
   const StanceBalance& stanceBalance() const { return stance_; }
   const std::string& activeScript() const { return activeScript_; }
+  bool activeScriptMirrored() const { return activeMirrored_; }
   const MotionOutput& output() const { return out_; }
 
  private:

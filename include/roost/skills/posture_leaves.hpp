@@ -62,6 +62,9 @@ class GetUp : public behavior::Leaf {
   static bool robotAtFeet(const world::WorldModel& world);
   // The ball part (MotionRequest::ballAtFeet), told on every run not from the front as well.
   static bool ballAtFeet(const world::WorldModel& world);
+  // More of the ball (within 1.2 m) and robots (within 1 m) beside the left than the right: the request's
+  // rollRight, so that a roll goes the other way.
+  static bool leftSideBusier(const world::WorldModel& world);
 
   void onEnter(behavior::Context& c) override;
   behavior::Capability capability(const behavior::Context& c, const behavior::Goal& g) const override;
