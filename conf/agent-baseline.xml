@@ -3,6 +3,11 @@
      (own goal at -x), in metres and degrees, used for the beam before kick-off and after goals. -->
 <agent>
   <controller gain="8"/>
+  <!-- Session 14: lying on the back with a robot standing at the feet, roll onto the front (roll_to_front, to
+       the right when the left side is busier) and get up from there instead of the rock-up, whose legs land
+       on that robot. Both teams (the baseline shares the bodies and motion): in 12 short matches the baseline's
+       stretches down over 10 s went 52 -> 27, ours 5 -> 5 (docs/motion.md "Session 14"). -->
+  <get-up roll_if_robot_at_feet="true"/>
   <!-- The same bodies as conf/agent.xml, player by player, so that a match against the baseline compares the
        trees and nothing else. Until session 11 the baseline fielded types 1 and 3 as #2, #3, #8 and #10:
        those bodies do not get up under the self-collision foul (docs/motion.md), fell after the kick-off and

@@ -3,6 +3,11 @@
      (own goal at -x), in metres and degrees, used for the beam before kick-off and after goals. -->
 <agent>
   <controller gain="8"/>
+  <!-- Session 14: lying on the back with a robot standing at the feet, roll onto the front (roll_to_front, to
+       the right when the left side is busier) and get up from there instead of the rock-up, whose legs land
+       on that robot. Both teams (the baseline shares the bodies and motion): in 12 short matches the baseline's
+       stretches down over 10 s went 52 -> 27, ours 5 -> 5 (docs/motion.md "Session 14"). -->
+  <get-up roll_if_robot_at_feet="true"/>
   <!-- Getting up: each body plays its own script (motion's getup_front / getup_back, and the
        getup_back_type4 variant on type 4), all re-tuned in session 6 with roost-server's self-collision foul
        judged (docs/motion.md). Session 5 named getup_back_type4 for every body here (<get-up back=...>,
