@@ -12,6 +12,7 @@
 #include "roost/motion/fine_step.hpp"
 #include "roost/motion/motion_system.hpp"
 #include "roost/sim/simulation.hpp"
+#include "sim_motion_input.hpp"
 
 namespace roost::test {
 namespace {
@@ -46,13 +47,7 @@ Outcome goTo(const Eigen::Vector2d& localGoal, double beamYawDeg) {
   double goalYaw = 0;
   int stopCycle = -1;
   for (int c = 0; c < 100 + 750 && (stopCycle < 0 || c - stopCycle < 150); ++c) {
-    const auto p = sim.perceive(a);
-    motion::MotionInput in;
-    in.time = p.time.value_or(c * 0.02);
-    for (std::size_t i = 0; i < robot::kHingeCount; ++i)
-      in.angles[i] = robot::degToRad(p.jointAnglesDeg[i].value_or(0));
-    if (p.gyroDegPerSec) in.gyroDegPerSec = *p.gyroDegPerSec;
-    if (p.acceleration) in.acc = *p.acceleration;
+    const motion::MotionInput in = motionInputFrom(sim.perceive(a), c);
     const auto truth = sim.truth(a);
     const Eigen::Vector2d here(truth.torsoPosition.x(), truth.torsoPosition.y());
     if (c == 100) {

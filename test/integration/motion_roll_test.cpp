@@ -13,6 +13,7 @@
 
 #include "roost/motion/motion_system.hpp"
 #include "roost/sim/simulation.hpp"
+#include "sim_motion_input.hpp"
 
 namespace roost::test {
 namespace {
@@ -44,13 +45,7 @@ RollOutcome tipOverAndRecover(int type, bool rollFirst, bool rollRight = false) 
   RollOutcome out;
   double upSince = -1;
   for (int c = 0; c < 1200 && !out.upAt; ++c) {
-    const auto p = sim.perceive(a);
-    motion::MotionInput in;
-    in.time = p.time.value_or(c * 0.02);
-    for (std::size_t i = 0; i < robot::kHingeCount; ++i)
-      in.angles[i] = robot::degToRad(p.jointAnglesDeg[i].value_or(0));
-    if (p.gyroDegPerSec) in.gyroDegPerSec = *p.gyroDegPerSec;
-    if (p.acceleration) in.acc = *p.acceleration;
+    const motion::MotionInput in = motionInputFrom(sim.perceive(a), c);
     MotionRequest request;
     request.robotAtFeet = true;  // as the get_up leaf says it from the world model
     request.rollRight = rollRight;

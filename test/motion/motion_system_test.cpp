@@ -966,36 +966,33 @@ TEST(MotionSystem, ARobotAtTheFeetMakesTheRollComeFirst) {
   const S switched{
       {"getup_back", 0}, {"roll_probe", 0}, {"getup_back", 0}, {"shuffle_back", 0}, {"getup_back", 1}};
   EXPECT_EQ(run(40, true, -1), switched);
+  // The first get-up a fall on the back starts with `config` and the same request every cycle, and whether
+  // it plays mirrored.
+  const auto firstGetUp = [&](const MotionConfig& config, const MotionRequest& r) {
+    MotionSystem m(config, setup.scripts, setup.gaits);
+    Plant p;
+    p.in.acc = {0, 9.81, 0};
+    for (int i = 0; i < 500 && m.getUpsStarted() == 0; ++i)
+      p.cycle(m, r);
+    return std::pair{m.activeScript(), m.activeScriptMirrored()};
+  };
   // rollRight plays the roll mirrored.
   for (const bool right : {false, true}) {
     MotionConfig config = setup.config;
     config.rollFirstIfRobotAtFeet = true;
-    MotionSystem m(config, setup.scripts, setup.gaits);
-    Plant p;
-    p.in.acc = {0, 9.81, 0};
-    for (int i = 0; i < 500 && m.getUpsStarted() == 0; ++i) {
-      MotionRequest r;
-      r.robotAtFeet = true;
-      r.rollRight = right;
-      p.cycle(m, r);
-    }
-    EXPECT_EQ(m.activeScript(), "roll_probe");
-    EXPECT_EQ(m.activeScriptMirrored(), right);
+    MotionRequest r;
+    r.robotAtFeet = true;
+    r.rollRight = right;
+    EXPECT_EQ(firstGetUp(config, r), std::pair(std::string("roll_probe"), right));
   }
   // The ball at the feet does it with rollFirstIfBallAtFeet (and only then).
   for (const bool on : {false, true}) {
     MotionConfig config = setup.config;
     config.rollFirstIfBallAtFeet = on;
     config.rollAfterFailedBack = -1;
-    MotionSystem m(config, setup.scripts, setup.gaits);
-    Plant p;
-    p.in.acc = {0, 9.81, 0};
-    for (int i = 0; i < 500 && m.getUpsStarted() == 0; ++i) {
-      MotionRequest r;
-      r.ballAtFeet = true;
-      p.cycle(m, r);
-    }
-    EXPECT_EQ(m.activeScript(), on ? "roll_probe" : "getup_back");
+    MotionRequest r;
+    r.ballAtFeet = true;
+    EXPECT_EQ(firstGetUp(config, r).first, on ? "roll_probe" : "getup_back");
   }
   // With the old escalation (rollAfterFailedBack 1) as well: the roll first, then after each failed back.
   EXPECT_EQ(

@@ -3,6 +3,7 @@
 // after it plays the back script; a roll, when named, comes first.
 
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -41,6 +42,25 @@ struct GetUpRuns {
     EXPECT_EQ(tick(), Status::Success);
   }
 };
+
+// The request of the leaf's first tick after a fall (fallDirection as SkillWorld::fall), with the ball and
+// other robots (standing, seen before the fall) at places given in the robot's frame.
+motion::MotionRequest requestAfterFall(const Eigen::Vector2d& ball,
+                                       const std::vector<Eigen::Vector2d>& robots, int fallDirection,
+                                       bool shuffleFirst = false) {
+  GetUpRuns r;
+  r.getUp.shuffleFirst = shuffleFirst;
+  r.w.setBall(ball);
+  int id = 5;
+  for (const auto& at : robots)
+    r.w.others.push_back({"Other", id++, at});
+  r.w.stand(30);  // seen
+  r.w.fall(fallDirection);
+  r.w.resetRequest();
+  r.getUp.onEnter(r.w.context);
+  EXPECT_EQ(r.getUp.tick(r.w.context, {}), Status::Running);
+  return r.w.request;
+}
 
 TEST(GetUp, AfterAFailedBackRunShufflesThenPlaysTheBackScript) {
   GetUpRuns r;
@@ -95,15 +115,7 @@ TEST(GetUp, TheRollComesBeforeTheShuffleAndNoShuffleWithoutAScript) {
 // robot seen standing 0.6 m along the legs (set) or 1.5 m away (not).
 TEST(GetUp, ShuffleFirstTellsMotionWhenTheBallIsAtTheFeet) {
   const auto blockedWithBallAt = [](const Eigen::Vector2d& ball, bool on, int fallDirection) {
-    GetUpRuns r;
-    r.getUp.shuffleFirst = on;
-    r.w.setBall(ball);
-    r.w.stand(30);  // seen
-    r.w.fall(fallDirection);
-    r.w.resetRequest();
-    r.getUp.onEnter(r.w.context);
-    EXPECT_EQ(r.getUp.tick(r.w.context, {}), Status::Running);
-    return r.w.request.feetBlocked;
+    return requestAfterFall(ball, {}, fallDirection, on).feetBlocked;
   };
   EXPECT_TRUE(blockedWithBallAt({0.35, 0.0}, true, 1));
   EXPECT_FALSE(blockedWithBallAt({0.35, 0.0}, false, 1));  // the default: off
@@ -112,16 +124,7 @@ TEST(GetUp, ShuffleFirstTellsMotionWhenTheBallIsAtTheFeet) {
   EXPECT_FALSE(blockedWithBallAt({0.35, 0.0}, true, -1));  // lying on the front: the front get-up
   // A robot (seen standing before the fall) 0.6 m along the legs: set; 1.5 m away: not (no ball near).
   const auto blockedWithRobotAt = [](const Eigen::Vector2d& at) {
-    GetUpRuns r;
-    r.getUp.shuffleFirst = true;
-    r.w.setBall(Eigen::Vector2d(3, 2));
-    r.w.others.push_back({"Other", 5, at});
-    r.w.stand(30);
-    r.w.fall(1);
-    r.w.resetRequest();
-    r.getUp.onEnter(r.w.context);
-    EXPECT_EQ(r.getUp.tick(r.w.context, {}), Status::Running);
-    return r.w.request.feetBlocked;
+    return requestAfterFall({3, 2}, {at}, 1, true).feetBlocked;
   };
   EXPECT_TRUE(blockedWithRobotAt({0.6, 0.0}));
   EXPECT_FALSE(blockedWithRobotAt({1.5, 0.0}));
@@ -131,17 +134,10 @@ TEST(GetUp, ShuffleFirstTellsMotionWhenTheBallIsAtTheFeet) {
 // seen standing at the feet only: not for the ball there, a robot further or aside, or lying on the front.
 TEST(GetUp, TellsMotionOfARobotStandingAtTheFeet) {
   const auto told = [](const Eigen::Vector2d& robot, const Eigen::Vector2d& ball, int fallDirection) {
-    GetUpRuns r;
-    r.w.setBall(ball);
-    r.w.others.push_back({"Other", 5, robot});
-    r.w.stand(30);
-    r.w.fall(fallDirection);
-    r.w.resetRequest();
-    r.getUp.onEnter(r.w.context);
-    EXPECT_EQ(r.getUp.tick(r.w.context, {}), Status::Running);
-    EXPECT_FALSE(r.w.request.feetBlocked);  // shuffle_first is off
-    EXPECT_EQ(r.w.request.ballAtFeet, fallDirection > 0 && ball.x() < 0.6 && std::abs(ball.y()) <= 0.2);
-    return r.w.request.robotAtFeet;
+    const motion::MotionRequest request = requestAfterFall(ball, {robot}, fallDirection);
+    EXPECT_FALSE(request.feetBlocked);  // shuffle_first is off
+    EXPECT_EQ(request.ballAtFeet, fallDirection > 0 && ball.x() < 0.6 && std::abs(ball.y()) <= 0.2);
+    return request.robotAtFeet;
   };
   EXPECT_TRUE(told({0.6, 0.0}, {3, 2}, 1));
   EXPECT_TRUE(told({0.85, -0.3}, {3, 2}, 1));
@@ -155,17 +151,7 @@ TEST(GetUp, TellsMotionOfARobotStandingAtTheFeet) {
 // on its right.
 TEST(GetUp, AskForTheRollToTheRightWhenTheLeftSideIsBusier) {
   const auto right = [](const Eigen::Vector2d& ball, const std::vector<Eigen::Vector2d>& robots) {
-    GetUpRuns r;
-    r.w.setBall(ball);
-    int id = 5;
-    for (const auto& at : robots)
-      r.w.others.push_back({"Other", id++, at});
-    r.w.stand(30);
-    r.w.fall(1);
-    r.w.resetRequest();
-    r.getUp.onEnter(r.w.context);
-    EXPECT_EQ(r.getUp.tick(r.w.context, {}), Status::Running);
-    return r.w.request.rollRight;
+    return requestAfterFall(ball, robots, 1).rollRight;
   };
   EXPECT_TRUE(right({0.3, 0.5}, {}));                           // the ball beside the left
   EXPECT_FALSE(right({0.3, -0.5}, {}));                         // beside the right
