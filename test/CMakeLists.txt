@@ -51,3 +51,7 @@ if(ROOST_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
 add_subdirectory(fuzz)
+
+# scripts/match's summary of a game log (python3, which the script needs anyway), on a constructed log.
+add_test(NAME match_summary COMMAND bash ${CMAKE_SOURCE_DIR}/test/scripts/match_summary_test.sh)
+set_tests_properties(match_summary PROPERTIES LABELS unit TIMEOUT 60)
