@@ -83,10 +83,11 @@ Status GetUp::tick(Context& c, const Goal&) {
   // The first tick cuts whatever the gait or a kick was doing; later ones must not restart the script
   // (motion's own autoGetUp may have started the same script under another run number).
   r.interrupt = c.time <= start_;
-  r.feetBlocked = shuffleFirst && kind_ != motion::GetUpKind::kFront && feetBlocked(world);
-  r.robotAtFeet = kind_ != motion::GetUpKind::kFront && robotAtFeet(world);
-  r.ballAtFeet = kind_ != motion::GetUpKind::kFront && ballAtFeet(world);
-  r.rollRight = kind_ != motion::GetUpKind::kFront && leftSideBusier(world);
+  const bool fromBack = kind_ != motion::GetUpKind::kFront;
+  r.robotAtFeet = fromBack && robotAtFeet(world);
+  r.ballAtFeet = fromBack && ballAtFeet(world);
+  r.feetBlocked = shuffleFirst && (r.robotAtFeet || r.ballAtFeet);
+  r.rollRight = fromBack && leftSideBusier(world);
   return Status::Running;
 }
 
@@ -119,10 +120,6 @@ bool GetUp::leftSideBusier(const world::WorldModel& world) {
   for (const auto& p : world.players().players())
     count(world.pose().toLocal(p.position), 1.0);
   return left > 0;
-}
-
-bool GetUp::feetBlocked(const world::WorldModel& world) {
-  return ballAtFeet(world) || robotAtFeet(world);
 }
 
 void registerPostureLeaves(behavior::Registry& registry) {

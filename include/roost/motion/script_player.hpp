@@ -28,7 +28,6 @@ class ScriptPlayer {
   // While held, the current line does not end (its targets stay); released, it ends as it would have
   // (a line held past its wait ends at the next step). start() and stop() release it.
   void hold(bool on) { held_ = on; }
-  bool held() const { return held_; }
 
   // Advances by the measured angles at time `now` and returns this cycle's targets.
   const ScriptFrame& step(double now, const robot::JointArray& angles);

@@ -54,13 +54,12 @@ class GetUp : public behavior::Leaf {
   // Off by default until measured in matches.
   bool shuffleFirst = false;
 
-  // The ball within 0.1-0.6 m along the legs and 0.2 m aside, or a robot not fallen 0.45-0.9 m along them
-  // and 0.35 m aside (lying on the back the world model's egocentric x axis points to the feet).
-  static bool feetBlocked(const world::WorldModel& world);
-  // Only the robot part of it: every run not from the front tells motion (MotionRequest::robotAtFeet), whose
-  // MotionConfig::holdRestWhileRobotAtFeet decides what to do with it (docs/motion.md "Session 14").
+  // Lying on the back the world model's egocentric x axis points to the feet. A robot not fallen 0.45-0.9 m
+  // along the legs and 0.35 m aside: every run not from the front tells motion (MotionRequest::robotAtFeet),
+  // whose MotionConfig decides what to do with it (docs/motion.md "Session 14").
   static bool robotAtFeet(const world::WorldModel& world);
-  // The ball part (MotionRequest::ballAtFeet), told on every run not from the front as well.
+  // The ball within 0.1-0.6 m along the legs and 0.2 m aside (MotionRequest::ballAtFeet), told the same way.
+  // Either of the two is the request's feetBlocked when shuffleFirst is on.
   static bool ballAtFeet(const world::WorldModel& world);
   // More of the ball (within 1.2 m) and robots (within 1 m) beside the left than the right: the request's
   // rollRight, so that a roll goes the other way.
