@@ -69,6 +69,7 @@ AgentConfig loadAgentConfig(const std::string& path) {
       config.holdRestWhileRobotAtFeet = xml.doubleAttribute(node, "hold_for_robot_at_feet", 0.0, 10.0);
       config.rollFirstIfRobotAtFeet = xml.boolAttribute(node, "roll_if_robot_at_feet");
       config.rollFirstIfBallAtFeet = xml.boolAttribute(node, "roll_if_ball_at_feet");
+      config.rollFirstFromBack = xml.boolAttribute(node, "roll_always");
     } else if (isElement(node, "player-classes")) {
       // Read by the behavior module (docs/behavior.md): which tree each player class plays.
     } else {

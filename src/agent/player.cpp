@@ -72,6 +72,7 @@ motion::MotionSystem Player::makeMotionSystem() {
   if (config_.holdRestWhileRobotAtFeet) mc.holdRestWhileRobotAtFeet = *config_.holdRestWhileRobotAtFeet;
   if (config_.rollFirstIfRobotAtFeet) mc.rollFirstIfRobotAtFeet = *config_.rollFirstIfRobotAtFeet;
   if (config_.rollFirstIfBallAtFeet) mc.rollFirstIfBallAtFeet = *config_.rollFirstIfBallAtFeet;
+  if (config_.rollFirstFromBack) mc.rollFirstFromBack = *config_.rollFirstFromBack;
   std::vector<std::string> errors;
   auto system = motion::MotionSystem::fromConf(config_.confDir, mc, errors);
   for (const auto& e : errors)

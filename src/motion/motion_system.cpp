@@ -236,7 +236,7 @@ const MotionOutput& MotionSystem::step(const MotionInput& in, const MotionReques
   }
   const bool shuffleFirst = config_.shuffleFirstIfFeetBlocked && r.feetBlocked && failedBack_ == 0 &&
                             findScript(config_.getUpShuffle) != nullptr;
-  const bool rollWanted = ((config_.rollFirstIfRobotAtFeet && r.robotAtFeet) ||
+  const bool rollWanted = (config_.rollFirstFromBack || (config_.rollFirstIfRobotAtFeet && r.robotAtFeet) ||
                            (config_.rollFirstIfBallAtFeet && r.ballAtFeet)) &&
                           failedBack_ == 0 && findScript(config_.getUpRoll) != nullptr;
   if (rollWanted && gettingUp && lastGetUp_ == GetUpKind::kBack && firstBackGetUp_ &&

@@ -139,6 +139,9 @@ TEST(AgentConfig, ReadsTheRestHoldForARobotAtTheFeetAndRejectsBadValues) {
   EXPECT_FALSE(loadAgentConfig((dir / "agent.xml").string()).rollFirstIfBallAtFeet);
   std::ofstream(dir / "agent.xml") << "<agent>\n<get-up roll_if_ball_at_feet=\"false\"/>\n</agent>\n";
   EXPECT_EQ(loadAgentConfig((dir / "agent.xml").string()).rollFirstIfBallAtFeet, false);
+  EXPECT_FALSE(loadAgentConfig((dir / "agent.xml").string()).rollFirstFromBack) << "motion's default";
+  std::ofstream(dir / "agent.xml") << "<agent>\n<get-up roll_always=\"true\"/>\n</agent>\n";
+  EXPECT_EQ(loadAgentConfig((dir / "agent.xml").string()).rollFirstFromBack, true);
   std::ofstream(dir / "agent.xml") << "<agent>\n\n<get-up roll_if_robot_at_feet=\"often\"/>\n</agent>\n";
   EXPECT_THROW(loadAgentConfig((dir / "agent.xml").string()), ConfigError);
   for (const char* bad : {"-1", "nan", "11", "soon"}) {

@@ -994,6 +994,17 @@ TEST(MotionSystem, ARobotAtTheFeetMakesTheRollComeFirst) {
     r.ballAtFeet = true;
     EXPECT_EQ(firstGetUp(config, r).first, on ? "roll_probe" : "getup_back");
   }
+  // rollFirstFromBack: the roll first with nothing at the feet, mirrored as rollRight says; the request's
+  // flags change nothing then.
+  for (const bool right : {false, true}) {
+    MotionConfig config = setup.config;
+    config.rollFirstFromBack = true;
+    MotionRequest r;
+    r.rollRight = right;
+    EXPECT_EQ(firstGetUp(config, r), std::pair(std::string("roll_probe"), right));
+    config.rollFirstFromBack = false;
+    EXPECT_EQ(firstGetUp(config, r).first, "getup_back");
+  }
   // With the old escalation (rollAfterFailedBack 1) as well: the roll first, then after each failed back.
   EXPECT_EQ(
       run(0, true, 1),

@@ -37,6 +37,8 @@ struct AgentConfig {
   std::optional<bool> rollFirstIfRobotAtFeet;
   // <get-up roll_if_ball_at_feet="true|false">: motion::MotionConfig::rollFirstIfBallAtFeet; unset: motion's.
   std::optional<bool> rollFirstIfBallAtFeet;
+  // <get-up roll_always="true|false">: motion::MotionConfig::rollFirstFromBack; unset: motion's.
+  std::optional<bool> rollFirstFromBack;
 
   // The player entry for a uniform number; a default player (type 0, beamed apart on the own half) when the
   // file has none for it.
