@@ -21,6 +21,10 @@ world::WorldModelConfig worldConfig(const PlayerOptions& options) {
 }
 
 constexpr double kCycleSeconds = 0.02;
+// A beam of a lying robot waits until its joints are this close to the stand posture (rad), at most so long
+// (s): from lying the posture is reached in ~0.4 s.
+constexpr double kBeamPostureTolerance = 5.0 * 3.14159265358979323846 / 180.0;
+constexpr double kBeamPostureWait = 1.5;
 
 bool beamAllowedIn(protocol::PlayMode mode) {
   return mode == protocol::PlayMode::kBeforeKickOff || mode == protocol::PlayMode::kGoalLeft ||
@@ -184,7 +188,19 @@ std::string Player::onMessage(std::string_view message) {
   if (!report.rejected.empty()) log(LogLevel::kWarn, "perception: " + joined(report.rejected));
   if (world_.playMode() && !beamAllowedIn(*world_.playMode())) beamedInMode_.reset();
 
-  if (shouldBeam()) {
+  if (!shouldBeam()) {
+    beamWaitSince_.reset();
+  } else if (!beamWaitSince_ && (world_.fallen() || motion_.gettingUp())) {
+    // The server puts a beamed robot upright with its joints as they are: from a get-up's squat or a
+    // lying pose it falls straight away. The stand posture first (bounded: a joint may be held).
+    beamWaitSince_ = world_.time();
+  }
+  const bool beamReady =
+      !beamWaitSince_ ||
+      motion::MotionSystem::standPostureError(world_.body().joints()) <= kBeamPostureTolerance ||
+      world_.time() - *beamWaitSince_ >= kBeamPostureWait;
+  if (shouldBeam() && beamReady) {
+    beamWaitSince_.reset();
     action.beam = protocol::BeamRequest{player_.beamX, player_.beamY, player_.beamRotDeg};
     world_.notifyBeam(player_.beamX, player_.beamY, player_.beamRotDeg);
     motion_.placedUpright();
@@ -196,6 +212,13 @@ std::string Player::onMessage(std::string_view message) {
   kickOffHold_.update(world_);
   info_.kickOffHold = kickOffHold_.holding();
   think();
+  if (beamWaitSince_) {
+    request_ = motion::MotionRequest{};
+    request_.kind = motion::MotionRequest::Kind::kPosture;
+    request_.posture = "stand";
+    request_.interrupt = true;
+  }
+  motion_.holdForBeam(beamWaitSince_.has_value());
   if (beliefLog_) beliefLog_->write(world_, activeBehaviorPath());
 
   motion::MotionInput input;

@@ -102,6 +102,14 @@ void MotionSystem::startScript(const std::string& name, bool mirrored, double no
   ++activeRun_;
 }
 
+double MotionSystem::standPostureError(const robot::JointArray& angles) {
+  const robot::JointArray& stand = standPosture();
+  double error = 0;
+  for (std::size_t i = 2; i < robot::kHingeCount; ++i)  // 0, 1: the head
+    error = std::max(error, std::abs(angles[i] - stand[i]));
+  return error;
+}
+
 bool MotionSystem::isGetUp(const std::string& name) const {
   return name == config_.getUpFront || name == config_.getUpBack || name == config_.getUpRoll ||
          name == config_.getUpShuffle ||
@@ -158,6 +166,7 @@ void MotionSystem::updateSettling(const MotionInput& in, double dt) {
 }
 
 void MotionSystem::placedUpright() {
+  beamHold_ = false;
   // A robot beamed standing (the usual case) keeps everything as it was.
   if (fall_.state() == BodyState::kUpright && !autoGetUpActive_ && !settling_) return;
   player_.stop();
@@ -215,6 +224,15 @@ const MotionOutput& MotionSystem::step(const MotionInput& in, const MotionReques
   stance_.update(in.gyroDegPerSec, in.acc, dt);
   updateSettling(in, dt);
   updateGetUpEscalation(dt);
+  if (beamHold_) {
+    // About to be beamed upright: no script (a get-up would go on from its lying pose), no gait.
+    if (scriptActive_) player_.stop();
+    scriptActive_ = false;
+    autoGetUpActive_ = false;
+    wasGetUpRunning_ = false;
+    settling_ = false;
+    gait_.reset();
+  }
   bool gettingUp = autoGetUpActive_ && player_.running();
   // A get-up that raised the torso and lies again has failed: it is cut, and the next one starts now. So
   // has one that lies once it is past its script's fail=lying line (after the rock-up): the torso did not
@@ -260,7 +278,7 @@ const MotionOutput& MotionSystem::step(const MotionInput& in, const MotionReques
     rose_ = false;
     ++getUpsStarted_;
   }
-  if (config_.autoGetUp && (fall_.fallen() || cutNow) && !gettingUp) {
+  if (config_.autoGetUp && (fall_.fallen() || cutNow) && !gettingUp && !beamHold_) {
     if (lastGetUp_ == GetUpKind::kBack) {
       ++failedBack_;
     } else if (lastGetUp_ == GetUpKind::kRoll) {
@@ -295,7 +313,7 @@ const MotionOutput& MotionSystem::step(const MotionInput& in, const MotionReques
     } else {
       out_.error = "fallen, but get-up script '" + name + "' is not loaded";
     }
-  } else if (!gettingUp) {
+  } else if (!gettingUp && !beamHold_) {
     // While settling after a get-up, only another get-up may start (a kick waits like the walk does).
     const bool deferred = settling_ && r.kind == MotionRequest::Kind::kScript && !isGetUp(r.script);
     if (!deferred) {
@@ -316,7 +334,7 @@ const MotionOutput& MotionSystem::step(const MotionInput& in, const MotionReques
       out_.error = "unknown gait '" + gaitName + "'";
     }
   }
-  const bool walkWanted = r.kind == MotionRequest::Kind::kWalk && !scriptActive_ && !settling_;
+  const bool walkWanted = r.kind == MotionRequest::Kind::kWalk && !scriptActive_ && !settling_ && !beamHold_;
   if (walkWanted || !gait_.idle()) gait_.step(dt, r.walk, walkWanted);
   const bool gaitActive = !gait_.idle();
   const auto& gains = gait_.gait().balance;

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <numbers>
 #include <vector>
 
 #include "roost/motion/posture.hpp"
@@ -102,6 +103,54 @@ TEST(Player, InitsOnceThenBeamsWhenItKnowsItsSideAndHoldsThePosture) {
 
   // Still BeforeKickOff: no second beam.
   EXPECT_FALSE(parse(player.onMessage(messages[2])).beam);
+}
+
+// A server message for unum 1 on the left in `mode`, the robot lying on its back (ACC along the chest)
+// with its hinges at `anglesDeg`.
+std::string lyingMessage(double time, const char* mode, const robot::JointArray& anglesDeg) {
+  std::string m = "(time (now " + std::to_string(time) + "))(GS (unum 1) (team left) (t 0.00) (pm " + mode +
+                  "))(GYR (n torso) (rt 0 0 0))(ACC (n torso) (a 0 9.81 0))";
+  for (std::size_t j = 0; j < robot::kHingeCount; ++j)
+    m += "(HJ (n " + std::string(robot::kJoints[j].perceptor) + ") (ax " + std::to_string(anglesDeg[j]) + "))";
+  return m;
+}
+
+// Beamed, a robot is put upright with its joints as they are: one lying or getting up first takes the stand
+// posture (no get-up meanwhile), and is beamed once there, or after 1.5 s at the latest.
+TEST(Player, ALyingRobotTakesTheStandPostureBeforeItIsBeamed) {
+  robot::JointArray squat{};  // getup_back's push, where session 15's half-time beam found a robot
+  squat[robot::index(robot::JointId::kLLeg3)] = squat[robot::index(robot::JointId::kRLeg3)] = 100;
+  squat[robot::index(robot::JointId::kLLeg4)] = squat[robot::index(robot::JointId::kRLeg4)] = -130;
+  squat[robot::index(robot::JointId::kLLeg5)] = squat[robot::index(robot::JointId::kRLeg5)] = 68;
+  robot::JointArray stand{};
+  for (std::size_t j = 0; j < robot::kHingeCount; ++j)
+    stand[j] = motion::standPosture()[j] * 180 / std::numbers::pi;
+  const auto beamedAt = [&](bool reachesStand) {
+    Player player(options("Roost", 1, true), configWithKeeper());
+    double t = 10;
+    for (int k = 0; k < 100; ++k, t += 0.02)  // PlayOn: no beam, the get-up starts
+      EXPECT_FALSE(parse(player.onMessage(lyingMessage(t, "PlayOn", squat))).beam);
+    EXPECT_TRUE(player.world().fallen());
+    EXPECT_TRUE(player.motion().gettingUp());
+    const double modeStart = t;
+    for (int k = 0; k < 100; ++k, t += 0.02) {
+      const bool there = reachesStand && t - modeStart >= 0.4;
+      const auto reply = parse(player.onMessage(lyingMessage(t, "BeforeKickOff", there ? stand : squat)));
+      if (reply.beam) {
+        EXPECT_FALSE(player.motion().holdingForBeam());
+        return t - modeStart;
+      }
+      EXPECT_TRUE(player.motion().holdingForBeam());
+      EXPECT_FALSE(player.motion().gettingUp()) << "at " << t;
+      EXPECT_EQ(player.motionRequest().kind, motion::MotionRequest::Kind::kPosture);
+      EXPECT_EQ(player.motionRequest().posture, "stand");
+      const std::size_t knee = robot::index(robot::JointId::kLLeg4);
+      EXPECT_GT(*reply.jointVelocities[knee], 0) << "the knee unfolds towards the stand posture's -50 deg";
+    }
+    return -1.0;
+  };
+  EXPECT_NEAR(beamedAt(true), 0.4, 0.021);
+  EXPECT_NEAR(beamedAt(false), 1.5, 0.021);
 }
 
 TEST(Player, BrokenServerMessageIsCountedAndAnsweredWithSynOnly) {

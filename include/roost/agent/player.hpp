@@ -88,6 +88,8 @@ class Player {
   std::optional<world::Odometry> pendingOdometry_;
   bool initSent_ = false;
   std::optional<protocol::PlayMode> beamedInMode_;
+  // Since when a beam waits for a lying robot's joints to reach the stand posture (server time).
+  std::optional<double> beamWaitSince_;
   std::uint64_t cycles_ = 0;
   std::uint64_t badMessages_ = 0;
   std::unique_ptr<BeliefLog> beliefLog_;

@@ -218,6 +218,16 @@ class MotionSystem {
   // the fall detector and the get-up escalation start again from upright, the gait from rest. Nothing
   // changes for a robot upright and not getting up.
   void placedUpright();
+  // The agent will beam a lying robot (or one getting up) as soon as its joints are in the stand posture:
+  // while on, no get-up starts or goes on, scripts and the gait stop, and the request's posture is held.
+  // placedUpright() or holdForBeam(false) ends it. (Session 15: beamed at half time in the rock-up's squat,
+  // a robot was put upright and fell at once, down another 8 s; docs/motion.md "Session 15".)
+  void holdForBeam(bool on) { beamHold_ = on; }
+  bool holdingForBeam() const { return beamHold_; }
+  // A get-up script is running (started by autoGetUp or requested).
+  bool gettingUp() const { return player_.running() && isGetUp(activeScript_); }
+  // The largest difference between `angles` and the stand posture over the arm and leg joints, rad.
+  static double standPostureError(const robot::JointArray& angles);
 
   void setBalance(bool on) { config_.balance = on; }
   bool balance() const { return config_.balance; }
@@ -302,6 +312,7 @@ class MotionSystem {
   robot::JointArray blendAlpha_{};
   robot::JointArray speedCaps_{};
   bool first_ = true;
+  bool beamHold_ = false;
 };
 
 }  // namespace roost::motion
