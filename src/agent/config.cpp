@@ -70,6 +70,7 @@ AgentConfig loadAgentConfig(const std::string& path) {
       config.rollFirstIfRobotAtFeet = xml.boolAttribute(node, "roll_if_robot_at_feet");
       config.rollFirstIfBallAtFeet = xml.boolAttribute(node, "roll_if_ball_at_feet");
       config.rollFirstFromBack = xml.boolAttribute(node, "roll_always");
+      config.rollAfterFailedBack = xml.intAttribute(node, "roll_after_failed", -1, 10);
     } else if (isElement(node, "player-classes")) {
       // Read by the behavior module (docs/behavior.md): which tree each player class plays.
     } else {

@@ -77,6 +77,7 @@ motion::MotionSystem Player::makeMotionSystem() {
   if (config_.rollFirstIfRobotAtFeet) mc.rollFirstIfRobotAtFeet = *config_.rollFirstIfRobotAtFeet;
   if (config_.rollFirstIfBallAtFeet) mc.rollFirstIfBallAtFeet = *config_.rollFirstIfBallAtFeet;
   if (config_.rollFirstFromBack) mc.rollFirstFromBack = *config_.rollFirstFromBack;
+  if (config_.rollAfterFailedBack) mc.rollAfterFailedBack = *config_.rollAfterFailedBack;
   std::vector<std::string> errors;
   auto system = motion::MotionSystem::fromConf(config_.confDir, mc, errors);
   for (const auto& e : errors)

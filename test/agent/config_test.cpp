@@ -142,6 +142,11 @@ TEST(AgentConfig, ReadsTheRestHoldForARobotAtTheFeetAndRejectsBadValues) {
   EXPECT_FALSE(loadAgentConfig((dir / "agent.xml").string()).rollFirstFromBack) << "motion's default";
   std::ofstream(dir / "agent.xml") << "<agent>\n<get-up roll_always=\"true\"/>\n</agent>\n";
   EXPECT_EQ(loadAgentConfig((dir / "agent.xml").string()).rollFirstFromBack, true);
+  EXPECT_FALSE(loadAgentConfig((dir / "agent.xml").string()).rollAfterFailedBack) << "motion's default";
+  std::ofstream(dir / "agent.xml") << "<agent>\n<get-up roll_after_failed=\"1\"/>\n</agent>\n";
+  EXPECT_EQ(loadAgentConfig((dir / "agent.xml").string()).rollAfterFailedBack, 1);
+  std::ofstream(dir / "agent.xml") << "<agent>\n\n<get-up roll_after_failed=\"-2\"/>\n</agent>\n";
+  EXPECT_THROW(loadAgentConfig((dir / "agent.xml").string()), ConfigError);
   std::ofstream(dir / "agent.xml") << "<agent>\n\n<get-up roll_if_robot_at_feet=\"often\"/>\n</agent>\n";
   EXPECT_THROW(loadAgentConfig((dir / "agent.xml").string()), ConfigError);
   for (const char* bad : {"-1", "nan", "11", "soon"}) {

@@ -39,6 +39,8 @@ struct AgentConfig {
   std::optional<bool> rollFirstIfBallAtFeet;
   // <get-up roll_always="true|false">: motion::MotionConfig::rollFirstFromBack; unset: motion's.
   std::optional<bool> rollFirstFromBack;
+  // <get-up roll_after_failed="N">: motion::MotionConfig::rollAfterFailedBack (-1: never); unset: motion's.
+  std::optional<int> rollAfterFailedBack;
 
   // The player entry for a uniform number; a default player (type 0, beamed apart on the own half) when the
   // file has none for it.
