@@ -7,7 +7,10 @@
        the right when the left side is busier) and get up from there instead of the rock-up, whose legs land
        on that robot. Both teams (the baseline shares the bodies and motion): in 12 short matches the baseline's
        stretches down over 10 s went 52 -> 27, ours 5 -> 5 (docs/motion.md "Session 14"). -->
-  <get-up roll_if_robot_at_feet="true"/>
+  <!-- Session 15: every fall's first get-up from the back is the roll (roll_always), and the roll comes again
+       after each failed back get-up (roll_after_failed="1"). 12 short matches against session 14's conf:
+       stretches down over 10 s, ours 5 -> 3, the baseline's 27 -> 13 (docs/motion.md "Session 15"). -->
+  <get-up roll_if_robot_at_feet="true" roll_always="true" roll_after_failed="1"/>
   <!-- The same bodies as conf/agent.xml, player by player, so that a match against the baseline compares the
        trees and nothing else. Until session 11 the baseline fielded types 1 and 3 as #2, #3, #8 and #10:
        those bodies do not get up under the self-collision foul (docs/motion.md), fell after the kick-off and

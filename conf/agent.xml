@@ -7,7 +7,10 @@
        the right when the left side is busier) and get up from there instead of the rock-up, whose legs land
        on that robot. Both teams (the baseline shares the bodies and motion): in 12 short matches the baseline's
        stretches down over 10 s went 52 -> 27, ours 5 -> 5 (docs/motion.md "Session 14"). -->
-  <get-up roll_if_robot_at_feet="true"/>
+  <!-- Session 15: every fall's first get-up from the back is the roll (roll_always), and the roll comes again
+       after each failed back get-up (roll_after_failed="1"). 12 short matches against session 14's conf:
+       stretches down over 10 s, ours 5 -> 3, the baseline's 27 -> 13 (docs/motion.md "Session 15"). -->
+  <get-up roll_if_robot_at_feet="true" roll_always="true" roll_after_failed="1"/>
   <!-- Getting up: each body plays its own script (motion's getup_front / getup_back, and the
        getup_back_type4 variant on type 4), all re-tuned in session 6 with roost-server's self-collision foul
        judged (docs/motion.md). Session 5 named getup_back_type4 for every body here (<get-up back=...>,

@@ -111,7 +111,8 @@ std::string lyingMessage(double time, const char* mode, const robot::JointArray&
   std::string m = "(time (now " + std::to_string(time) + "))(GS (unum 1) (team left) (t 0.00) (pm " + mode +
                   "))(GYR (n torso) (rt 0 0 0))(ACC (n torso) (a 0 9.81 0))";
   for (std::size_t j = 0; j < robot::kHingeCount; ++j)
-    m += "(HJ (n " + std::string(robot::kJoints[j].perceptor) + ") (ax " + std::to_string(anglesDeg[j]) + "))";
+    m +=
+        "(HJ (n " + std::string(robot::kJoints[j].perceptor) + ") (ax " + std::to_string(anglesDeg[j]) + "))";
   return m;
 }
 

@@ -23,6 +23,10 @@
 //   13 as 1, then the ball is put between the lying robot's feet (0.38 m from the torso along the legs, as
 //      the session-10 matches' ball players lay with it after falling in a duel: docs/motion.md "Session 11")
 //   14 as 8 (a robot standing at the feet), with the ball between the feet as 13
+//   15 as 1, then a type 0 lying on its back is put beside it (left or right, seeded, torso to torso
+//      0.35-0.5 m), with its own MotionSystem: both get up at once, as two robots that fell together in a
+//      match (session 15: a robot lay within 0.6 m in 33 % of the cycles of the matches' stretches over 10 s,
+//      6 % of those under 6 s)
 // Play runs (PlayOn) all the time, with roost-server's self-collision foul judged by its own Referee
 // (trial::SelfCollisionReferee: parts of the robot overlapping >= 4 cm freeze those limbs' joints for 1 s),
 // as in a match; ROOST_TRIAL_SELF_COLLISION=0 switches the rule off (the figures before session 6).
@@ -55,8 +59,9 @@
 // _RATE / _EARLY its fallingBackTilt / Rise / Rate / EarlyLines (session 13). The request's robotAtFeet is
 // set while a robot stands at the feet (falls 8, 10, 14), ballAtFeet while the ball is there (13, 14);
 // ROOST_TRIAL_ROLL_FIRST=1 sets MotionConfig::rollFirstIfRobotAtFeet, ROOST_TRIAL_ROLL_FIRST_BALL=1
-// rollFirstIfBallAtFeet, and ROOST_TRIAL_REST_HOLD=S its holdRestWhileRobotAtFeet (session 14;
-// rollAfterFailedBack is -1 by default since then: ROOST_TRIAL_ROLL_AFTER=1 for the old escalation).
+// rollFirstIfBallAtFeet, ROOST_TRIAL_ROLL_ALWAYS=1 rollFirstFromBack (session 15), and
+// ROOST_TRIAL_REST_HOLD=S its holdRestWhileRobotAtFeet (session 14; rollAfterFailedBack is -1 by default
+// since then: ROOST_TRIAL_ROLL_AFTER=1 for the old escalation).
 
 #include <benchmark/benchmark.h>
 
@@ -147,6 +152,7 @@ MotionSystem makeSystem(int robotType) {
   if (const char* v = std::getenv("ROOST_TRIAL_ROLL_FIRST_BALL"))
     config.rollFirstIfBallAtFeet = std::atoi(v) != 0;
   if (const char* v = std::getenv("ROOST_TRIAL_REST_HOLD")) config.holdRestWhileRobotAtFeet = std::atof(v);
+  if (const char* v = std::getenv("ROOST_TRIAL_ROLL_ALWAYS")) config.rollFirstFromBack = std::atoi(v) != 0;
   if (const char* k = std::getenv("ROOST_TRIAL_SHUFFLE_AFTER")) config.shuffleAfterFailedBack = std::atoi(k);
   if (const char* s = std::getenv("ROOST_TRIAL_SHUFFLE_SCRIPT")) config.getUpShuffle = s;
   if (const char* s = std::getenv("ROOST_TRIAL_BACK_AFTER_SHUFFLE")) config.getUpBackAfterShuffle = s;
@@ -188,7 +194,8 @@ struct FallCase {
   int fallDir;  // 0 forward, 1 backward, 2 to the left, 3 to the right, -1 seeded, -2 drop, -3 a side
   bool refereeMove;
   int neighbour = 0;        // 1: a robot stands at the lying robot's feet, 2: beside it, 3: lies at its feet,
-                            // 4: lies at its feet and tries to get up (a type 3 with its own MotionSystem)
+                            // 4: lies at its feet and tries to get up (a type 3 with its own MotionSystem),
+                            // 5: lies on its back beside it and gets up (a type 0 with its own MotionSystem)
   bool ballAtFeet = false;  // the ball put between the feet once it lies (falls 13, 14)
 };
 
@@ -230,6 +237,8 @@ FallCase fallCase(int f) {
       return {{-0.3, 0, 0}, true, 1, false, 0, true};
     case 14:
       return {{-0.3, 0, 0}, true, 1, false, 1, true};
+    case 15:
+      return {{-0.3, 0, 0}, true, 1, false, 5};
     default:
       return {{-0.3, 0, 0}, true, 1, false, 4};
   }
@@ -300,13 +309,15 @@ Attempt attempt(int type, int fall, std::uint64_t seed) {
     return t != nullptr ? std::clamp(std::atoi(t), 0, 4) : 3;
   }();
   std::optional<MotionSystem> neighbourMotion;
-  const bool lyingNeighbour = fc.neighbour == 3 || fc.neighbour == 4;
+  const bool lyingNeighbour = fc.neighbour >= 3;
+  const bool besideNeighbour = fc.neighbour == 5;
   if (fc.neighbour > 0) {
     neighbour = sim.addAgent(fc.neighbour == 4 ? kThrashingType : 0);
     sim.setTeam(*neighbour, 1, protocol::Side::kRight, "Others");
     sim.beam(*neighbour, -8, 8, 0);
   }
-  const double neighbourDistance = rng.uniform(0.45, 0.7);  // torso to torso, m
+  const double neighbourDistance =
+      besideNeighbour ? 0.35 + 0.15 / 0.25 * (rng.uniform(0.45, 0.7) - 0.45) : rng.uniform(0.45, 0.7);
   const double neighbourSide = rng.uniform(-1, 1) < 0 ? -1 : 1;
   bool neighbourPlaced = false;
   motion::JointController neighbourController;
@@ -368,28 +379,35 @@ Attempt attempt(int type, int fall, std::uint64_t seed) {
       // Fall 11: the neighbour is thrown onto its side where it waits (its hips and ankles rolled, then
       // held there), so that it lies when it is moved to the robot's feet.
       const auto pose = sim.jointAngles(*neighbour);
-      if (!neighbourTargets) neighbourTargets = toppleTargets(pose, 2, 1.0);
+      if (!neighbourTargets) neighbourTargets = toppleTargets(pose, besideNeighbour ? 1 : 2, 1.0);
       const auto velocity = neighbourController.step(pose, *neighbourTargets).velocity;
       protocol::Action hold;
       for (std::size_t i = 0; i < robot::kHingeCount; ++i)
         hold.jointVelocities[i] = velocity[i];
       sim.setJointVelocities(*neighbour, hold);
     }
-    if (neighbourMotion) {  // fall 12: the neighbour's own motion layer, lying, gets up (or tries)
+    if (neighbourMotion) {  // falls 12, 15: the neighbour's own motion layer, lying, gets up (or tries)
       const auto& out = neighbourMotion->step(inputFrom(sim.perceive(*neighbour), t), MotionRequest{});
       protocol::Action own;
       for (std::size_t i = 0; i < robot::kHingeCount; ++i)
         own.jointVelocities[i] = out.velocity[i];
       sim.setJointVelocities(*neighbour, own);
     }
-    if (neighbour && lyingNeighbour && r.fell && !neighbourPlaced && motion.fallDetector().fallen()) {
-      // Lying (as it fell, on its side) with its torso 0.55-0.8 m beyond the robot's feet, dropped from 3 cm.
-      const Eigen::Vector3d axis = truth.torsoOrientation * Eigen::Vector3d(0, 0, -1);
+    if (neighbour && lyingNeighbour && r.fell && !neighbourPlaced &&
+        (motion.fallDetector().fallen() || besideNeighbour)) {
+      // Lying (as it fell, on its side) with its torso 0.55-0.8 m beyond the robot's feet, dropped from 3 cm;
+      // fall 15: lying on its back, 0.35-0.5 m beside the robot (its torso's x axis), put there as soon as
+      // the robot is down (before its get-up starts: the get_up leaf knows where the other robot is).
+      const Eigen::Vector3d local =
+          besideNeighbour ? Eigen::Vector3d(neighbourSide, 0, 0) : Eigen::Vector3d(0, 0, -1);
+      const Eigen::Vector3d axis = truth.torsoOrientation * local;
       const Eigen::Vector2d dir = Eigen::Vector2d(axis.x(), axis.y()).normalized();
-      const Eigen::Vector2d at = truth.torsoPosition.head<2>() + (neighbourDistance + 0.1) * dir;
+      const double distance = besideNeighbour ? neighbourDistance : neighbourDistance + 0.1;
+      const Eigen::Vector2d at = truth.torsoPosition.head<2>() + distance * dir;
       sim.move(*neighbour, {at.x(), at.y(), sim.truth(*neighbour).torsoPosition.z() + 0.03});
       neighbourPlaced = true;
       if (fc.neighbour == 4) neighbourMotion.emplace(makeSystem(kThrashingType));
+      if (besideNeighbour) neighbourMotion.emplace(makeSystem(0));
     }
     if (neighbour && r.fell && !neighbourPlaced && motion.fallDetector().fallen()) {
       // At its feet (the torso's -z axis on the ground) or beside it (its x axis), facing it.
@@ -403,10 +421,13 @@ Attempt attempt(int type, int fall, std::uint64_t seed) {
     }
     // ROOST_TRIAL_FEET_BLOCKED=1: the request says so while a robot (falls 8, 10-12, 14) or the ball (13, 14)
     // is at the feet, as the get_up leaf does from the world model: the shuffle comes first.
-    req.feetBlocked = feetBlockedHint() && ((neighbourPlaced && fc.neighbour != 2) || ballPlaced);
+    req.feetBlocked =
+        feetBlockedHint() && ((neighbourPlaced && fc.neighbour != 2 && !besideNeighbour) || ballPlaced);
     // The get_up leaf's robotAtFeet, from the truth: a robot standing at the feet (falls 8, 10, 14).
     req.robotAtFeet = neighbourPlaced && fc.neighbour == 1;
     req.ballAtFeet = ballPlaced;
+    // The get_up leaf's rollRight: the robot beside (falls 9, 15) is on its left (the torso's -x side).
+    req.rollRight = neighbourPlaced && (fc.neighbour == 2 || besideNeighbour) && neighbourSide < 0;
     const auto& out = motion.step(in, req);
     protocol::Action action;
     for (std::size_t i = 0; i < robot::kHingeCount; ++i)
@@ -600,10 +621,11 @@ BENCHMARK(BM_GetUpAfterFall)
     ->ArgsProduct({{0, 2, 4}, {8, 9, 10, 11, 12}, {1}})
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
-// The ball between the feet (session 11), type 0 only, so that the smoke run stays short.
+// The ball between the feet (session 11) and a robot lying beside (session 15), type 0 only, so that the
+// smoke run stays short.
 BENCHMARK(BM_GetUpAfterFall)
     ->ArgNames({"type", "fall", "trials"})
-    ->ArgsProduct({{0}, {13, 14}, {1}})
+    ->ArgsProduct({{0}, {13, 14, 15}, {1}})
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
 
