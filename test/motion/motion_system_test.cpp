@@ -933,9 +933,10 @@ TEST(MotionSystem, ARobotAtTheFeetMakesTheRollComeFirst) {
   RollProbeSetup setup;
   using S = std::vector<std::pair<std::string, std::size_t>>;
   // atFrom: the cycle from which the request says robotAtFeet (-1: never).
-  const auto run = [&](int atFrom, bool on, int rollAfter) {
+  const auto run = [&](int atFrom, bool on, int rollAfter, bool always = false) {
     MotionConfig config = setup.config;
     config.rollFirstIfRobotAtFeet = on;
+    config.rollFirstFromBack = always;
     config.rollAfterFailedBack = rollAfter;
     MotionSystem m(config, setup.scripts, setup.gaits);
     Plant p;
@@ -1008,6 +1009,10 @@ TEST(MotionSystem, ARobotAtTheFeetMakesTheRollComeFirst) {
   // With the old escalation (rollAfterFailedBack 1) as well: the roll first, then after each failed back.
   EXPECT_EQ(
       run(0, true, 1),
+      (S{{"roll_probe", 0}, {"getup_back", 0}, {"roll_probe", 0}, {"getup_back", 0}, {"roll_probe", 0}}));
+  // The shipped conf since session 15 (roll_always, roll_after_failed 1): the same with nothing at the feet.
+  EXPECT_EQ(
+      run(-1, true, 1, true),
       (S{{"roll_probe", 0}, {"getup_back", 0}, {"roll_probe", 0}, {"getup_back", 0}, {"roll_probe", 0}}));
 }
 
