@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <numbers>
 #include <utility>
 
 #include "roost/agent/leaves.hpp"
@@ -23,7 +24,7 @@ world::WorldModelConfig worldConfig(const PlayerOptions& options) {
 constexpr double kCycleSeconds = 0.02;
 // A beam of a lying robot waits until its joints are this close to the stand posture (rad), at most so long
 // (s): from lying the posture is reached in ~0.4 s.
-constexpr double kBeamPostureTolerance = 5.0 * 3.14159265358979323846 / 180.0;
+constexpr double kBeamPostureTolerance = 5.0 * std::numbers::pi / 180.0;
 constexpr double kBeamPostureWait = 1.5;
 
 bool beamAllowedIn(protocol::PlayMode mode) {

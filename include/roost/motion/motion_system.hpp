@@ -134,8 +134,8 @@ struct MotionConfig {
   // The same for the request's ballAtFeet (bench falls 13-14: the rock-up's legs land on the ball).
   bool rollFirstIfBallAtFeet = false;
   // Session 15: every fall's first get-up from the back is the roll, whatever the request says (its
-  // rollRight still picks the side). In session 14's six full matches 2 of 319 stretches with a roll lasted
-  // over 10 s against 49 of 365 face-up ones without (docs/motion.md "Session 15").
+  // rollRight still picks the side). Shipped on with rollAfterFailedBack 1 (docs/motion.md "Session 15":
+  // in 12 short matches all agents' stretches down over 10 s 32 -> 16; either alone 32 and 22).
   bool rollFirstFromBack = false;
   // The other escalation (chooseGetUp; the roll, when loaded, comes first): after shuffleAfterFailedBack
   // failed back get-ups in a row the shuffle script, then the back get-up (< 0 or not loaded: never).
