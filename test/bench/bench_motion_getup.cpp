@@ -316,8 +316,9 @@ Attempt attempt(int type, int fall, std::uint64_t seed) {
     sim.setTeam(*neighbour, 1, protocol::Side::kRight, "Others");
     sim.beam(*neighbour, -8, 8, 0);
   }
+  const double drawn = rng.uniform(0.45, 0.7);  // torso to torso, m
   const double neighbourDistance =
-      besideNeighbour ? 0.35 + 0.15 / 0.25 * (rng.uniform(0.45, 0.7) - 0.45) : rng.uniform(0.45, 0.7);
+      besideNeighbour ? 0.35 + 0.6 * (drawn - 0.45) : drawn;  // fall 15: 0.35-0.5
   const double neighbourSide = rng.uniform(-1, 1) < 0 ? -1 : 1;
   bool neighbourPlaced = false;
   motion::JointController neighbourController;
