@@ -190,7 +190,8 @@ std::string Player::onMessage(std::string_view message) {
   if (!report.rejected.empty()) log(LogLevel::kWarn, "perception: " + joined(report.rejected));
   if (world_.playMode() && !beamAllowedIn(*world_.playMode())) beamedInMode_.reset();
 
-  if (!shouldBeam()) {
+  const bool beamDue = shouldBeam();
+  if (!beamDue) {
     beamWaitSince_.reset();
   } else if (!beamWaitSince_ && (world_.fallen() || motion_.gettingUp())) {
     // The server puts a beamed robot upright with its joints as they are: from a get-up's squat or a
@@ -201,7 +202,7 @@ std::string Player::onMessage(std::string_view message) {
       !beamWaitSince_ ||
       motion::MotionSystem::standPostureError(world_.body().joints()) <= kBeamPostureTolerance ||
       world_.time() - *beamWaitSince_ >= kBeamPostureWait;
-  if (shouldBeam() && beamReady) {
+  if (beamDue && beamReady) {
     beamWaitSince_.reset();
     action.beam = protocol::BeamRequest{player_.beamX, player_.beamY, player_.beamRotDeg};
     world_.notifyBeam(player_.beamX, player_.beamY, player_.beamRotDeg);
