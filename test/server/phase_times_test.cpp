@@ -40,7 +40,11 @@ TEST(PhaseTimesTest, CpuAndWallGoToThePhaseTheyWereSpentIn) {
   phases.enter(PhaseTimes::kOther);
 
   EXPECT_GE(phases.cpuSeconds(PhaseTimes::kStep), 0.005);
-  EXPECT_GE(phases.wallSeconds(PhaseTimes::kStep), phases.cpuSeconds(PhaseTimes::kStep));
+  // Wall is at least the CPU spent, to within the two clocks' reads: the thread's CPU clock and the
+  // monotonic one are read one after the other and need not tick at exactly the same rate on a VM, so the
+  // 5 ms of wall can come out a little short of the 5 ms of CPU (the exact comparison failed once, in a
+  // ctest run beside two matches).
+  EXPECT_GE(phases.wallSeconds(PhaseTimes::kStep) + 1e-4, phases.cpuSeconds(PhaseTimes::kStep));
   EXPECT_GE(phases.wallSeconds(PhaseTimes::kWait), 0.005);
   EXPECT_LT(phases.cpuSeconds(PhaseTimes::kWait), phases.cpuSeconds(PhaseTimes::kStep));
   EXPECT_EQ(phases.cpuSeconds(PhaseTimes::kSend), 0);
