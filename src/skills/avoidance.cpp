@@ -63,4 +63,13 @@ std::vector<Obstacle> obstaclesOf(const world::WorldModel& world, double maxAge,
   return out;
 }
 
+std::vector<Obstacle> lyingObstaclesOf(const world::WorldModel& world, double maxAge) {
+  std::vector<Obstacle> out;
+  for (const auto& o : world.players().players()) {
+    if (o.teammate && o.id == world.unum()) continue;
+    if (o.fallen && world.time() - o.lastSeen <= maxAge) out.push_back({o.position, o.teammate});
+  }
+  return out;
+}
+
 }  // namespace roost::skills

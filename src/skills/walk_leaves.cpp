@@ -75,6 +75,7 @@ Status WalkToBase::tick(Context& c, const Goal& g) {
   // Round the keep-out disc first (it is larger than a robot), then round the robots on the way there.
   if (keep) way = detour(world.pose().position, way, {{keep->centre, false}}, {keep->radius, 0.3});
   if (avoid) way = detour(world.pose().position, way, obstaclesOf(world), {avoidClearance, 0.15});
+  if (avoidLying > 0) way = detour(world.pose().position, way, lyingObstaclesOf(world), {avoidLying, 0.15});
   if (way != t->position) {
     WalkTarget waypoint = *t;
     waypoint.position = way;

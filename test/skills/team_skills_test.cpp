@@ -259,6 +259,27 @@ TEST(PositionLeaf, WalksRoundATeammateOnTheWay) {
   EXPECT_NEAR(w.request.walk.omega, 0, 0.02);  // straight on without avoidance
 }
 
+TEST(WalkToLeaf, WithoutAvoidanceStillWalksRoundARobotLyingOnTheWay) {
+  // The baseline's go_to_ball has avoid off: a standing opponent on the line is walked into, a lying one
+  // is walked round (avoid_lying), unless avoid_lying is 0 too.
+  const auto omegaWith = [](double headHeight, double avoidLying) {
+    test::SkillWorld w;
+    w.others = {{"Them", 4, {-3, 0.05}, headHeight}};
+    settle(w, {-5, 0}, 0, Eigen::Vector2d(2, 3));
+    WalkTo walk;
+    walk.x = 0;
+    walk.avoid = false;
+    walk.avoidLying = avoidLying;
+    w.resetRequest();
+    EXPECT_EQ(walk.tick(w.context, {}), Status::Running);
+    EXPECT_EQ(w.request.kind, Kind::kWalk);
+    return w.request.walk.omega;
+  };
+  EXPECT_LT(omegaWith(0.1, 0.5), -0.1);        // lying a little left of the line: pass it on the right
+  EXPECT_NEAR(omegaWith(0.1, 0.0), 0, 0.02);   // avoid_lying 0: straight on
+  EXPECT_NEAR(omegaWith(0.54, 0.5), 0, 0.02);  // standing: straight on, as avoid is off
+}
+
 TEST(GuardGoalLeaf, TheKeeperWalksBetweenBallAndGoal) {
   test::SkillWorld w(Side::kLeft, 1);
   settle(w, {-14.2, 0.2}, 0, Eigen::Vector2d(-8, -3));  // the spot is (-14.26, -0.32)

@@ -35,4 +35,7 @@ Eigen::Vector2d detour(const Eigen::Vector2d& from, const Eigen::Vector2d& to,
 std::vector<Obstacle> obstaclesOf(const world::WorldModel& world, double maxAge = 2.0,
                                   bool withOpponents = true);
 
+// Of those, the robots seen lying (teammates and opponents, seen within `maxAge` s).
+std::vector<Obstacle> lyingObstaclesOf(const world::WorldModel& world, double maxAge = 1.0);
+
 }  // namespace roost::skills

@@ -41,6 +41,9 @@ class WalkToBase : public behavior::Leaf {
   // Walk round the other robots on the way (avoidance.hpp's tangent detour), at this centre distance.
   bool avoid = true;
   double avoidClearance = 0.45;  // m
+  // Walk round robots lying on the way at this centre distance, also when `avoid` is off: stepping onto a
+  // lying robot trips the walker and pins the one on the ground. 0: not.
+  double avoidLying = 0.5;  // m
 
   behavior::Capability capability(const behavior::Context& c, const behavior::Goal& g) const override;
   behavior::Status tick(behavior::Context& c, const behavior::Goal& g) override;
@@ -145,7 +148,7 @@ class TurnTo : public behavior::Leaf {
 void registerWalkLeaves(behavior::Registry& registry);
 
 // The parameters every WalkToBase leaf shares: tolerance, heading_tolerance, half_time, avoid,
-// avoid_clearance.
+// avoid_clearance, avoid_lying.
 template <class T>
 void walkToParams(behavior::LeafRegistration<T>& r, double tolerance = 0.1, double headingTolerance = 8) {
   using behavior::Num;
@@ -156,7 +159,10 @@ void walkToParams(behavior::LeafRegistration<T>& r, double tolerance = 0.1, doub
              Num().def(10).range(0.1, 600).unit("s").help("walking time at which the capability is 0.5"))
       .param("avoid", &T::avoid, behavior::Bool().def(true).help("walk round other robots on the way"))
       .param("avoid_clearance", &T::avoidClearance,
-             Num().def(0.45).range(0.1, 3).unit("m").help("centre distance that counts as a collision"));
+             Num().def(0.45).range(0.1, 3).unit("m").help("centre distance that counts as a collision"))
+      .param("avoid_lying", &T::avoidLying,
+             Num().def(0.5).range(0, 3).unit("m").help(
+                 "centre distance kept from robots lying on the way, also without avoid; 0: none"));
 }
 
 }  // namespace roost::skills
