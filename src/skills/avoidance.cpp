@@ -72,4 +72,11 @@ std::vector<Obstacle> lyingObstaclesOf(const world::WorldModel& world, double ma
   return out;
 }
 
+std::vector<Eigen::Vector2d> lyingRobots(const world::WorldModel& world, double maxAge) {
+  std::vector<Eigen::Vector2d> out;
+  for (const auto& o : lyingObstaclesOf(world, maxAge))
+    out.push_back(o.position);
+  return out;
+}
+
 }  // namespace roost::skills

@@ -5,6 +5,7 @@
 
 #include "roost/skills/access.hpp"
 #include "roost/skills/attack_target.hpp"
+#include "roost/skills/avoidance.hpp"
 #include "roost/skills/kick.hpp"
 #include "roost/world/angles.hpp"
 
@@ -53,15 +54,6 @@ bool robotAhead(const world::Pose2& pose, const std::vector<Eigen::Vector2d>& ro
     if (std::abs(std::atan2(local.y(), local.x())) <= maxAngle) return true;
   }
   return false;
-}
-
-std::vector<Eigen::Vector2d> lyingRobots(const world::WorldModel& world, double maxAge) {
-  std::vector<Eigen::Vector2d> out;
-  for (const auto& p : world.players().players()) {
-    if (p.teammate && p.id == world.unum()) continue;
-    if (p.fallen && world.time() - p.lastSeen <= maxAge) out.push_back(p.position);
-  }
-  return out;
 }
 
 motion::WalkRequest holdForward(const motion::WalkRequest& walk, bool blocked) {

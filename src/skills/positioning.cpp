@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "roost/skills/access.hpp"
+#include "roost/skills/avoidance.hpp"
 #include "roost/world/angles.hpp"
 
 namespace roost::skills {
@@ -96,15 +97,7 @@ Eigen::Vector2d Position::spot(const world::WorldModel& world, const Eigen::Vect
   } else {
     spot = formationSpot(home, ball, p);
   }
-  if (lyingDistance > 0) {
-    std::vector<Eigen::Vector2d> lying;
-    for (const auto& other : world.players().players()) {
-      if (!other.fallen || world.time() - other.lastSeen > 2.0) continue;
-      if (other.teammate && other.id == world.unum()) continue;
-      lying.push_back(other.position);
-    }
-    spot = awayFromLying(spot, lying, lyingDistance);
-  }
+  if (lyingDistance > 0) spot = awayFromLying(spot, lyingRobots(world, 2.0), lyingDistance);
   return spot;
 }
 

@@ -37,5 +37,7 @@ std::vector<Obstacle> obstaclesOf(const world::WorldModel& world, double maxAge 
 
 // Of those, the robots seen lying (teammates and opponents, seen within `maxAge` s).
 std::vector<Obstacle> lyingObstaclesOf(const world::WorldModel& world, double maxAge = 1.0);
+// Their positions (own field frame).
+std::vector<Eigen::Vector2d> lyingRobots(const world::WorldModel& world, double maxAge);
 
 }  // namespace roost::skills

@@ -75,9 +75,6 @@ Eigen::Vector2d dribbleTarget(const Eigen::Vector2d& ballField, const Eigen::Vec
 bool robotAhead(const world::Pose2& pose, const std::vector<Eigen::Vector2d>& robots, double distance,
                 double angleDeg);
 
-// The robots the world model holds lying (teammates and opponents, news within `maxAge` s), own frame.
-std::vector<Eigen::Vector2d> lyingRobots(const world::WorldModel& world, double maxAge);
-
 // The walk with no forward step (vx at most 0) when `blocked`; unchanged otherwise.
 motion::WalkRequest holdForward(const motion::WalkRequest& walk, bool blocked);
 
