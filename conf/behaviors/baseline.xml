@@ -1,7 +1,9 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- The baseline team (docs/soccer.md): every player, the keeper too, runs to the ball and kicks it towards
      the opponent goal, in every play mode but BeforeKickOff, the pause after a goal and GameOver. No
-     formation, no roles, no keeping distance. Started with conf/agent-baseline.xml. -->
+     formation, no roles, no keeping distance. It runs into standing robots (avoid="false") but, as every
+     walk leaf does, steps round robots lying on the ground (avoid_lying, docs/skills.md). Started with
+     conf/agent-baseline.xml. -->
 <behaviors root="baseline">
 
   <behavior name="baseline">
