@@ -44,16 +44,26 @@ std::vector<Eigen::Vector2d> standingOpponents(const world::WorldModel& world, d
   return out;
 }
 
-bool robotAhead(const world::Pose2& pose, const std::vector<Eigen::Vector2d>& robots, double distance,
-                double angleDeg) {
-  if (!(distance > 0)) return false;
+std::optional<Eigen::Vector2d> nearestRobotAhead(const world::Pose2& pose,
+                                                 const std::vector<Eigen::Vector2d>& robots, double distance,
+                                                 double angleDeg) {
+  if (!(distance > 0)) return std::nullopt;
   const double maxAngle = world::degToRad(angleDeg);
+  std::optional<Eigen::Vector2d> nearest;
+  double nearestDistance = distance;
   for (const auto& r : robots) {
     const Eigen::Vector2d local = pose.toLocal(r);
-    if (!local.allFinite() || local.norm() > distance) continue;
-    if (std::abs(std::atan2(local.y(), local.x())) <= maxAngle) return true;
+    if (!local.allFinite() || local.norm() > nearestDistance) continue;
+    if (std::abs(std::atan2(local.y(), local.x())) > maxAngle) continue;
+    nearest = r;
+    nearestDistance = local.norm();
   }
-  return false;
+  return nearest;
+}
+
+bool robotAhead(const world::Pose2& pose, const std::vector<Eigen::Vector2d>& robots, double distance,
+                double angleDeg) {
+  return nearestRobotAhead(pose, robots, distance, angleDeg).has_value();
 }
 
 motion::WalkRequest holdForward(const motion::WalkRequest& walk, bool blocked) {
@@ -62,26 +72,40 @@ motion::WalkRequest holdForward(const motion::WalkRequest& walk, bool blocked) {
   return out;
 }
 
+namespace {
+Eigen::Vector2d rotate(const Eigen::Vector2d& v, double angle) {
+  return {std::cos(angle) * v.x() - std::sin(angle) * v.y(),
+          std::sin(angle) * v.x() + std::cos(angle) * v.y()};
+}
+}  // namespace
+
+double dribbleTurnSide(const Eigen::Vector2d& ballField, const Eigen::Vector2d& dir, double blockerLeft,
+                       double angleDeg, double fieldHalfWidth, double touchMargin, double centred,
+                       double centredTurn) {
+  const Eigen::Vector2d left(-dir.y(), dir.x());
+  double turn = blockerLeft > centred ? -1.0 : blockerLeft < -centred ? 1.0 : centredTurn;  // +1: to the left
+  if (turn == 0) turn = (left.y() * ballField.y() <= 0) ? 1.0 : -1.0;  // straight ahead: towards y = 0
+  // Not into the touch line: the ball near it and the turned line heading for it take the other side.
+  const Eigen::Vector2d turned = rotate(dir, turn * world::degToRad(angleDeg));
+  if (std::abs(ballField.y()) > fieldHalfWidth - touchMargin && (turned.y() - dir.y()) * ballField.y() > 0)
+    turn = -turn;
+  return turn;
+}
+
+Eigen::Vector2d turnedTarget(const Eigen::Vector2d& ballField, const Eigen::Vector2d& target,
+                             double angleDeg) {
+  return ballField + rotate(target - ballField, world::degToRad(angleDeg));
+}
+
 Eigen::Vector2d dribbleTarget(const Eigen::Vector2d& ballField, const Eigen::Vector2d& target,
                               const std::vector<Eigen::Vector2d>& opponents, const DribbleEvade& e,
                               double fieldHalfWidth) {
   const std::optional<double> blockerSide = blockerAhead(ballField, target, opponents, e.ahead, e.width);
   if (!blockerSide) return target;
-  const Eigen::Vector2d line = target - ballField;  // blockerAhead: finite and not zero
-  const Eigen::Vector2d dir = line.normalized();
-  const Eigen::Vector2d left(-dir.y(), dir.x());
-  double turn = *blockerSide > 0 ? -1.0 : *blockerSide < 0 ? 1.0 : 0.0;  // +1: to the left
-  if (turn == 0) turn = (left.y() * ballField.y() <= 0) ? 1.0 : -1.0;    // straight ahead: towards y = 0
-  const auto rotated = [&](double a) {
-    return Eigen::Vector2d(std::cos(a) * dir.x() - std::sin(a) * dir.y(),
-                           std::sin(a) * dir.x() + std::cos(a) * dir.y());
-  };
-  const double a = turn * world::degToRad(e.angleDeg);
-  Eigen::Vector2d turned = rotated(a);
-  // Not into the touch line: the ball near it and the turned line heading for it take the other side.
-  if (std::abs(ballField.y()) > fieldHalfWidth - e.touchMargin && (turned.y() - dir.y()) * ballField.y() > 0)
-    turned = rotated(-a);
-  return ballField + line.norm() * turned;
+  const Eigen::Vector2d dir = (target - ballField).normalized();  // blockerAhead: finite and not zero
+  const double turn =
+      dribbleTurnSide(ballField, dir, *blockerSide, e.angleDeg, fieldHalfWidth, e.touchMargin);
+  return turnedTarget(ballField, target, turn * e.angleDeg);
 }
 
 DribbleDecision decideDribble(const world::Pose2& pose, const Eigen::Vector2d& ballField,
@@ -155,6 +179,7 @@ std::optional<DribbleDecision> Dribble::decide(const Context& c, const Goal& g) 
     target = dribbleTarget(world.ball().position(), target, standingOpponents(world, 1.0),
                            {evade, evadeWidth, evadeAngleDeg}, world.field().halfWidth());
   }
+  if (turning(c.time)) target = turnedTarget(world.ball().position(), target, turnSign_ * holdTurnDeg);
   return decideDribble(world.pose(), world.ball().position(), *local, target, maxWalkOf(c),
                        {speed, reach, lane, aimToleranceDeg, behind, clearance, DribbleParams{}.turnFirstDeg,
                         atFoot ? kickGeometry(playerOf(c).robotType).footY : 0.0});
@@ -170,21 +195,53 @@ Capability Dribble::capability(const Context& c, const Goal& g) const {
           confidenceFromSigma(poseSigma(world), 0.3) * confidenceFromSigma(ballSigma, 0.3)};
 }
 
+void Dribble::onEnter(Context&) {
+  heldSince_ = -1;
+  turnUntil_ = 0;
+  turnSign_ = 0;
+}
+
+std::optional<Eigen::Vector2d> Dribble::holder(const world::WorldModel& world) const {
+  if (!(hold > 0)) return std::nullopt;
+  if (auto standing = nearestRobotAhead(world.pose(), standingOpponents(world, 0.5), hold, holdAngleDeg))
+    return standing;
+  if (holdLying > 0) return nearestRobotAhead(world.pose(), lyingRobots(world, 1.0), holdLying, holdAngleDeg);
+  return std::nullopt;
+}
+
+void Dribble::updateHoldTurn(const Context& c, const Goal& g,
+                             const std::optional<Eigen::Vector2d>& holdingRobot) {
+  const world::WorldModel& world = worldOf(c);
+  const Eigen::Vector2d ball = world.ball().position();
+  if (turning(c.time) && (ball - turnFrom_).norm() >= 0.6) turnUntil_ = c.time;  // turned away: done
+  if (!holdingRobot) {
+    heldSince_ = -1;
+    return;
+  }
+  if (heldSince_ < 0) heldSince_ = c.time;
+  if (!(holdTurnDeg > 0) || turning(c.time) || c.time - heldSince_ < holdPatience) return;
+  const Eigen::Vector2d line = targetOf(world, g) - ball;
+  if (!(line.norm() > 1e-6) || !ball.allFinite()) return;
+  const Eigen::Vector2d dir = line.normalized();
+  const double blockerLeft = (*holdingRobot - ball).dot(Eigen::Vector2d(-dir.y(), dir.x()));
+  turnSign_ = dribbleTurnSide(ball, dir, blockerLeft, holdTurnDeg, world.field().halfWidth(),
+                              DribbleEvade{}.touchMargin, 0.15, 1.0);
+  turnUntil_ = c.time + holdTurnTime;
+  turnFrom_ = ball;
+  heldSince_ = c.time;
+}
+
 Status Dribble::tick(Context& c, const Goal& g) {
+  const world::WorldModel& world = worldOf(c);
+  const std::optional<Eigen::Vector2d> holdingRobot = holder(world);
+  if (world.ball().known()) updateHoldTurn(c, g, holdingRobot);
   const auto d = decide(c, g);
   if (!d) return Status::Failure;
-  const world::WorldModel& world = worldOf(c);
   const Eigen::Vector2d target = targetOf(world, g);
   if (until > 0 && (world.ball().position() - target).norm() <= until) return Status::Success;
   motion::MotionRequest& r = requestOf(c);
   r.kind = motion::MotionRequest::Kind::kWalk;
-  r.walk = d->walk;
-  if (hold > 0) {
-    const bool blocked =
-        robotAhead(world.pose(), standingOpponents(world, 0.5), hold, holdAngleDeg) ||
-        (holdLying > 0 && robotAhead(world.pose(), lyingRobots(world, 1.0), holdLying, holdAngleDeg));
-    r.walk = holdForward(d->walk, blocked);
-  }
+  r.walk = holdForward(d->walk, holdingRobot.has_value());
   return Status::Running;
 }
 
@@ -225,6 +282,14 @@ void registerDribble(behavior::Registry& registry) {
       .param("hold_lying", &Dribble::holdLying,
              Num().def(0).range(0, 2).unit("m").help(
                  "with hold > 0: a robot lying this near ahead stops the forward walk too; 0: never"))
+      .param("hold_turn", &Dribble::holdTurnDeg,
+             Num().def(0).range(0, 120).unit("deg").help(
+                 "held hold_patience s: the line turns this far away from the robot that holds it; 0: never"))
+      .param("hold_patience", &Dribble::holdPatience,
+             Num().def(1.5).range(0.1, 30).unit("s").help("held this long without a break: the hold turn"))
+      .param("hold_turn_time", &Dribble::holdTurnTime,
+             Num().def(3).range(0.5, 30).unit("s").help(
+                 "the hold turn lasts this long, or until the ball is 0.6 m from where it began"))
       .param("max_age", &Dribble::maxAge, Num().def(2).range(0, 60).unit("s").help("ball seen this recently"))
       .param("half_time", &Dribble::halfTime,
              Num().def(10).range(0.1, 600).unit("s").help("time to the ball at which the capability is 0.5"))

@@ -435,5 +435,90 @@ TEST(DribbleLeaf, WithHoldItStopsWalkingIntoAnOpponentStandingAhead) {
       << "a teammate lying too";
 }
 
+TEST(DribbleTurnSide, AwayFromTheBlockerTowardsTheMiddleAndNotIntoTheTouchLine) {
+  const Eigen::Vector2d east(1, 0);
+  EXPECT_EQ(dribbleTurnSide({0, 0}, east, 0.1, 75, 10, 1.5), -1.0) << "blocker on the left: turn right";
+  EXPECT_EQ(dribbleTurnSide({0, 0}, east, -0.1, 75, 10, 1.5), 1.0);
+  EXPECT_EQ(dribbleTurnSide({0, 3}, east, 0, 75, 10, 1.5), -1.0) << "straight ahead: towards y = 0";
+  EXPECT_EQ(dribbleTurnSide({0, -3}, east, 0, 75, 10, 1.5), 1.0);
+  EXPECT_EQ(dribbleTurnSide({0, 9}, east, -0.1, 75, 10, 1.5), -1.0) << "left would head for the touch line";
+  // The hold turn's rule: a blocker within 0.15 m of the line counts as straight ahead, and then left.
+  EXPECT_EQ(dribbleTurnSide({0, 3}, east, 0.1, 75, 10, 1.5, 0.15, 1.0), 1.0);
+  EXPECT_EQ(dribbleTurnSide({0, 3}, east, 0.2, 75, 10, 1.5, 0.15, 1.0), -1.0);
+  EXPECT_EQ(dribbleTurnSide({0, 9}, east, 0, 75, 10, 1.5, 0.15, 1.0), -1.0) << "but not into the touch line";
+  const Eigen::Vector2d t = turnedTarget({1, 1}, {3, 1}, 90);
+  EXPECT_NEAR(t.x(), 1, 1e-12);
+  EXPECT_NEAR(t.y(), 3, 1e-12);
+}
+
+TEST(DribbleLeaf, HeldByAnOpponentAtTheBallItTurnsTheBallAwayAfterItsPatience) {
+  // Two players at the ball facing each other, both with hold (session 17: our tree against itself): the
+  // opponent stands 0.4 m ahead, a little right of the line (within 0.15 m: straight ahead), so the turn
+  // goes left.
+  const auto run = [](double holdTurn) {
+    test::SkillWorld w;
+    w.others = {{"Other", 5, {-1.6, -0.04}}};
+    settle(w, {-2, 0}, 0, Eigen::Vector2d(-1.8, 0.02));
+    Dribble dribble;
+    dribble.hold = 0.5;
+    dribble.holdTurnDeg = holdTurn;
+    dribble.holdPatience = 1.0;
+    dribble.holdTurnTime = 3.0;
+    dribble.onEnter(w.context);
+    std::vector<motion::WalkRequest> walks;
+    for (int i = 0; i < 100; ++i) {  // 2 s, the world standing still
+      w.resetRequest();
+      EXPECT_EQ(dribble.tick(w.context, {}), Status::Running);
+      walks.push_back(w.request.walk);
+      w.stand(1);
+    }
+    return std::pair(walks, dribble.turning(w.world.time()));
+  };
+  const auto [off, offTurning] = run(0);
+  EXPECT_FALSE(offTurning);
+  for (const auto& walk : off)
+    EXPECT_LE(walk.vx, 0.0) << "held: no forward step";
+  EXPECT_NEAR(off.back().omega, 0, 0.05) << "hold_turn off: keeps facing the goal";
+  const auto [on, onTurning] = run(75);
+  EXPECT_TRUE(onTurning);
+  EXPECT_NEAR(on[30].omega, 0, 0.05) << "within the patience: still facing the goal";
+  EXPECT_GT(on.back().omega, 0.1) << "after it: turns left, away from the opponent";
+}
+
+TEST(DribbleLeaf, TheHoldTurnEndsAfterItsTimeAndOnReentry) {
+  test::SkillWorld w;
+  w.others = {{"Other", 5, {-1.6, -0.04}}};
+  settle(w, {-2, 0}, 0, Eigen::Vector2d(-1.8, 0.02));
+  Dribble dribble;
+  dribble.hold = 0.5;
+  dribble.holdTurnDeg = 75;
+  dribble.holdPatience = 0.5;
+  dribble.holdTurnTime = 1.0;
+  dribble.onEnter(w.context);
+  double began = -1;
+  for (int i = 0; i < 60 && began < 0; ++i) {
+    w.resetRequest();
+    dribble.tick(w.context, {});
+    if (dribble.turning(w.world.time())) began = w.world.time();
+    w.stand(1);
+  }
+  ASSERT_GE(began, 0.0);
+  w.others.clear();  // the opponent gone: no new turn once this one is over
+  w.stand(60);
+  w.resetRequest();
+  dribble.tick(w.context, {});
+  EXPECT_FALSE(dribble.turning(w.world.time())) << "over after hold_turn_time";
+  EXPECT_NEAR(w.request.walk.omega, 0, 0.05) << "facing the goal again";
+  w.others = {{"Other", 5, {-1.6, -0.04}}};
+  for (int i = 0; i < 30; ++i) {
+    w.resetRequest();
+    dribble.tick(w.context, {});
+    w.stand(1);
+  }
+  ASSERT_TRUE(dribble.turning(w.world.time())) << "held again: turns again";
+  dribble.onEnter(w.context);
+  EXPECT_FALSE(dribble.turning(w.world.time())) << "a new entry starts unturned";
+}
+
 }  // namespace
 }  // namespace roost::skills

@@ -14,6 +14,13 @@
 //    robot steps in place, still turning and stepping sideways, instead of walking its chest into it
 //    (session 11: 18 of 35 falls in a full match were the ball player walking at ~0.17 m/s into an
 //    opponent standing 0.25-0.45 m ahead, the ball between them; every one onto the back).
+//  - with `hold_turn` > 0: held like that for `hold_patience` s without a break, the robot turns the ball
+//    away: for `hold_turn_time` s (or until the ball is 0.6 m from where the turn began) the target's line
+//    turns `hold_turn` deg to the side away from the robot that holds it, or to the robot's left when that
+//    one is within 0.15 m of the line (dribbleTurnSide). Two players with `hold` at the ball face each
+//    other and both step in place for good otherwise (session 17: our tree against itself stood still at
+//    the ball for 250 s at a time). Left, not towards y = 0: two such players facing each other then go
+//    round the ball on opposite sides, where a rule in each team's own frame sends both to the same side.
 
 #include <optional>
 #include <vector>
@@ -63,6 +70,18 @@ std::optional<double> blockerAhead(const Eigen::Vector2d& ballField, const Eigen
 // The opponents the world model holds upright and saw within `maxAge` s, own frame.
 std::vector<Eigen::Vector2d> standingOpponents(const world::WorldModel& world, double maxAge);
 
+// +1 (turn left) or -1 (turn right): away from a robot `blockerLeft` m to the left of the line from the ball
+// along `dir` (unit); with it within `centred` m of the line, `centredTurn` (+1, -1), or with that 0
+// towards y = 0; never towards a touch line within `touchMargin` m of the ball that a turn of `angleDeg`
+// would head for (then the other side).
+double dribbleTurnSide(const Eigen::Vector2d& ballField, const Eigen::Vector2d& dir, double blockerLeft,
+                       double angleDeg, double fieldHalfWidth, double touchMargin, double centred = 1e-3,
+                       double centredTurn = 0);
+
+// The point as far from the ball as `target`, on the line from the ball turned by `angleDeg` (+: left).
+Eigen::Vector2d turnedTarget(const Eigen::Vector2d& ballField, const Eigen::Vector2d& target,
+                             double angleDeg);
+
 // The point to dribble to: `target`, or, when one of `opponents` (own frame) stands in the lane ahead of
 // the ball, the point as far from the ball on the line turned by `angleDeg` away from the nearest such
 // opponent (away from the touch line when the ball is within `touchMargin` of it, ties towards y = 0).
@@ -74,6 +93,10 @@ Eigen::Vector2d dribbleTarget(const Eigen::Vector2d& ballField, const Eigen::Vec
 // `angleDeg` deg of its heading (ahead of it). False for `distance` <= 0.
 bool robotAhead(const world::Pose2& pose, const std::vector<Eigen::Vector2d>& robots, double distance,
                 double angleDeg);
+// The nearest such robot, or nothing.
+std::optional<Eigen::Vector2d> nearestRobotAhead(const world::Pose2& pose,
+                                                 const std::vector<Eigen::Vector2d>& robots, double distance,
+                                                 double angleDeg);
 
 // The walk with no forward step (vx at most 0) when `blocked`; unchanged otherwise.
 motion::WalkRequest holdForward(const motion::WalkRequest& walk, bool blocked);
@@ -95,15 +118,29 @@ class Dribble : public behavior::Leaf {
   double maxAge = 2;
   double evade = 0, evadeWidth = 0.35, evadeAngleDeg = 20;  // DribbleEvade
   double hold = 0, holdAngleDeg = 50, holdLying = 0;        // robotAhead / holdForward
+  double holdTurnDeg = 0, holdPatience = 1.5, holdTurnTime = 3;
   double halfTime = 10;
   double until = 0;
 
   behavior::Capability capability(const behavior::Context& c, const behavior::Goal& g) const override;
   behavior::Status tick(behavior::Context& c, const behavior::Goal& g) override;
+  void onEnter(behavior::Context& c) override;
+
+  // Whether the hold turn is on now (the line turned away from a robot that held the dribble).
+  bool turning(double time) const { return time < turnUntil_; }
 
  private:
   std::optional<DribbleDecision> decide(const behavior::Context& c, const behavior::Goal& g) const;
   Eigen::Vector2d targetOf(const world::WorldModel& world, const behavior::Goal& g) const;
+  // The robot that stops the forward walk (`hold`, `hold_lying`), own frame, or nothing.
+  std::optional<Eigen::Vector2d> holder(const world::WorldModel& world) const;
+  void updateHoldTurn(const behavior::Context& c, const behavior::Goal& g,
+                      const std::optional<Eigen::Vector2d>& holdingRobot);
+
+  double heldSince_ = -1;  // < 0: not held
+  double turnUntil_ = 0;
+  double turnSign_ = 0;
+  Eigen::Vector2d turnFrom_ = Eigen::Vector2d::Zero();
 };
 
 void registerDribble(behavior::Registry& registry);
