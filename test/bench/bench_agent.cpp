@@ -6,6 +6,8 @@
 // and ROOST_REPLAY_CONF (default conf/agent.xml; give the copy the match ran with) must match the match.
 // Counters: each cycle's thread CPU time (median, p99, max in us) and `mismatches`, the replies that differ
 // from the recorded ones, summed over the replays (0: the agent decides exactly as it did in the match).
+// ROOST_REPLAY_CYCLES=OUT writes the last replay's CPU time of each cycle to OUT, one line each
+// ("message line, simulated time, us"), to find when in the match the expensive cycles come.
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
@@ -49,6 +51,13 @@ std::string env(const char* name, const std::string& fallback) {
   return value && *value ? value : fallback;
 }
 
+// The (time (now T)) of a server message, or -1.
+double simulatedTime(const std::string& message) {
+  const auto at = message.find("(time (now ");
+  if (at == std::string::npos) return -1;
+  return std::strtod(message.c_str() + at + 11, nullptr);
+}
+
 void BM_AgentReplay(benchmark::State& state, const std::string& path) {
   const auto messages = roost::test::fileLines(path);
   const auto replies = roost::test::fileLines(path + ".replies");
@@ -60,6 +69,7 @@ void BM_AgentReplay(benchmark::State& state, const std::string& path) {
   options.sync = true;
   roost::agent::CycleCpu cpu;
   std::size_t mismatches = 0, firstMismatch = 0;
+  std::vector<double> lastReplay(messages.size());
   for (auto _ : state) {
     state.PauseTiming();
     auto player = std::make_unique<roost::agent::Player>(options, config);
@@ -67,12 +77,19 @@ void BM_AgentReplay(benchmark::State& state, const std::string& path) {
     for (std::size_t i = 0; i < messages.size(); ++i) {
       const double before = roost::agent::CycleCpu::threadSeconds();
       const std::string reply = player->onMessage(messages[i]);
-      cpu.add(roost::agent::CycleCpu::threadSeconds() - before);
+      lastReplay[i] = roost::agent::CycleCpu::threadSeconds() - before;
+      cpu.add(lastReplay[i]);
       if (i < replies.size() && reply != replies[i] && mismatches++ == 0) firstMismatch = i + 1;
     }
     state.PauseTiming();
     player.reset();
     state.ResumeTiming();
+  }
+  if (const std::string out = env("ROOST_REPLAY_CYCLES", ""); !out.empty()) {
+    std::ofstream file(out);
+    for (std::size_t i = 0; i < messages.size(); ++i)
+      file << i + 1 << ' ' << simulatedTime(messages[i]) << ' ' << lastReplay[i] * 1e6 << '\n';
+    if (!file) throw std::runtime_error("ROOST_REPLAY_CYCLES: cannot write " + out);
   }
   state.counters["cycles"] = static_cast<double>(messages.size());
   state.counters["median_us"] = cpu.quantile(0.5) * 1e6;
