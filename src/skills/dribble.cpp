@@ -220,6 +220,7 @@ void Dribble::updateHoldTurn(const Context& c, const Goal& g,
   }
   if (heldSince_ < 0) heldSince_ = c.time;
   if (!(holdTurnDeg > 0) || turning(c.time) || c.time - heldSince_ < holdPatience) return;
+  if (!(ball.x() >= holdTurnFromX)) return;
   const Eigen::Vector2d line = targetOf(world, g) - ball;
   if (!(line.norm() > 1e-6) || !ball.allFinite()) return;
   const Eigen::Vector2d dir = line.normalized();
@@ -290,6 +291,9 @@ void registerDribble(behavior::Registry& registry) {
       .param("hold_turn_time", &Dribble::holdTurnTime,
              Num().def(3).range(0.5, 30).unit("s").help(
                  "the hold turn lasts this long, or until the ball is 0.6 m from where it began"))
+      .param("hold_turn_from_x", &Dribble::holdTurnFromX,
+             Num().def(-20).range(-20, 20).unit("m").help(
+                 "the hold turn only with the ball at this x (own frame) or beyond"))
       .param("max_age", &Dribble::maxAge, Num().def(2).range(0, 60).unit("s").help("ball seen this recently"))
       .param("half_time", &Dribble::halfTime,
              Num().def(10).range(0.1, 600).unit("s").help("time to the ball at which the capability is 0.5"))

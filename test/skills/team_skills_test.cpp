@@ -455,7 +455,7 @@ TEST(DribbleLeaf, HeldByAnOpponentAtTheBallItTurnsTheBallAwayAfterItsPatience) {
   // Two players at the ball facing each other, both with hold (session 17: our tree against itself): the
   // opponent stands 0.4 m ahead, a little right of the line (within 0.15 m: straight ahead), so the turn
   // goes left.
-  const auto run = [](double holdTurn) {
+  const auto run = [](double holdTurn, double fromX = -20) {
     test::SkillWorld w;
     w.others = {{"Other", 5, {-1.6, -0.04}}};
     settle(w, {-2, 0}, 0, Eigen::Vector2d(-1.8, 0.02));
@@ -464,6 +464,7 @@ TEST(DribbleLeaf, HeldByAnOpponentAtTheBallItTurnsTheBallAwayAfterItsPatience) {
     dribble.holdTurnDeg = holdTurn;
     dribble.holdPatience = 1.0;
     dribble.holdTurnTime = 3.0;
+    dribble.holdTurnFromX = fromX;
     dribble.onEnter(w.context);
     std::vector<motion::WalkRequest> walks;
     for (int i = 0; i < 100; ++i) {  // 2 s, the world standing still
@@ -481,6 +482,8 @@ TEST(DribbleLeaf, HeldByAnOpponentAtTheBallItTurnsTheBallAwayAfterItsPatience) {
   EXPECT_NEAR(off.back().omega, 0, 0.05) << "hold_turn off: keeps facing the goal";
   const auto [on, onTurning] = run(75);
   EXPECT_TRUE(onTurning);
+  EXPECT_TRUE(run(75, -2).second) << "the ball at x = -1.8: beyond hold_turn_from_x -2";
+  EXPECT_FALSE(run(75, 0).second) << "in the own half with hold_turn_from_x 0: held, no turn";
   EXPECT_NEAR(on[30].omega, 0, 0.05) << "within the patience: still facing the goal";
   EXPECT_GT(on.back().omega, 0.1) << "after it: turns left, away from the opponent";
 }

@@ -21,6 +21,10 @@
 //    other and both step in place for good otherwise (session 17: our tree against itself stood still at
 //    the ball for 250 s at a time). Left, not towards y = 0: two such players facing each other then go
 //    round the ball on opposite sides, where a rule in each team's own frame sends both to the same side.
+//    Only with the ball at x >= `hold_turn_from_x` (own frame): against a team that kicks, the turn opens
+//    the way to our goal (session 17: in two of four matches against the baseline it kicked the goal
+//    through the gap). With 0, of two players facing each other at the ball exactly one turns, the one in
+//    its opponent's half.
 
 #include <optional>
 #include <vector>
@@ -118,7 +122,7 @@ class Dribble : public behavior::Leaf {
   double maxAge = 2;
   double evade = 0, evadeWidth = 0.35, evadeAngleDeg = 20;  // DribbleEvade
   double hold = 0, holdAngleDeg = 50, holdLying = 0;        // robotAhead / holdForward
-  double holdTurnDeg = 0, holdPatience = 1.5, holdTurnTime = 3;
+  double holdTurnDeg = 0, holdPatience = 1.5, holdTurnTime = 3, holdTurnFromX = -20;
   double halfTime = 10;
   double until = 0;
 
