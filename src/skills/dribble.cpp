@@ -224,9 +224,12 @@ void Dribble::updateHoldTurn(const Context& c, const Goal& g,
   const Eigen::Vector2d line = targetOf(world, g) - ball;
   if (!(line.norm() > 1e-6) || !ball.allFinite()) return;
   const Eigen::Vector2d dir = line.normalized();
-  const double blockerLeft = (*holdingRobot - ball).dot(Eigen::Vector2d(-dir.y(), dir.x()));
-  turnSign_ = dribbleTurnSide(ball, dir, blockerLeft, holdTurnDeg, world.field().halfWidth(),
-                              DribbleEvade{}.touchMargin, 0.15, 1.0);
+  // The side as the robot sees the holder (the hold's cone is the robot's): turned away from it by more
+  // than hold_angle, it is out of the cone. From the ball's side instead, a robot beside the line with
+  // the holder on the line turned towards it and stayed held (session 17).
+  const double holderLeft = world.pose().toLocal(*holdingRobot).y();
+  turnSign_ = dribbleTurnSide(ball, dir, holderLeft, holdTurnDeg, world.field().halfWidth(),
+                              DribbleEvade{}.touchMargin, 0.05, 1.0);
   turnUntil_ = c.time + holdTurnTime;
   turnFrom_ = ball;
   heldSince_ = c.time;

@@ -488,6 +488,29 @@ TEST(DribbleLeaf, HeldByAnOpponentAtTheBallItTurnsTheBallAwayAfterItsPatience) {
   EXPECT_GT(on.back().omega, 0.1) << "after it: turns left, away from the opponent";
 }
 
+TEST(DribbleLeaf, TheHoldTurnGoesAwayFromTheHolderAsTheRobotSeesIt) {
+  // The robot 0.1 m right of the ball's line, the opponent on that line beyond the ball: seen from the
+  // ball it is centred, seen from the robot it stands 0.1 m to the left, so the turn goes right (session
+  // 17: turning left there kept it in the hold's cone).
+  test::SkillWorld w;
+  w.others = {{"Other", 5, {-1.55, 0.02}}};
+  settle(w, {-2, -0.08}, 0, Eigen::Vector2d(-1.8, 0.02));
+  Dribble dribble;
+  dribble.hold = 0.5;
+  dribble.holdTurnDeg = 75;
+  dribble.holdPatience = 0.5;
+  dribble.onEnter(w.context);
+  for (int i = 0; i < 40; ++i) {
+    w.resetRequest();
+    dribble.tick(w.context, {});
+    w.stand(1);
+  }
+  ASSERT_TRUE(dribble.turning(w.world.time()));
+  w.resetRequest();
+  dribble.tick(w.context, {});
+  EXPECT_LT(w.request.walk.omega, -0.1) << "turns right";
+}
+
 TEST(DribbleLeaf, TheHoldTurnEndsAfterItsTimeAndOnReentry) {
   test::SkillWorld w;
   w.others = {{"Other", 5, {-1.6, -0.04}}};

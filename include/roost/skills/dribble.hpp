@@ -16,11 +16,10 @@
 //    opponent standing 0.25-0.45 m ahead, the ball between them; every one onto the back).
 //  - with `hold_turn` > 0: held like that for `hold_patience` s without a break, the robot turns the ball
 //    away: for `hold_turn_time` s (or until the ball is 0.6 m from where the turn began) the target's line
-//    turns `hold_turn` deg to the side away from the robot that holds it, or to the robot's left when that
-//    one is within 0.15 m of the line (dribbleTurnSide). Two players with `hold` at the ball face each
-//    other and both step in place for good otherwise (session 17: our tree against itself stood still at
-//    the ball for 250 s at a time). Left, not towards y = 0: two such players facing each other then go
-//    round the ball on opposite sides, where a rule in each team's own frame sends both to the same side.
+//    turns `hold_turn` deg to the side away from the robot that holds it as this robot sees it (its left
+//    or right; within 0.05 m of straight ahead: to the left; dribbleTurnSide). Two players with `hold` at
+//    the ball face each other and both step in place for good otherwise (session 17: our tree against
+//    itself stood still at the ball for 250 s at a time).
 //    Only with the ball at x >= `hold_turn_from_x` (own frame): against a team that kicks, the turn opens
 //    the way to our goal (session 17: in two of four matches against the baseline it kicked the goal
 //    through the gap). With 0, of two players facing each other at the ball exactly one turns, the one in
