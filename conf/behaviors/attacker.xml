@@ -50,11 +50,11 @@
           evade="0.6" evade_width="0.2"/>
     <!-- hold: an opponent standing within 0.5 m ahead of the torso stops the forward step (session 11: the
          ball player walking its chest into one was over half of our falls, all onto the back). -->
-    <!-- hold_turn: held 1.5 s in their half, the ball is turned 75 deg away from that robot for up to 3 s
+    <!-- hold_turn: held 1.5 s in their half, the ball is turned 90 deg away from that robot for up to 4 s
          (session 17: against itself the tree had two players stand at the ball facing each other for 250 s
          at a time; in the own half the turn let the baseline kick through the gap into our goal). -->
     <leaf name="dribble_ball" type="dribble" when="ball_seen_recently" clearance="0.25" hold="0.5" hold_lying="0.6"
-          hold_turn="75" hold_turn_from_x="0"/>
+          hold_turn="90" hold_turn_from_x="0"/>
     <!-- The ball not seen for 2 s: turn on the spot while the head looks around. -->
     <leaf name="find_ball" type="walk" omega="0.8"/>
   </priority>

@@ -245,7 +245,13 @@ Status Dribble::tick(Context& c, const Goal& g) {
   if (until > 0 && (world.ball().position() - target).norm() <= until) return Status::Success;
   motion::MotionRequest& r = requestOf(c);
   r.kind = motion::MotionRequest::Kind::kWalk;
-  r.walk = holdForward(d->walk, holdingRobot.has_value());
+  // While turning, only a robot straight on the turned line holds: the holder stands next to the ball,
+  // so from any spot behind it the holder is within ~45 deg of the heading (session 17).
+  const bool held = turning(c.time) ? nearestRobotAhead(world.pose(), standingOpponents(world, 0.5), hold,
+                                                        std::min(holdAngleDeg, holdTurnConeDeg))
+                                          .has_value()
+                                    : holdingRobot.has_value();
+  r.walk = holdForward(d->walk, held);
   return Status::Running;
 }
 
@@ -292,8 +298,11 @@ void registerDribble(behavior::Registry& registry) {
       .param("hold_patience", &Dribble::holdPatience,
              Num().def(1.5).range(0.1, 30).unit("s").help("held this long without a break: the hold turn"))
       .param("hold_turn_time", &Dribble::holdTurnTime,
-             Num().def(3).range(0.5, 30).unit("s").help(
+             Num().def(4).range(0.5, 30).unit("s").help(
                  "the hold turn lasts this long, or until the ball is 0.6 m from where it began"))
+      .param("hold_turn_cone", &Dribble::holdTurnConeDeg,
+             Num().def(20).range(0, 180).unit("deg").help(
+                 "while the hold turn lasts, only an opponent this near the heading stops the forward walk"))
       .param("hold_turn_from_x", &Dribble::holdTurnFromX,
              Num().def(-20).range(-20, 20).unit("m").help(
                  "the hold turn only with the ball at this x (own frame) or beyond"))

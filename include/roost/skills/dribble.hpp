@@ -19,11 +19,13 @@
 //    turns `hold_turn` deg to the side away from the robot that holds it as this robot sees it (its left
 //    or right; within 0.05 m of straight ahead: to the left; dribbleTurnSide). Two players with `hold` at
 //    the ball face each other and both step in place for good otherwise (session 17: our tree against
-//    itself stood still at the ball for 250 s at a time).
-//    Only with the ball at x >= `hold_turn_from_x` (own frame): against a team that kicks, the turn opens
-//    the way to our goal (session 17: in two of four matches against the baseline it kicked the goal
-//    through the gap). With 0, of two players facing each other at the ball exactly one turns, the one in
-//    its opponent's half.
+//    itself stood still at the ball for 250 s at a time). While the turn lasts only a standing opponent
+//    within `hold_turn_cone` deg of the heading stops the forward walk: the holder stands next to the ball,
+//    so from any spot behind the ball it stays within ~45 deg of the heading, and with the full cone the
+//    turned robot stayed held. Only with the ball at x >= `hold_turn_from_x` (own frame): against a team that
+//    kicks, the turn opens the way to our goal (session 17: in two of four matches against the baseline it
+//    kicked the goal through the gap). With 0, of two players facing each other at the ball exactly one
+//    turns, the one in its opponent's half.
 
 #include <optional>
 #include <vector>
@@ -121,7 +123,7 @@ class Dribble : public behavior::Leaf {
   double maxAge = 2;
   double evade = 0, evadeWidth = 0.35, evadeAngleDeg = 20;  // DribbleEvade
   double hold = 0, holdAngleDeg = 50, holdLying = 0;        // robotAhead / holdForward
-  double holdTurnDeg = 0, holdPatience = 1.5, holdTurnTime = 3, holdTurnFromX = -20;
+  double holdTurnDeg = 0, holdPatience = 1.5, holdTurnTime = 4, holdTurnFromX = -20, holdTurnConeDeg = 20;
   double halfTime = 10;
   double until = 0;
 
