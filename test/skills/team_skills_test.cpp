@@ -488,6 +488,36 @@ TEST(DribbleLeaf, HeldByAnOpponentAtTheBallItTurnsTheBallAwayAfterItsPatience) {
   EXPECT_GT(on.back().omega, 0.1) << "after it: turns left, away from the opponent";
 }
 
+TEST(DribbleLeaf, WhileTheHoldTurnLastsOnlyAnOpponentNearTheHeadingHolds) {
+  // The robot faces +x with the ball 0.2 m ahead, dribbling towards -y (goal args); an opponent 0.42 m
+  // away, 30 deg to its right, holds it. The turn goes left, which turns the line onto +x: in control, the
+  // robot pushes on past the opponent, outside hold_turn_cone (20 deg) but inside the hold's 50 deg
+  // (session 17: with the full cone the turned robot stood held).
+  const auto forward = [](double cone) {
+    test::SkillWorld w;
+    w.others = {{"Other", 5, {-1.636, -0.21}}};
+    settle(w, {-2, 0}, 0, Eigen::Vector2d(-1.8, 0));
+    Dribble dribble;
+    dribble.hold = 0.5;
+    dribble.holdTurnDeg = 90;
+    dribble.holdPatience = 0.5;
+    dribble.holdTurnConeDeg = cone;
+    dribble.onEnter(w.context);
+    const test::GoalArgs south{{{"x", -1.8}, {"y", -10}}};
+    for (int i = 0; i < 40; ++i) {
+      w.resetRequest();
+      dribble.tick(w.context, south.goal());
+      w.stand(1);
+    }
+    EXPECT_TRUE(dribble.turning(w.world.time()));
+    w.resetRequest();
+    dribble.tick(w.context, south.goal());
+    return w.request.walk.vx;
+  };
+  EXPECT_GT(forward(20), 0.05);
+  EXPECT_EQ(forward(50), 0.0) << "with the hold's own cone it stays held";
+}
+
 TEST(DribbleLeaf, TheHoldTurnGoesAwayFromTheHolderAsTheRobotSeesIt) {
   // The robot 0.1 m right of the ball's line, the opponent on that line beyond the ball: seen from the
   // ball it is centred, seen from the robot it stands 0.1 m to the left, so the turn goes right (session
