@@ -218,7 +218,10 @@ void Dribble::updateHoldTurn(const Context& c, const Goal& g,
     heldSince_ = -1;
     return;
   }
-  if (heldSince_ < 0) heldSince_ = c.time;
+  // A holder nearer than hold_turn_near presses in (the baseline walks into the ball; pushed against, it
+  // falls or kicks the ball into its own goal): the patience runs only while it keeps its distance, as a
+  // robot that holds as well does, at the hold's edge (session 18).
+  if (heldSince_ < 0 || (world.pose().position - *holdingRobot).norm() < holdTurnNear) heldSince_ = c.time;
   if (!(holdTurnDeg > 0) || turning(c.time) || c.time - heldSince_ < holdPatience) return;
   if (!(ball.x() >= holdTurnFromX)) return;
   const Eigen::Vector2d line = targetOf(world, g) - ball;
@@ -303,6 +306,9 @@ void registerDribble(behavior::Registry& registry) {
       .param("hold_turn_cone", &Dribble::holdTurnConeDeg,
              Num().def(20).range(0, 180).unit("deg").help(
                  "while the hold turn lasts, only an opponent this near the heading stops the forward walk"))
+      .param("hold_turn_near", &Dribble::holdTurnNear,
+             Num().def(0).range(0, 2).unit("m").help(
+                 "the hold turn's patience runs only while the holder stands at least this far from the torso"))
       .param("hold_turn_from_x", &Dribble::holdTurnFromX,
              Num().def(-20).range(-20, 20).unit("m").help(
                  "the hold turn only with the ball at this x (own frame) or beyond"))

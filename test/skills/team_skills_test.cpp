@@ -488,6 +488,35 @@ TEST(DribbleLeaf, HeldByAnOpponentAtTheBallItTurnsTheBallAwayAfterItsPatience) {
   EXPECT_GT(on.back().omega, 0.1) << "after it: turns left, away from the opponent";
 }
 
+TEST(DribbleLeaf, AnOpponentPressingInNearerThanHoldTurnNearIsNotTurnedFrom) {
+  // The robot at (-2, 0) facing +x with the ball 0.2 m ahead; an opponent straight ahead holds it. With
+  // hold_turn_near 0.42 the patience runs only while it stands 0.42 m away or more (session 18: two
+  // holding players settle at the hold's edge; the baseline presses in).
+  const auto turnsAfter2s = [](double opponentX, double near) {
+    test::SkillWorld w;
+    w.others = {{"Other", 5, {opponentX, -0.04}}};
+    settle(w, {-2, 0}, 0, Eigen::Vector2d(-1.8, 0.02));
+    Dribble dribble;
+    dribble.hold = 0.5;
+    dribble.holdTurnDeg = 90;
+    dribble.holdPatience = 1.0;
+    dribble.holdTurnNear = near;
+    dribble.onEnter(w.context);
+    bool held = true;
+    for (int i = 0; i < 100; ++i) {  // 2 s, the world standing still
+      w.resetRequest();
+      dribble.tick(w.context, {});
+      held = held && w.request.walk.vx <= 0;
+      w.stand(1);
+    }
+    EXPECT_TRUE(held || dribble.turning(w.world.time())) << "held until any turn";
+    return dribble.turning(w.world.time());
+  };
+  EXPECT_FALSE(turnsAfter2s(-1.6, 0.42)) << "0.40 m away: pressing in, pushed against";
+  EXPECT_TRUE(turnsAfter2s(-1.54, 0.42)) << "0.46 m away: at the hold's edge, turned from";
+  EXPECT_TRUE(turnsAfter2s(-1.6, 0)) << "hold_turn_near 0: any holder";
+}
+
 TEST(DribbleLeaf, WhileTheHoldTurnLastsOnlyAnOpponentNearTheHeadingHolds) {
   // The robot faces +x with the ball 0.2 m ahead, dribbling towards -y (goal args); an opponent 0.42 m
   // away, 30 deg to its right, holds it. The turn goes left, which turns the line onto +x: in control, the

@@ -25,7 +25,10 @@
 //    turned robot stayed held. Only with the ball at x >= `hold_turn_from_x` (own frame): against a team that
 //    kicks, the turn opens the way to our goal (session 17: in two of four matches against the baseline it
 //    kicked the goal through the gap). With 0, of two players facing each other at the ball exactly one
-//    turns, the one in its opponent's half.
+//    turns, the one in its opponent's half. With `hold_turn_near` > 0 the patience runs only while the
+//    holder stands at least that far from the torso: two players that both hold settle at the hold's edge,
+//    while a robot that walks into the ball presses in closer (session 18: against the baseline the turn
+//    gave up the squeeze that made its keeper fall or put the ball into its own goal).
 
 #include <optional>
 #include <vector>
@@ -124,6 +127,7 @@ class Dribble : public behavior::Leaf {
   double evade = 0, evadeWidth = 0.35, evadeAngleDeg = 20;  // DribbleEvade
   double hold = 0, holdAngleDeg = 50, holdLying = 0;        // robotAhead / holdForward
   double holdTurnDeg = 0, holdPatience = 1.5, holdTurnTime = 4, holdTurnFromX = -20, holdTurnConeDeg = 20;
+  double holdTurnNear = 0;
   double halfTime = 10;
   double until = 0;
 
