@@ -306,9 +306,10 @@ void registerDribble(behavior::Registry& registry) {
       .param("hold_turn_cone", &Dribble::holdTurnConeDeg,
              Num().def(20).range(0, 180).unit("deg").help(
                  "while the hold turn lasts, only an opponent this near the heading stops the forward walk"))
-      .param("hold_turn_near", &Dribble::holdTurnNear,
-             Num().def(0).range(0, 2).unit("m").help(
-                 "the hold turn's patience runs only while the holder stands at least this far from the torso"))
+      .param(
+          "hold_turn_near", &Dribble::holdTurnNear,
+          Num().def(0).range(0, 2).unit("m").help(
+              "the hold turn's patience runs only while the holder stands at least this far from the torso"))
       .param("hold_turn_from_x", &Dribble::holdTurnFromX,
              Num().def(-20).range(-20, 20).unit("m").help(
                  "the hold turn only with the ball at this x (own frame) or beyond"))
