@@ -220,8 +220,18 @@ void Dribble::updateHoldTurn(const Context& c, const Goal& g,
   }
   // A holder nearer than hold_turn_near presses in (the baseline walks into the ball; pushed against, it
   // falls or kicks the ball into its own goal): the patience runs only while it keeps its distance, as a
-  // robot that holds as well does, at the hold's edge (session 18).
-  if (heldSince_ < 0 || (world.pose().position - *holdingRobot).norm() < holdTurnNear) heldSince_ = c.time;
+  // robot that holds as well does, at the hold's edge (session 18). The distance is smoothed: seen, it is
+  // noisy by ~0.015 m, which at the edge would restart the patience every second or so.
+  const double distance = (world.pose().position - *holdingRobot).norm();
+  if (heldSince_ < 0) {
+    heldSince_ = c.time;
+    holderDistance_ = distance;
+  } else {
+    constexpr double kSmoothing = 0.5;  // s
+    holderDistance_ += std::clamp((c.time - heldAt_) / kSmoothing, 0.0, 1.0) * (distance - holderDistance_);
+  }
+  heldAt_ = c.time;
+  if (holderDistance_ < holdTurnNear) heldSince_ = c.time;
   if (!(holdTurnDeg > 0) || turning(c.time) || c.time - heldSince_ < holdPatience) return;
   if (!(ball.x() >= holdTurnFromX)) return;
   const Eigen::Vector2d line = targetOf(world, g) - ball;

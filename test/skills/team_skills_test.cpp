@@ -517,6 +517,33 @@ TEST(DribbleLeaf, AnOpponentPressingInNearerThanHoldTurnNearIsNotTurnedFrom) {
   EXPECT_TRUE(turnsAfter2s(-1.6, 0)) << "hold_turn_near 0: any holder";
 }
 
+TEST(DribbleLeaf, AMomentsDipOfTheHoldersDistanceDoesNotRestartThePatience) {
+  // As above, the opponent 0.46 m away; for 0.06 s it stands 0.36 m away (a seen distance is noisy). The
+  // smoothed distance stays over hold_turn_near, so the turn comes after the 1 s patience, not 1 s after
+  // the dip.
+  const auto turningAt = [](double dipFrom, double seconds) {
+    test::SkillWorld w;
+    w.others = {{"Other", 5, {-1.54, -0.04}}};
+    settle(w, {-2, 0}, 0, Eigen::Vector2d(-1.8, 0.02));
+    Dribble dribble;
+    dribble.hold = 0.5;
+    dribble.holdTurnDeg = 90;
+    dribble.holdPatience = 1.0;
+    dribble.holdTurnNear = 0.42;
+    dribble.onEnter(w.context);
+    const int cycles = static_cast<int>(seconds / 0.02 + 0.5), dip = static_cast<int>(dipFrom / 0.02 + 0.5);
+    for (int i = 0; i < cycles; ++i) {
+      w.others[0].position.x() = (i >= dip && i < dip + 3) ? -1.64 : -1.54;
+      w.resetRequest();
+      dribble.tick(w.context, {});
+      w.stand(1);
+    }
+    return dribble.turning(w.world.time());
+  };
+  EXPECT_TRUE(turningAt(0.5, 1.4)) << "the dip at 0.5 s";
+  EXPECT_FALSE(turningAt(0.5, 0.8)) << "not before the patience";
+}
+
 TEST(DribbleLeaf, WhileTheHoldTurnLastsOnlyAnOpponentNearTheHeadingHolds) {
   // The robot faces +x with the ball 0.2 m ahead, dribbling towards -y (goal args); an opponent 0.42 m
   // away, 30 deg to its right, holds it. The turn goes left, which turns the line onto +x: in control, the

@@ -26,9 +26,9 @@
 //    kicks, the turn opens the way to our goal (session 17: in two of four matches against the baseline it
 //    kicked the goal through the gap). With 0, of two players facing each other at the ball exactly one
 //    turns, the one in its opponent's half. With `hold_turn_near` > 0 the patience runs only while the
-//    holder stands at least that far from the torso: two players that both hold settle at the hold's edge,
-//    while a robot that walks into the ball presses in closer (session 18: against the baseline the turn
-//    gave up the squeeze that made its keeper fall or put the ball into its own goal).
+//    holder stands at least that far from the torso (smoothed over ~0.5 s): two players that both hold settle
+//    at the hold's edge, while a robot that walks into the ball presses in closer (session 18: against the
+//    baseline the turn gave up the squeeze that made its keeper fall or put the ball into its own goal).
 
 #include <optional>
 #include <vector>
@@ -146,7 +146,9 @@ class Dribble : public behavior::Leaf {
   void updateHoldTurn(const behavior::Context& c, const behavior::Goal& g,
                       const std::optional<Eigen::Vector2d>& holdingRobot);
 
-  double heldSince_ = -1;  // < 0: not held
+  double heldSince_ = -1;      // < 0: not held
+  double heldAt_ = 0;          // the last tick held
+  double holderDistance_ = 0;  // smoothed, from the torso
   double turnUntil_ = 0;
   double turnSign_ = 0;
   Eigen::Vector2d turnFrom_ = Eigen::Vector2d::Zero();
