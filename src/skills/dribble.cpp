@@ -197,6 +197,7 @@ Capability Dribble::capability(const Context& c, const Goal& g) const {
 
 void Dribble::onEnter(Context&) {
   heldSince_ = -1;
+  patienceSince_ = -1;
   turnUntil_ = 0;
   turnSign_ = 0;
 }
@@ -231,8 +232,12 @@ void Dribble::updateHoldTurn(const Context& c, const Goal& g,
     holderDistance_ += std::clamp((c.time - heldAt_) / kSmoothing, 0.0, 1.0) * (distance - holderDistance_);
   }
   heldAt_ = c.time;
-  if (holderDistance_ < holdTurnNear) heldSince_ = c.time;
-  if (!(holdTurnDeg > 0) || turning(c.time) || c.time - heldSince_ < holdPatience) return;
+  if (holderDistance_ < holdTurnNear) patienceSince_ = c.time;
+  const bool patienceOver = c.time - std::max(heldSince_, patienceSince_) >= holdPatience;
+  // Two holding players that met once turned can stand closer than the hold's edge (session 18): a hold
+  // that lasts on breaks anyway.
+  const bool heldTooLong = holdTurnAnyway > 0 && c.time - heldSince_ >= holdTurnAnyway;
+  if (!(holdTurnDeg > 0) || turning(c.time) || !(patienceOver || heldTooLong)) return;
   if (!(ball.x() >= holdTurnFromX)) return;
   const Eigen::Vector2d line = targetOf(world, g) - ball;
   if (!(line.norm() > 1e-6) || !ball.allFinite()) return;
@@ -246,6 +251,7 @@ void Dribble::updateHoldTurn(const Context& c, const Goal& g,
   turnUntil_ = c.time + holdTurnTime;
   turnFrom_ = ball;
   heldSince_ = c.time;
+  patienceSince_ = c.time;
 }
 
 Status Dribble::tick(Context& c, const Goal& g) {
@@ -320,6 +326,10 @@ void registerDribble(behavior::Registry& registry) {
           "hold_turn_near", &Dribble::holdTurnNear,
           Num().def(0).range(0, 2).unit("m").help(
               "the hold turn's patience runs only while the holder stands at least this far from the torso"))
+      .param(
+          "hold_turn_anyway", &Dribble::holdTurnAnyway,
+          Num().def(0).range(0, 600).unit("s").help(
+              "held this long without a break, the hold turn comes whatever the holder's distance; 0: never"))
       .param("hold_turn_from_x", &Dribble::holdTurnFromX,
              Num().def(-20).range(-20, 20).unit("m").help(
                  "the hold turn only with the ball at this x (own frame) or beyond"))

@@ -488,11 +488,11 @@ TEST(DribbleLeaf, HeldByAnOpponentAtTheBallItTurnsTheBallAwayAfterItsPatience) {
   EXPECT_GT(on.back().omega, 0.1) << "after it: turns left, away from the opponent";
 }
 
-TEST(DribbleLeaf, AnOpponentPressingInNearerThanHoldTurnNearIsNotTurnedFrom) {
+TEST(DribbleLeaf, AnOpponentPressingInNearerThanHoldTurnNearIsTurnedFromOnlyAfterHoldTurnAnyway) {
   // The robot at (-2, 0) facing +x with the ball 0.2 m ahead; an opponent straight ahead holds it. With
   // hold_turn_near 0.42 the patience runs only while it stands 0.42 m away or more (session 18: two
   // holding players settle at the hold's edge; the baseline presses in).
-  const auto turnsAfter2s = [](double opponentX, double near) {
+  const auto turnsAfter2s = [](double opponentX, double near, double anyway = 0) {
     test::SkillWorld w;
     w.others = {{"Other", 5, {opponentX, -0.04}}};
     settle(w, {-2, 0}, 0, Eigen::Vector2d(-1.8, 0.02));
@@ -501,6 +501,7 @@ TEST(DribbleLeaf, AnOpponentPressingInNearerThanHoldTurnNearIsNotTurnedFrom) {
     dribble.holdTurnDeg = 90;
     dribble.holdPatience = 1.0;
     dribble.holdTurnNear = near;
+    dribble.holdTurnAnyway = anyway;
     dribble.onEnter(w.context);
     bool held = true;
     for (int i = 0; i < 100; ++i) {  // 2 s, the world standing still
@@ -515,6 +516,8 @@ TEST(DribbleLeaf, AnOpponentPressingInNearerThanHoldTurnNearIsNotTurnedFrom) {
   EXPECT_FALSE(turnsAfter2s(-1.6, 0.42)) << "0.40 m away: pressing in, pushed against";
   EXPECT_TRUE(turnsAfter2s(-1.54, 0.42)) << "0.46 m away: at the hold's edge, turned from";
   EXPECT_TRUE(turnsAfter2s(-1.6, 0)) << "hold_turn_near 0: any holder";
+  EXPECT_TRUE(turnsAfter2s(-1.6, 0.42, 1.8)) << "held 1.8 s: hold_turn_anyway";
+  EXPECT_FALSE(turnsAfter2s(-1.6, 0.42, 2.5)) << "not yet held hold_turn_anyway";
 }
 
 TEST(DribbleLeaf, AMomentsDipOfTheHoldersDistanceDoesNotRestartThePatience) {

@@ -29,6 +29,7 @@
 //    holder stands at least that far from the torso (smoothed over ~0.5 s): two players that both hold settle
 //    at the hold's edge, while a robot that walks into the ball presses in closer (session 18: against the
 //    baseline the turn gave up the squeeze that made its keeper fall or put the ball into its own goal).
+//    With `hold_turn_anyway` > 0 a hold that has lasted that long turns whatever the distance.
 
 #include <optional>
 #include <vector>
@@ -127,7 +128,7 @@ class Dribble : public behavior::Leaf {
   double evade = 0, evadeWidth = 0.35, evadeAngleDeg = 20;  // DribbleEvade
   double hold = 0, holdAngleDeg = 50, holdLying = 0;        // robotAhead / holdForward
   double holdTurnDeg = 0, holdPatience = 1.5, holdTurnTime = 4, holdTurnFromX = -20, holdTurnConeDeg = 20;
-  double holdTurnNear = 0;
+  double holdTurnNear = 0, holdTurnAnyway = 0;
   double halfTime = 10;
   double until = 0;
 
@@ -147,6 +148,7 @@ class Dribble : public behavior::Leaf {
                       const std::optional<Eigen::Vector2d>& holdingRobot);
 
   double heldSince_ = -1;      // < 0: not held
+  double patienceSince_ = -1;  // the hold turn's patience: restarted by a holder nearer than hold_turn_near
   double heldAt_ = 0;          // the last tick held
   double holderDistance_ = 0;  // smoothed, from the torso
   double turnUntil_ = 0;
