@@ -215,8 +215,12 @@ void Dribble::updateHoldTurn(const Context& c, const Goal& g,
   const world::WorldModel& world = worldOf(c);
   const Eigen::Vector2d ball = world.ball().position();
   if (turning(c.time) && (ball - turnFrom_).norm() >= 0.6) turnUntil_ = c.time;  // turned away: done
+  // A break of the hold shorter than this does not end it: at the ball the holder stands on the edge of the
+  // hold's sector (0.5 m, 50 deg), so the hold flickers, with breaks of up to ~3 s as the robot steps and
+  // turns (session 18, a belief log), and a hold of 10 s without a break then hardly ever came.
+  constexpr double kHoldBreak = 2.0;  // s
   if (!holdingRobot) {
-    heldSince_ = -1;
+    if (c.time - heldAt_ > kHoldBreak) heldSince_ = -1;
     return;
   }
   // A holder nearer than hold_turn_near presses in (the baseline walks into the ball; pushed against, it
@@ -224,7 +228,7 @@ void Dribble::updateHoldTurn(const Context& c, const Goal& g,
   // robot that holds as well does, at the hold's edge (session 18). The distance is smoothed: seen, it is
   // noisy by ~0.015 m, which at the edge would restart the patience every second or so.
   const double distance = (world.pose().position - *holdingRobot).norm();
-  if (heldSince_ < 0) {
+  if (heldSince_ < 0 || c.time - heldAt_ > kHoldBreak) {
     heldSince_ = c.time;
     holderDistance_ = distance;
   } else {

@@ -547,6 +547,33 @@ TEST(DribbleLeaf, AMomentsDipOfTheHoldersDistanceDoesNotRestartThePatience) {
   EXPECT_FALSE(turningAt(0.5, 0.8)) << "not before the patience";
 }
 
+TEST(DribbleLeaf, AHoldThatBreaksForUnderASecondGoesOn) {
+  // As above, the opponent 0.46 m away holds; from 0.4 s it stands 3 m away for `away` s. A break under
+  // 2 s (the holder on the edge of the hold's sector) does not restart the patience.
+  const auto turningAt = [](double away, double seconds) {
+    test::SkillWorld w;
+    w.others = {{"Other", 5, {-1.54, -0.04}}};
+    settle(w, {-2, 0}, 0, Eigen::Vector2d(-1.8, 0.02));
+    Dribble dribble;
+    dribble.hold = 0.5;
+    dribble.holdTurnDeg = 90;
+    dribble.holdPatience = 1.0;
+    dribble.onEnter(w.context);
+    const int cycles = static_cast<int>(seconds / 0.02 + 0.5),
+              breakCycles = static_cast<int>(away / 0.02 + 0.5);
+    for (int i = 0; i < cycles; ++i) {
+      w.others[0].position.x() = (i >= 20 && i < 20 + breakCycles) ? 1.0 : -1.54;
+      w.resetRequest();
+      dribble.tick(w.context, {});
+      w.stand(1);
+    }
+    return dribble.turning(w.world.time());
+  };
+  EXPECT_TRUE(turningAt(0.3, 1.3)) << "a 0.3 s break";
+  EXPECT_TRUE(turningAt(1.5, 2.1)) << "a 1.5 s break";
+  EXPECT_FALSE(turningAt(2.5, 3.3)) << "a 2.5 s break: the patience starts again when held again";
+}
+
 TEST(DribbleLeaf, WhileTheHoldTurnLastsOnlyAnOpponentNearTheHeadingHolds) {
   // The robot faces +x with the ball 0.2 m ahead, dribbling towards -y (goal args); an opponent 0.42 m
   // away, 30 deg to its right, holds it. The turn goes left, which turns the line onto +x: in control, the
