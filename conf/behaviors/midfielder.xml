@@ -50,14 +50,12 @@
           evade="0.6" evade_width="0.2"/>
     <!-- hold: an opponent standing within 0.5 m ahead of the torso stops the forward step (session 11: the
          ball player walking its chest into one was over half of our falls, all onto the back). -->
-    <!-- hold_turn: held 3 s in their half by a robot that keeps 0.41 m away (or 10 s by any), the ball is
-         turned 90 deg away from it for up to 4 s (session 17: against itself the tree had two players
-         stand at the ball facing each other for 250 s at a time; in the own half the turn let the baseline
-         kick through the gap into our goal. Session 18: two holding players stand at the hold's edge, the
-         baseline presses in closer, and pushing against it scores). -->
-    <leaf name="dribble_ball" type="dribble" when="ball_seen_recently" clearance="0.25" hold="0.5" hold_lying="0.6"
-          hold_turn="90" hold_turn_from_x="0" hold_patience="3" hold_turn_near="0.41"
-          hold_turn_anyway="10"/>
+    <!-- hold_turn is off: the turn away from a robot that holds the dribble breaks the standoff of this tree
+         against itself (two players stand at the ball facing each other, 250 s at a time), but in every
+         form tried it cost goals against the baseline: 6-1 in 28 full matches with it, 20-0 in 28 without
+         (sessions 17-18, docs/soccer.md). The best form for the standoff, to switch on: hold_turn="90"
+         hold_turn_from_x="0" hold_patience="3" hold_turn_near="0.41" hold_turn_anyway="10". -->
+    <leaf name="dribble_ball" type="dribble" when="ball_seen_recently" clearance="0.25" hold="0.5" hold_lying="0.6"/>
     <!-- The ball not seen for 2 s: turn on the spot while the head looks around. -->
     <leaf name="find_ball" type="walk" omega="0.8"/>
   </priority>
