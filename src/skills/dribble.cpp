@@ -319,7 +319,8 @@ void registerDribble(behavior::Registry& registry) {
              Num().def(0).range(0, 120).unit("deg").help(
                  "held hold_patience s: the line turns this far away from the robot that holds it; 0: never"))
       .param("hold_patience", &Dribble::holdPatience,
-             Num().def(1.5).range(0.1, 30).unit("s").help("held this long without a break: the hold turn"))
+             Num().def(1.5).range(0.1, 30).unit("s").help(
+                 "held this long (breaks under 2 s do not count): the hold turn"))
       .param("hold_turn_time", &Dribble::holdTurnTime,
              Num().def(4).range(0.5, 30).unit("s").help(
                  "the hold turn lasts this long, or until the ball is 0.6 m from where it began"))
@@ -330,10 +331,9 @@ void registerDribble(behavior::Registry& registry) {
           "hold_turn_near", &Dribble::holdTurnNear,
           Num().def(0).range(0, 2).unit("m").help(
               "the hold turn's patience runs only while the holder stands at least this far from the torso"))
-      .param(
-          "hold_turn_anyway", &Dribble::holdTurnAnyway,
-          Num().def(0).range(0, 600).unit("s").help(
-              "held this long without a break, the hold turn comes whatever the holder's distance; 0: never"))
+      .param("hold_turn_anyway", &Dribble::holdTurnAnyway,
+             Num().def(0).range(0, 600).unit("s").help("held this long (breaks under 2 s do not count), the "
+                                                       "turn comes whatever the distance; 0: never"))
       .param("hold_turn_from_x", &Dribble::holdTurnFromX,
              Num().def(-20).range(-20, 20).unit("m").help(
                  "the hold turn only with the ball at this x (own frame) or beyond"))

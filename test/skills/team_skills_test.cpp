@@ -547,7 +547,7 @@ TEST(DribbleLeaf, AMomentsDipOfTheHoldersDistanceDoesNotRestartThePatience) {
   EXPECT_FALSE(turningAt(0.5, 0.8)) << "not before the patience";
 }
 
-TEST(DribbleLeaf, AHoldThatBreaksForUnderASecondGoesOn) {
+TEST(DribbleLeaf, AHoldThatBreaksForUnderTwoSecondsGoesOn) {
   // As above, the opponent 0.46 m away holds; from 0.4 s it stands 3 m away for `away` s. A break under
   // 2 s (the holder on the edge of the hold's sector) does not restart the patience.
   const auto turningAt = [](double away, double seconds) {

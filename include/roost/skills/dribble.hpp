@@ -14,22 +14,22 @@
 //    robot steps in place, still turning and stepping sideways, instead of walking its chest into it
 //    (session 11: 18 of 35 falls in a full match were the ball player walking at ~0.17 m/s into an
 //    opponent standing 0.25-0.45 m ahead, the ball between them; every one onto the back).
-//  - with `hold_turn` > 0: held like that for `hold_patience` s without a break, the robot turns the ball
-//    away: for `hold_turn_time` s (or until the ball is 0.6 m from where the turn began) the target's line
-//    turns `hold_turn` deg to the side away from the robot that holds it as this robot sees it (its left
-//    or right; within 0.05 m of straight ahead: to the left; dribbleTurnSide). Two players with `hold` at
-//    the ball face each other and both step in place for good otherwise (session 17: our tree against
-//    itself stood still at the ball for 250 s at a time). While the turn lasts only a standing opponent
-//    within `hold_turn_cone` deg of the heading stops the forward walk: the holder stands next to the ball,
-//    so from any spot behind the ball it stays within ~45 deg of the heading, and with the full cone the
-//    turned robot stayed held. Only with the ball at x >= `hold_turn_from_x` (own frame): against a team that
-//    kicks, the turn opens the way to our goal (session 17: in two of four matches against the baseline it
-//    kicked the goal through the gap). With 0, of two players facing each other at the ball exactly one
-//    turns, the one in its opponent's half. With `hold_turn_near` > 0 the patience runs only while the
-//    holder stands at least that far from the torso (smoothed over ~0.5 s): two players that both hold settle
-//    at the hold's edge, while a robot that walks into the ball presses in closer (session 18: against the
-//    baseline the turn gave up the squeeze that made its keeper fall or put the ball into its own goal).
-//    With `hold_turn_anyway` > 0 a hold that has lasted that long turns whatever the distance.
+//  - with `hold_turn` > 0: held like that for `hold_patience` s (a break under 2 s does not count), the
+//    robot turns the ball away: for `hold_turn_time` s (or until the ball is 0.6 m from where the turn began)
+//    the target's line turns `hold_turn` deg to the side away from the robot that holds it as this robot sees
+//    it (its left or right; within 0.05 m of straight ahead: to the left; dribbleTurnSide). Two players with
+//    `hold` at the ball face each other and both step in place for good otherwise (session 17: our tree
+//    against itself stood still at the ball for 250 s at a time). While the turn lasts only a standing
+//    opponent within `hold_turn_cone` deg of the heading stops the forward walk: the holder stands next to
+//    the ball, so from any spot behind the ball it stays within ~45 deg of the heading, and with the full
+//    cone the turned robot stayed held. Only with the ball at x >= `hold_turn_from_x` (own frame): against a
+//    team that kicks, the turn opens the way to our goal (session 17: in two of four matches against the
+//    baseline it kicked the goal through the gap). With 0, of two players facing each other at the ball
+//    exactly one turns, the one in its opponent's half. With `hold_turn_near` > 0 the patience runs only
+//    while the holder stands at least that far from the torso (smoothed over ~0.5 s): two players that both
+//    hold settle at the hold's edge, while a robot that walks into the ball presses in closer (session 18:
+//    against the baseline the turn gave up the squeeze that made its keeper fall or put the ball into its own
+//    goal). With `hold_turn_anyway` > 0 a hold that has lasted that long turns whatever the distance.
 
 #include <optional>
 #include <vector>
