@@ -1,6 +1,7 @@
 // The team-play skills: the tangent detour, the formation and keeper spots, dribbling decisions, the team
 // predicates, and the position, guard_goal and dribble leaves against synthetic worlds.
 #include <cmath>
+#include <functional>
 
 #include <gtest/gtest.h>
 
@@ -488,30 +489,47 @@ TEST(DribbleLeaf, HeldByAnOpponentAtTheBallItTurnsTheBallAwayAfterItsPatience) {
   EXPECT_GT(on.back().omega, 0.1) << "after it: turns left, away from the opponent";
 }
 
+// The scene of the hold turn's standoff rules: the robot at (-2, 0) facing +x with the ball 0.2 m ahead, an
+// opponent straight ahead at x = opponentX(cycle) holding it; hold 0.5 m, a turn of 90 deg after a patience
+// of 1 s. Ticks the dribble for `seconds` and says whether it is turning then, and whether it stepped
+// forward before.
+struct HoldTurnRun {
+  bool turning = false;
+  bool steppedForwardUnturned = false;
+};
+HoldTurnRun runHoldTurn(Dribble dribble, double seconds, const std::function<double(int)>& opponentX) {
+  test::SkillWorld w;
+  w.others = {{"Other", 5, {opponentX(0), -0.04}}};
+  settle(w, {-2, 0}, 0, Eigen::Vector2d(-1.8, 0.02));
+  dribble.hold = 0.5;
+  dribble.holdTurnDeg = 90;
+  dribble.holdPatience = 1.0;
+  dribble.onEnter(w.context);
+  HoldTurnRun out;
+  bool turnedBefore = false;
+  const int cycles = static_cast<int>(seconds / 0.02 + 0.5);
+  for (int i = 0; i < cycles; ++i) {
+    w.others[0].position.x() = opponentX(i);
+    w.resetRequest();
+    dribble.tick(w.context, {});
+    turnedBefore = turnedBefore || dribble.turning(w.world.time());
+    if (!turnedBefore && w.request.walk.vx > 0) out.steppedForwardUnturned = true;
+    w.stand(1);
+  }
+  out.turning = dribble.turning(w.world.time());
+  return out;
+}
+
 TEST(DribbleLeaf, AnOpponentPressingInNearerThanHoldTurnNearIsTurnedFromOnlyAfterHoldTurnAnyway) {
-  // The robot at (-2, 0) facing +x with the ball 0.2 m ahead; an opponent straight ahead holds it. With
-  // hold_turn_near 0.42 the patience runs only while it stands 0.42 m away or more (session 18: two
-  // holding players settle at the hold's edge; the baseline presses in).
+  // With hold_turn_near 0.42 the patience runs only while the opponent stands 0.42 m away or more
+  // (session 18: two holding players settle at the hold's edge; the baseline presses in).
   const auto turnsAfter2s = [](double opponentX, double near, double anyway = 0) {
-    test::SkillWorld w;
-    w.others = {{"Other", 5, {opponentX, -0.04}}};
-    settle(w, {-2, 0}, 0, Eigen::Vector2d(-1.8, 0.02));
     Dribble dribble;
-    dribble.hold = 0.5;
-    dribble.holdTurnDeg = 90;
-    dribble.holdPatience = 1.0;
     dribble.holdTurnNear = near;
     dribble.holdTurnAnyway = anyway;
-    dribble.onEnter(w.context);
-    bool held = true;
-    for (int i = 0; i < 100; ++i) {  // 2 s, the world standing still
-      w.resetRequest();
-      dribble.tick(w.context, {});
-      held = held && w.request.walk.vx <= 0;
-      w.stand(1);
-    }
-    EXPECT_TRUE(held || dribble.turning(w.world.time())) << "held until any turn";
-    return dribble.turning(w.world.time());
+    const HoldTurnRun run = runHoldTurn(dribble, 2.0, [&](int) { return opponentX; });
+    EXPECT_FALSE(run.steppedForwardUnturned) << "held until any turn";
+    return run.turning;
   };
   EXPECT_FALSE(turnsAfter2s(-1.6, 0.42)) << "0.40 m away: pressing in, pushed against";
   EXPECT_TRUE(turnsAfter2s(-1.54, 0.42)) << "0.46 m away: at the hold's edge, turned from";
@@ -521,53 +539,24 @@ TEST(DribbleLeaf, AnOpponentPressingInNearerThanHoldTurnNearIsTurnedFromOnlyAfte
 }
 
 TEST(DribbleLeaf, AMomentsDipOfTheHoldersDistanceDoesNotRestartThePatience) {
-  // As above, the opponent 0.46 m away; for 0.06 s it stands 0.36 m away (a seen distance is noisy). The
+  // The opponent 0.46 m away; from 0.5 s for 0.06 s it stands 0.36 m away (a seen distance is noisy). The
   // smoothed distance stays over hold_turn_near, so the turn comes after the 1 s patience, not 1 s after
   // the dip.
-  const auto turningAt = [](double dipFrom, double seconds) {
-    test::SkillWorld w;
-    w.others = {{"Other", 5, {-1.54, -0.04}}};
-    settle(w, {-2, 0}, 0, Eigen::Vector2d(-1.8, 0.02));
-    Dribble dribble;
-    dribble.hold = 0.5;
-    dribble.holdTurnDeg = 90;
-    dribble.holdPatience = 1.0;
-    dribble.holdTurnNear = 0.42;
-    dribble.onEnter(w.context);
-    const int cycles = static_cast<int>(seconds / 0.02 + 0.5), dip = static_cast<int>(dipFrom / 0.02 + 0.5);
-    for (int i = 0; i < cycles; ++i) {
-      w.others[0].position.x() = (i >= dip && i < dip + 3) ? -1.64 : -1.54;
-      w.resetRequest();
-      dribble.tick(w.context, {});
-      w.stand(1);
-    }
-    return dribble.turning(w.world.time());
-  };
-  EXPECT_TRUE(turningAt(0.5, 1.4)) << "the dip at 0.5 s";
-  EXPECT_FALSE(turningAt(0.5, 0.8)) << "not before the patience";
+  Dribble dribble;
+  dribble.holdTurnNear = 0.42;
+  const auto withDip = [](int i) { return (i >= 25 && i < 28) ? -1.64 : -1.54; };
+  EXPECT_TRUE(runHoldTurn(dribble, 1.4, withDip).turning) << "the dip at 0.5 s";
+  EXPECT_FALSE(runHoldTurn(dribble, 0.8, withDip).turning) << "not before the patience";
 }
 
 TEST(DribbleLeaf, AHoldThatBreaksForUnderTwoSecondsGoesOn) {
-  // As above, the opponent 0.46 m away holds; from 0.4 s it stands 3 m away for `away` s. A break under
-  // 2 s (the holder on the edge of the hold's sector) does not restart the patience.
+  // The opponent 0.46 m away holds; from 0.4 s it stands 3 m away for `away` s. A break under 2 s (the
+  // holder on the edge of the hold's sector) does not restart the patience.
   const auto turningAt = [](double away, double seconds) {
-    test::SkillWorld w;
-    w.others = {{"Other", 5, {-1.54, -0.04}}};
-    settle(w, {-2, 0}, 0, Eigen::Vector2d(-1.8, 0.02));
-    Dribble dribble;
-    dribble.hold = 0.5;
-    dribble.holdTurnDeg = 90;
-    dribble.holdPatience = 1.0;
-    dribble.onEnter(w.context);
-    const int cycles = static_cast<int>(seconds / 0.02 + 0.5),
-              breakCycles = static_cast<int>(away / 0.02 + 0.5);
-    for (int i = 0; i < cycles; ++i) {
-      w.others[0].position.x() = (i >= 20 && i < 20 + breakCycles) ? 1.0 : -1.54;
-      w.resetRequest();
-      dribble.tick(w.context, {});
-      w.stand(1);
-    }
-    return dribble.turning(w.world.time());
+    const int breakCycles = static_cast<int>(away / 0.02 + 0.5);
+    return runHoldTurn(Dribble{}, seconds,
+                       [&](int i) { return (i >= 20 && i < 20 + breakCycles) ? 1.0 : -1.54; })
+        .turning;
   };
   EXPECT_TRUE(turningAt(0.3, 1.3)) << "a 0.3 s break";
   EXPECT_TRUE(turningAt(1.5, 2.1)) << "a 1.5 s break";
