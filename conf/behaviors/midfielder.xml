@@ -52,7 +52,7 @@
          ball player walking its chest into one was over half of our falls, all onto the back). -->
     <!-- hold_turn is off: the turn away from a robot that holds the dribble breaks the standoff of this tree
          against itself (two players stand at the ball facing each other, 250 s at a time), but in every
-         form tried it cost goals against the baseline: 6-1 in 28 full matches with it, 20-0 in 30 without
+         form tried it cost goals against the baseline: 6-1 in 28 full matches with it, 23-0 in 34 without
          (sessions 17-18, docs/soccer.md). The best form for the standoff, to switch on: hold_turn="90"
          hold_turn_from_x="0" hold_patience="3" hold_turn_near="0.41" hold_turn_anyway="10". -->
     <leaf name="dribble_ball" type="dribble" when="ball_seen_recently" clearance="0.25" hold="0.5" hold_lying="0.6"/>
