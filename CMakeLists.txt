@@ -45,7 +45,7 @@ roost_module(protocol DEPS roost_sexp roost_robot nlohmann_json::nlohmann_json)
 roost_module(world DEPS roost_protocol roost_robot Eigen3::Eigen)
 roost_module(motion DEPS roost_robot roost_xml Eigen3::Eigen LibXml2::LibXml2)
 roost_module(behavior DEPS roost_xml LibXml2::LibXml2)
-roost_module(skills DEPS roost_behavior roost_world roost_motion)
+roost_module(skills DEPS roost_behavior roost_world roost_motion fmt::fmt)
 roost_module(strategy DEPS roost_world roost_behavior roost_xml)
 roost_module(agent DEPS roost_net roost_protocol roost_world roost_motion roost_behavior roost_skills
                         roost_strategy spdlog::spdlog fmt::fmt nlohmann_json::nlohmann_json

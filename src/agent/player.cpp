@@ -59,7 +59,7 @@ Player::Player(PlayerOptions options, AgentConfig config, LogSink log)
   info_.maxWalk = motion_.gait().gait().maxSpeed;
   registerAgentBehaviors(registry_);
   loadTree();
-  context_.bind(std::as_const(world_)).bind(request_).bind(std::as_const(info_));
+  context_.bind(std::as_const(world_)).bind(request_).bind(std::as_const(info_)).bind(events_);
   if (!options_.beliefLog.empty()) beliefLog_ = std::make_unique<BeliefLog>(options_.beliefLog);
 }
 
@@ -151,6 +151,9 @@ void Player::think() {
   if (!tree->tree()) return;
   // The belief log records the active path, so the tick is traced for it too.
   tree->tick(context_, world_.time(), options_.trace || beliefLog_ ? &trace_ : nullptr);
+  for (const auto& line : events_.lines)
+    log(LogLevel::kInfo, line);
+  events_.lines.clear();
   if (request_.kind == motion::MotionRequest::Kind::kWalk)
     request_.walk = skills::limitTurnWhileStepping(request_.walk, info_.maxWalk);
   if (options_.trace) {

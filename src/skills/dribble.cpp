@@ -3,9 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include <fmt/format.h>
+
 #include "roost/skills/access.hpp"
 #include "roost/skills/attack_target.hpp"
 #include "roost/skills/avoidance.hpp"
+#include "roost/skills/events.hpp"
 #include "roost/skills/kick.hpp"
 #include "roost/world/angles.hpp"
 
@@ -210,15 +213,21 @@ std::optional<Eigen::Vector2d> Dribble::holder(const world::WorldModel& world) c
   return std::nullopt;
 }
 
-void Dribble::updateHoldTurn(const Context& c, const Goal& g,
-                             const std::optional<Eigen::Vector2d>& holdingRobot) {
+void Dribble::updateHoldTurn(Context& c, const Goal& g, const std::optional<Eigen::Vector2d>& holdingRobot) {
   const world::WorldModel& world = worldOf(c);
   const Eigen::Vector2d ball = world.ball().position();
   if (turning(c.time) && (ball - turnFrom_).norm() >= 0.6) turnUntil_ = c.time;  // turned away: done
   // A break of the hold shorter than this does not end it: at the ball the holder stands on the edge of the
   // hold's sector (0.5 m, 50 deg), so the hold flickers, with breaks of up to ~3 s as the robot steps and
   // turns (session 18, a belief log), and a hold of 10 s without a break then hardly ever came.
-  constexpr double kHoldBreak = 2.0;  // s
+  constexpr double kHoldBreak = 2.0;    // s
+  constexpr double kStillRadius = 0.5;  // m
+  if (stillSince_ < 0 || c.time - stillCheckedAt_ > kHoldBreak ||
+      !((ball - stillFrom_).norm() <= kStillRadius)) {
+    stillSince_ = c.time;
+    stillFrom_ = ball;
+  }
+  stillCheckedAt_ = c.time;
   if (!holdingRobot) {
     if (c.time - heldAt_ > kHoldBreak) heldSince_ = -1;
     return;
@@ -237,11 +246,17 @@ void Dribble::updateHoldTurn(const Context& c, const Goal& g,
   }
   heldAt_ = c.time;
   if (holderDistance_ < holdTurnNear) patienceSince_ = c.time;
-  const bool patienceOver = c.time - std::max(heldSince_, patienceSince_) >= holdPatience;
+  const bool patienceOver = holdPatience > 0 && c.time - std::max(heldSince_, patienceSince_) >= holdPatience;
   // Two holding players that met once turned can stand closer than the hold's edge (session 18): a hold
   // that lasts on breaks anyway.
   const bool heldTooLong = holdTurnAnyway > 0 && c.time - heldSince_ >= holdTurnAnyway;
-  if (!(holdTurnDeg > 0) || turning(c.time) || !(patienceOver || heldTooLong)) return;
+  // Held all along with the ball lying still this long is a standoff whatever the distance: two players
+  // that both hold stand for minutes (our tree against itself), where against a team that comes for the
+  // ball that hardly ever lasted 20 s (session 19: 4 times in 14 full matches against the baseline). The
+  // hold counts too: a ball lying in a pile of the baseline's robots before ours came was turned from.
+  const double stillHeld = c.time - std::max(stillSince_, heldSince_);
+  const bool ballStill = holdTurnStill > 0 && stillHeld >= holdTurnStill;
+  if (!(holdTurnDeg > 0) || turning(c.time) || !(patienceOver || heldTooLong || ballStill)) return;
   if (!(ball.x() >= holdTurnFromX)) return;
   const Eigen::Vector2d line = targetOf(world, g) - ball;
   if (!(line.norm() > 1e-6) || !ball.allFinite()) return;
@@ -254,8 +269,16 @@ void Dribble::updateHoldTurn(const Context& c, const Goal& g,
                               DribbleEvade{}.touchMargin, 0.05, 1.0);
   turnUntil_ = c.time + holdTurnTime;
   turnFrom_ = ball;
+  const char* why = ballStill ? "still" : heldTooLong ? "anyway" : "patience";
+  reportEvent(c,
+              fmt::format("dribble: hold turn {:+.0f} deg at {:.2f} s, ball ({:.2f}, {:.2f}): held {:.1f} s, "
+                          "holder at {:.2f} m, ball still while held {:.1f} s ({})",
+                          turnSign_ * holdTurnDeg, c.time, ball.x(), ball.y(), c.time - heldSince_, distance,
+                          stillHeld, why));
   heldSince_ = c.time;
   patienceSince_ = c.time;
+  stillSince_ = c.time;
+  stillFrom_ = ball;
 }
 
 Status Dribble::tick(Context& c, const Goal& g) {
@@ -319,8 +342,8 @@ void registerDribble(behavior::Registry& registry) {
              Num().def(0).range(0, 120).unit("deg").help(
                  "held hold_patience s: the line turns this far away from the robot that holds it; 0: never"))
       .param("hold_patience", &Dribble::holdPatience,
-             Num().def(1.5).range(0.1, 30).unit("s").help(
-                 "held this long (breaks under 2 s do not count): the hold turn"))
+             Num().def(1.5).range(0, 30).unit("s").help(
+                 "held this long (breaks under 2 s do not count): the hold turn; 0: never by patience"))
       .param("hold_turn_time", &Dribble::holdTurnTime,
              Num().def(4).range(0.5, 30).unit("s").help(
                  "the hold turn lasts this long, or until the ball is 0.6 m from where it began"))
@@ -334,6 +357,10 @@ void registerDribble(behavior::Registry& registry) {
       .param("hold_turn_anyway", &Dribble::holdTurnAnyway,
              Num().def(0).range(0, 600).unit("s").help("held this long (breaks under 2 s do not count), the "
                                                        "turn comes whatever the distance; 0: never"))
+      .param("hold_turn_still", &Dribble::holdTurnStill,
+             Num().def(0).range(0, 600).unit("s").help(
+                 "held with the ball within 0.5 m of where it lay this long ago: the turn, whatever the "
+                 "distance and hold_patience; 0: never"))
       .param("hold_turn_from_x", &Dribble::holdTurnFromX,
              Num().def(-20).range(-20, 20).unit("m").help(
                  "the hold turn only with the ball at this x (own frame) or beyond"))

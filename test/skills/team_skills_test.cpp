@@ -7,6 +7,7 @@
 
 #include "roost/skills/avoidance.hpp"
 #include "roost/skills/dribble.hpp"
+#include "roost/skills/events.hpp"
 #include "roost/skills/positioning.hpp"
 #include "roost/skills/team_predicates.hpp"
 #include "roost/skills/walk_leaves.hpp"
@@ -490,26 +491,30 @@ TEST(DribbleLeaf, HeldByAnOpponentAtTheBallItTurnsTheBallAwayAfterItsPatience) {
 }
 
 // The scene of the hold turn's standoff rules: the robot at (-2, 0) facing +x with the ball 0.2 m ahead, an
-// opponent straight ahead at x = opponentX(cycle) holding it; hold 0.5 m, a turn of 90 deg after a patience
-// of 1 s. Ticks the dribble for `seconds` and says whether it is turning then, and whether it stepped
+// opponent straight ahead at x = opponentX(cycle) holding it, the ball at ballAt(cycle) if given; hold 0.5 m,
+// a turn of 90 deg after a patience of 1 s (unless the dribble has a patience other than the default). Ticks the dribble for `seconds` and says whether it is turning then, and whether it stepped
 // forward before.
 struct HoldTurnRun {
   bool turning = false;
   bool steppedForwardUnturned = false;
 };
-HoldTurnRun runHoldTurn(Dribble dribble, double seconds, const std::function<double(int)>& opponentX) {
+HoldTurnRun runHoldTurn(Dribble dribble, double seconds, const std::function<double(int)>& opponentX,
+                        const std::function<Eigen::Vector2d(int)>& ballAt = {},
+                        skills::SkillEvents* events = nullptr) {
   test::SkillWorld w;
+  if (events != nullptr) w.context.bind(*events);
   w.others = {{"Other", 5, {opponentX(0), -0.04}}};
   settle(w, {-2, 0}, 0, Eigen::Vector2d(-1.8, 0.02));
   dribble.hold = 0.5;
   dribble.holdTurnDeg = 90;
-  dribble.holdPatience = 1.0;
+  if (dribble.holdPatience == Dribble{}.holdPatience) dribble.holdPatience = 1.0;
   dribble.onEnter(w.context);
   HoldTurnRun out;
   bool turnedBefore = false;
   const int cycles = static_cast<int>(seconds / 0.02 + 0.5);
   for (int i = 0; i < cycles; ++i) {
     w.others[0].position.x() = opponentX(i);
+    if (ballAt) w.setBall(ballAt(i));
     w.resetRequest();
     dribble.tick(w.context, {});
     turnedBefore = turnedBefore || dribble.turning(w.world.time());
@@ -561,6 +566,45 @@ TEST(DribbleLeaf, AHoldThatBreaksForUnderTwoSecondsGoesOn) {
   EXPECT_TRUE(turningAt(0.3, 1.3)) << "a 0.3 s break";
   EXPECT_TRUE(turningAt(1.5, 2.1)) << "a 1.5 s break";
   EXPECT_FALSE(turningAt(2.5, 3.3)) << "a 2.5 s break: the patience starts again when held again";
+}
+
+TEST(DribbleLeaf, HeldWithTheBallLyingStillForHoldTurnStillItTurnsWhateverTheDistance) {
+  // The opponent presses in (0.40 m, nearer than hold_turn_near), the patience is off: only the ball lying
+  // within 0.5 m of one spot for hold_turn_still (1.5 s) while held turns (session 19: two holding players
+  // stand for minutes; against the baseline the ball hardly ever lay 20 s).
+  const auto pressing = [](int) { return -1.6; };
+  const auto turningAt = [&](double still, double seconds,
+                             const std::function<Eigen::Vector2d(int)>& ballAt = {},
+                             skills::SkillEvents* events = nullptr) {
+    Dribble dribble;
+    dribble.holdPatience = 0;
+    dribble.holdTurnNear = 0.42;
+    dribble.holdTurnStill = still;
+    return runHoldTurn(dribble, seconds, pressing, ballAt, events).turning;
+  };
+  EXPECT_FALSE(turningAt(0, 3.0)) << "hold_turn_still 0 and no patience: held, never turned";
+  EXPECT_FALSE(turningAt(1.5, 1.3)) << "the ball still for 1.3 s";
+  skills::SkillEvents events;
+  EXPECT_TRUE(turningAt(1.5, 1.8, {}, &events)) << "the ball still for 1.8 s";
+  ASSERT_EQ(events.lines.size(), 1u);
+  EXPECT_NE(events.lines[0].find("dribble: hold turn"), std::string::npos) << events.lines[0];
+  EXPECT_NE(events.lines[0].find("(still)"), std::string::npos) << events.lines[0];
+  // The ball pushed 0.66 m away at 0.8 s restarts the clock: no turn 1.8 s in, one 1.5 s after the move.
+  const auto pushedAway = [](int i) {
+    return i < 40 ? Eigen::Vector2d(-1.8, 0.02) : Eigen::Vector2d(-1.2, 0.3);
+  };
+  EXPECT_FALSE(turningAt(1.5, 1.8, pushedAway)) << "the ball moved at 0.8 s";
+  EXPECT_TRUE(turningAt(1.5, 2.8, pushedAway)) << "still again for 1.5 s after it";
+  // The ball lay still before the hold began (the opponent 3 m away for the first 1 s): the clock runs
+  // from the hold.
+  const auto cameLate = [](double still, double seconds) {
+    Dribble dribble;
+    dribble.holdPatience = 0;
+    dribble.holdTurnStill = still;
+    return runHoldTurn(dribble, seconds, [](int i) { return i < 50 ? 1.0 : -1.6; }).turning;
+  };
+  EXPECT_FALSE(cameLate(1.5, 2.2)) << "held 1.2 s of the ball's 2.2 s still";
+  EXPECT_TRUE(cameLate(1.5, 2.7)) << "held 1.7 s";
 }
 
 TEST(DribbleLeaf, WhileTheHoldTurnLastsOnlyAnOpponentNearTheHeadingHolds) {

@@ -19,6 +19,7 @@
 #include "roost/motion/motion_system.hpp"
 #include "roost/protocol/action.hpp"
 #include "roost/protocol/perception_codec.hpp"
+#include "roost/skills/events.hpp"
 #include "roost/skills/kick_off_hold.hpp"
 #include "roost/skills/player_info.hpp"
 #include "roost/world/world_model.hpp"
@@ -85,6 +86,7 @@ class Player {
   behavior::Trace trace_;
   motion::MotionSystem motion_;
   motion::MotionRequest request_;
+  skills::SkillEvents events_;
   std::optional<world::Odometry> pendingOdometry_;
   bool initSent_ = false;
   std::optional<protocol::PlayMode> beamedInMode_;

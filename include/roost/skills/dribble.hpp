@@ -128,7 +128,7 @@ class Dribble : public behavior::Leaf {
   double evade = 0, evadeWidth = 0.35, evadeAngleDeg = 20;  // DribbleEvade
   double hold = 0, holdAngleDeg = 50, holdLying = 0;        // robotAhead / holdForward
   double holdTurnDeg = 0, holdPatience = 1.5, holdTurnTime = 4, holdTurnFromX = -20, holdTurnConeDeg = 20;
-  double holdTurnNear = 0, holdTurnAnyway = 0;
+  double holdTurnNear = 0, holdTurnAnyway = 0, holdTurnStill = 0;
   double halfTime = 10;
   double until = 0;
 
@@ -144,7 +144,7 @@ class Dribble : public behavior::Leaf {
   Eigen::Vector2d targetOf(const world::WorldModel& world, const behavior::Goal& g) const;
   // The robot that stops the forward walk (`hold`, `hold_lying`), own frame, or nothing.
   std::optional<Eigen::Vector2d> holder(const world::WorldModel& world) const;
-  void updateHoldTurn(const behavior::Context& c, const behavior::Goal& g,
+  void updateHoldTurn(behavior::Context& c, const behavior::Goal& g,
                       const std::optional<Eigen::Vector2d>& holdingRobot);
 
   double heldSince_ = -1;      // < 0: not held
@@ -154,6 +154,12 @@ class Dribble : public behavior::Leaf {
   double turnUntil_ = 0;
   double turnSign_ = 0;
   Eigen::Vector2d turnFrom_ = Eigen::Vector2d::Zero();
+  // hold_turn_still: since when the ball has lain within kStillRadius of stillFrom_ (< 0: not known), and
+  // the last tick that looked (the clock restarts after a gap, in which the ball may have gone and come
+  // back).
+  double stillSince_ = -1;
+  double stillCheckedAt_ = 0;
+  Eigen::Vector2d stillFrom_ = Eigen::Vector2d::Zero();
 };
 
 void registerDribble(behavior::Registry& registry);
