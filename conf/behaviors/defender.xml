@@ -50,12 +50,15 @@
           evade="0.6" evade_width="0.2"/>
     <!-- hold: an opponent standing within 0.5 m ahead of the torso stops the forward step (session 11: the
          ball player walking its chest into one was over half of our falls, all onto the back). -->
-    <!-- hold_turn is off: the turn away from a robot that holds the dribble breaks the standoff of this tree
-         against itself (two players stand at the ball facing each other, 250 s at a time), but in every
-         form tried it cost goals against the baseline: 6-1 in 28 full matches with it, 23-0 in 34 without
-         (sessions 17-18, docs/soccer.md). The best form for the standoff, to switch on: hold_turn="90"
-         hold_turn_from_x="0" hold_patience="3" hold_turn_near="0.41" hold_turn_anyway="10". -->
-    <leaf name="dribble_ball" type="dribble" when="ball_seen_recently" clearance="0.25" hold="0.5" hold_lying="0.6"/>
+    <!-- hold_turn only after the ball has lain still for 20 s with the robot held (hold_turn_still): two
+         players that both hold stand at the ball facing each other for minutes (this tree against itself),
+         and the one in its opponent's half turns the ball away, for up to 8 s (in 4 s it was often just
+         round the ball when the turn ended). A turn after a short patience cost goals
+         against the baseline in every form tried (6-1 in 28 full matches, 23-0 in 34 without; sessions
+         17-18), so hold_patience is off; against the baseline the ball hardly ever lies 20 s (session 19,
+         docs/soccer.md). -->
+    <leaf name="dribble_ball" type="dribble" when="ball_seen_recently" clearance="0.25" hold="0.5" hold_lying="0.6"
+          hold_turn="90" hold_turn_from_x="0" hold_patience="0" hold_turn_still="20" hold_turn_time="8"/>
     <!-- The ball not seen for 2 s: turn on the spot while the head looks around. -->
     <leaf name="find_ball" type="walk" omega="0.8"/>
   </priority>
