@@ -359,8 +359,8 @@ void registerDribble(behavior::Registry& registry) {
                                                        "turn comes whatever the distance; 0: never"))
       .param("hold_turn_still", &Dribble::holdTurnStill,
              Num().def(0).range(0, 600).unit("s").help(
-                 "held with the ball within 0.5 m of where it lay this long ago: the turn, whatever the "
-                 "distance and hold_patience; 0: never"))
+                 "held this long (breaks under 2 s do not count) with the ball within 0.5 m of one spot all "
+                 "the while: the turn, whatever the distance and hold_patience; 0: never"))
       .param("hold_turn_from_x", &Dribble::holdTurnFromX,
              Num().def(-20).range(-20, 20).unit("m").help(
                  "the hold turn only with the ball at this x (own frame) or beyond"))

@@ -492,8 +492,8 @@ TEST(DribbleLeaf, HeldByAnOpponentAtTheBallItTurnsTheBallAwayAfterItsPatience) {
 
 // The scene of the hold turn's standoff rules: the robot at (-2, 0) facing +x with the ball 0.2 m ahead, an
 // opponent straight ahead at x = opponentX(cycle) holding it, the ball at ballAt(cycle) if given; hold 0.5 m,
-// a turn of 90 deg after a patience of 1 s (unless the dribble has a patience other than the default). Ticks the dribble for `seconds` and says whether it is turning then, and whether it stepped
-// forward before.
+// a turn of 90 deg after a patience of 1 s (unless the dribble has a patience other than the default).
+// Ticks the dribble for `seconds` and says whether it is turning then, and whether it stepped forward before.
 struct HoldTurnRun {
   bool turning = false;
   bool steppedForwardUnturned = false;
