@@ -30,6 +30,10 @@
 //    hold settle at the hold's edge, while a robot that walks into the ball presses in closer (session 18:
 //    against the baseline the turn gave up the squeeze that made its keeper fall or put the ball into its own
 //    goal). With `hold_turn_anyway` > 0 a hold that has lasted that long turns whatever the distance.
+//    With `hold_turn_still` > 0 a hold that has lasted that long with the ball within 0.5 m of one spot all
+//    the while turns whatever the distance (session 19: what the trees use, with hold_patience 0; against
+//    the baseline it came 6 times in 20 full matches, in our tree against itself every standoff). Each turn
+//    is reported as a SkillEvents line for the agent's log.
 
 #include <optional>
 #include <vector>
